@@ -1,0 +1,55 @@
+// creepdem command line: a thin layer over the library.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "creepdem/io/parameters.hpp"
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"creepdem: discrete element simulation of thermally activated creep in granular soils"};
+  app.set_version_flag("--version", std::string("creepdem ") + CREEPDEM_VERSION);
+  bool help_keys = false;
+  app.add_flag("--help-keys", help_keys, "List every scenario key with its type, unit, default, range and meaning");
+  app.require_subcommand(0, 1);
+
+  auto* run = app.add_subcommand("run", "Run a scenario (the built-in default if no file is given)");
+  std::string scenario_file;
+  std::string output_directory = "runs/default";
+  run->add_option("scenario", scenario_file, "Scenario file (TOML)")->check(CLI::ExistingFile);
+  run->add_option("--out,-o", output_directory, "Output folder (created if missing)")->capture_default_str();
+
+  auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (help_keys) {
+    std::cout << creepdem::io::describe_keys();
+    return 0;
+  }
+  if (show_default->parsed()) {
+    std::cout << creepdem::io::default_scenario_text();
+    return 0;
+  }
+  if (!run->parsed()) {
+    std::cout << app.help();
+    return 0;
+  }
+  try {
+    const creepdem::io::Scenario scenario =
+        scenario_file.empty()
+            ? creepdem::io::parse_scenario(creepdem::io::default_scenario_text(), "built-in default", ".")
+            : creepdem::io::load_scenario(scenario_file);
+    creepdem::run_scenario(scenario, output_directory, std::cout);
+    fmt::print("results in {}\n", output_directory);
+  } catch (const creepdem::io::ScenarioError& e) {
+    fmt::print(stderr, "creepdem: invalid scenario: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "creepdem: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

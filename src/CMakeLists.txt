@@ -1,0 +1,19 @@
+add_library(creepdem
+  creepdem/contact/neighbour_list.cpp
+  creepdem/contact/forces.cpp
+  creepdem/walls/servo.cpp
+  creepdem/simulation/system.cpp
+  creepdem/measure/measurements.cpp
+  creepdem/protocol/sample_generation.cpp
+  creepdem/protocol/stage.cpp
+  creepdem/protocol/run.cpp
+  creepdem/io/parameters.cpp
+  creepdem/io/scenario.cpp
+  creepdem/io/atomic_file.cpp
+  creepdem/io/sphere_file.cpp
+  creepdem/io/timeseries.cpp
+  creepdem/io/progress.cpp
+)
+target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(creepdem PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
+target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")

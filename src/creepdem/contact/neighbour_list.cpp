@@ -1,0 +1,121 @@
+#include "creepdem/contact/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace creepdem {
+
+bool NeighbourList::needs_rebuild(const Particles& particles) const {
+  const std::size_t n = particles.size();
+  if (reference_position_.size() != n) return true;
+  // Two spheres can close their gap by at most the sum of their moves and growths.
+  const double half_skin = 0.5 * skin_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double moved = norm(particles.position[i] - reference_position_[i]);
+    const double grown = particles.radius[i] - reference_radius_[i];
+    if (moved + std::max(grown, 0.0) > half_skin) return true;
+  }
+  return false;
+}
+
+namespace {
+
+struct Grid {
+  Vec3 origin;
+  double cell_size;
+  int cells[3];
+
+  int cell_coordinate(double value, int axis) const {
+    const int c = static_cast<int>(std::floor((value - origin[axis]) / cell_size));
+    return std::clamp(c, 0, cells[axis] - 1);
+  }
+};
+
+Grid make_grid(const Particles& particles, double cell_size) {
+  Vec3 lo = particles.position[0], hi = particles.position[0];
+  for (const Vec3& p : particles.position)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  Grid grid{lo, cell_size, {1, 1, 1}};
+  for (int a = 0; a < 3; ++a) {
+    // Cells no smaller than the cut-off, and a bounded count so scattered spheres cannot exhaust memory.
+    const double cells = std::floor((hi[a] - lo[a]) / cell_size);
+    grid.cells[a] = static_cast<int>(std::clamp(cells, 1.0, 1024.0));
+  }
+  return grid;
+}
+
+}  // namespace
+
+void NeighbourList::build(const Particles& particles) {
+  const std::size_t n = particles.size();
+  new_row_start_.assign(n + 1, 0);
+  new_partner_.clear();
+  if (n > 0) {
+    const double max_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
+    const double cut_off = 2.0 * max_radius + skin_;
+    const Grid grid = make_grid(particles, cut_off);
+    const int cell_count = grid.cells[0] * grid.cells[1] * grid.cells[2];
+    auto cell_index = [&](int cx, int cy, int cz) { return (cz * grid.cells[1] + cy) * grid.cells[0] + cx; };
+
+    // Counting sort of spheres into cells.
+    cell_of_.resize(n);
+    cell_start_.assign(static_cast<std::size_t>(cell_count) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& p = particles.position[i];
+      cell_of_[i] = static_cast<std::uint32_t>(
+          cell_index(grid.cell_coordinate(p.x, 0), grid.cell_coordinate(p.y, 1), grid.cell_coordinate(p.z, 2)));
+      ++cell_start_[cell_of_[i] + 1];
+    }
+    for (int c = 0; c < cell_count; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_members_.resize(n);
+    {
+      std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& pi = particles.position[i];
+      const double ri = particles.radius[i];
+      const int cx = grid.cell_coordinate(pi.x, 0), cy = grid.cell_coordinate(pi.y, 1), cz = grid.cell_coordinate(pi.z, 2);
+      const std::size_t row_begin = new_partner_.size();
+      for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.cells[2] - 1); ++z)
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.cells[1] - 1); ++y)
+          for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid.cells[0] - 1); ++x) {
+            const int c = cell_index(x, y, z);
+            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+              const std::uint32_t j = cell_members_[k];
+              if (j <= i) continue;
+              const double reach = ri + particles.radius[j] + skin_;
+              if (norm_squared(particles.position[j] - pi) < reach * reach) new_partner_.push_back(j);
+            }
+          }
+      // Sorted rows make the list independent of cell order and let history merge in one pass.
+      std::sort(new_partner_.begin() + static_cast<std::ptrdiff_t>(row_begin), new_partner_.end());
+      new_row_start_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
+    }
+  }
+
+  // Carry history over: both old and new rows are sorted, so a merge finds survivors.
+  new_state_.assign(new_partner_.size(), ContactState{});
+  if (row_start_.size() == n + 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t old_k = row_start_[i];
+      const std::uint32_t old_end = row_start_[i + 1];
+      for (std::uint32_t k = new_row_start_[i]; k < new_row_start_[i + 1] && old_k < old_end; ++k) {
+        while (old_k < old_end && partner_[old_k] < new_partner_[k]) ++old_k;
+        if (old_k < old_end && partner_[old_k] == new_partner_[k]) new_state_[k] = state_[old_k];
+      }
+    }
+  }
+  row_start_.swap(new_row_start_);
+  partner_.swap(new_partner_);
+  state_.swap(new_state_);
+  reference_position_ = particles.position;
+  reference_radius_ = particles.radius;
+  ++build_count_;
+}
+
+}  // namespace creepdem

@@ -1,0 +1,56 @@
+#pragma once
+// Verlet neighbour list (half list, i < j) built from a cell grid, with the per-pair
+// contact history stored contiguously beside it. History survives rebuilds.
+#include <cstdint>
+#include <vector>
+
+#include "creepdem/laws/contact_state.hpp"
+#include "creepdem/particles/particles.hpp"
+
+namespace creepdem {
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin = 0.0) : skin_(skin) {}
+
+  double skin() const { return skin_; }
+  void set_skin(double skin) { skin_ = skin; reference_position_.clear(); }
+
+  // True once some sphere has moved, or grown, by more than half the skin since the last
+  // build: only then can a pair outside the list have come into contact.
+  bool needs_rebuild(const Particles& particles) const;
+
+  // Rebuilds the list from a cell grid in O(N) and carries each surviving pair's history over.
+  void build(const Particles& particles);
+
+  // Rebuilds only when needed; returns true when it rebuilt.
+  bool update(const Particles& particles) {
+    if (!needs_rebuild(particles)) return false;
+    build(particles);
+    return true;
+  }
+
+  std::size_t pair_count() const { return partner_.size(); }
+  long build_count() const { return build_count_; }
+
+  // Row i holds the partners j > i of sphere i, sorted, at [row_start[i], row_start[i+1]).
+  const std::vector<std::uint32_t>& row_start() const { return row_start_; }
+  const std::vector<std::uint32_t>& partner() const { return partner_; }
+  std::vector<ContactState>& state() { return state_; }
+  const std::vector<ContactState>& state() const { return state_; }
+
+ private:
+  double skin_;
+  long build_count_ = 0;
+  std::vector<std::uint32_t> row_start_;
+  std::vector<std::uint32_t> partner_;
+  std::vector<ContactState> state_;
+  std::vector<Vec3> reference_position_;
+  std::vector<double> reference_radius_;
+  // Scratch reused between builds.
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
+  std::vector<std::uint32_t> new_row_start_, new_partner_;
+  std::vector<ContactState> new_state_;
+};
+
+}  // namespace creepdem

@@ -1,0 +1,45 @@
+#pragma once
+// Explicit central-difference time stepping (velocity Verlet: half kick, drift, forces,
+// half kick) with local non-viscous damping F_d = -alpha |F| sign(v) per component.
+#include <cmath>
+
+#include "creepdem/particles/particles.hpp"
+
+namespace creepdem {
+
+// One component of the damped force: the damping opposes the motion, never reverses the load.
+inline double damped(double load, double speed, double damping) {
+  const double sign = speed > 0.0 ? 1.0 : (speed < 0.0 ? -1.0 : 0.0);
+  return load - damping * std::abs(load) * sign;
+}
+
+// v += dt_half * F_damped / m for translations and rotations.
+inline void kick(Particles& particles, double half_step, double damping) {
+  const std::size_t n = particles.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = half_step * particles.inverse_mass[i];
+    const double b = half_step * particles.inverse_inertia[i];
+    Vec3& v = particles.velocity[i];
+    Vec3& w = particles.angular_velocity[i];
+    const Vec3& f = particles.force[i];
+    const Vec3& t = particles.torque[i];
+    for (int c = 0; c < 3; ++c) {
+      v[c] += a * damped(f[c], v[c], damping);
+      w[c] += b * damped(t[c], w[c], damping);
+    }
+  }
+}
+
+inline void drift(Particles& particles, double time_step) {
+  const std::size_t n = particles.size();
+  for (std::size_t i = 0; i < n; ++i) particles.position[i] += time_step * particles.velocity[i];
+}
+
+// The critical time step estimate sqrt(m_min / k_max) (s); multiply by a safety factor.
+inline double critical_time_step(const Particles& particles, double max_stiffness) {
+  double min_mass = INFINITY;
+  for (double m : particles.mass) min_mass = std::min(min_mass, m);
+  return std::sqrt(min_mass / max_stiffness);
+}
+
+}  // namespace creepdem

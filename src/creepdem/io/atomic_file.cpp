@@ -1,0 +1,36 @@
+#include "creepdem/io/atomic_file.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace creepdem::io {
+
+AtomicFile::AtomicFile(std::filesystem::path target)
+    : target_(std::move(target)), partial_(target_.string() + ".part"), stream_(partial_) {
+  if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  stream_.close();
+  std::error_code ignored;
+  std::filesystem::remove(partial_, ignored);
+}
+
+void AtomicFile::commit() {
+  stream_.flush();
+  const bool ok = static_cast<bool>(stream_);
+  stream_.close();
+  if (!ok) throw std::runtime_error(fmt::format("writing '{}' failed", partial_.string()));
+  std::filesystem::rename(partial_, target_);
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& target, std::string_view content) {
+  AtomicFile file(target);
+  file.write(content);
+  file.commit();
+}
+
+}  // namespace creepdem::io

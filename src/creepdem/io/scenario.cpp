@@ -1,0 +1,192 @@
+#include "creepdem/io/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace creepdem::io {
+namespace {
+
+std::string location(std::string_view source, const toml::node& node) {
+  const auto& begin = node.source().begin;
+  return begin.line > 0 ? fmt::format("{}:{}", source, begin.line) : std::string(source);
+}
+
+std::string toml_type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+// Converts a TOML leaf to the spec's type; integers are accepted where reals are expected.
+Value to_value(const KeySpec& spec, const toml::node& node, const std::string& where) {
+  auto mismatch = [&]() {
+    return ScenarioError(fmt::format("{}: key '{}' is {}, expected {}{}", where, spec.key, toml_type_name(node),
+                                     allowed_values(spec), spec.unit == "-" ? "" : fmt::format(" ({})", spec.unit)));
+  };
+  switch (spec.type) {
+    case ValueType::real:
+      if (auto v = node.as_floating_point()) return v->get();
+      if (auto v = node.as_integer()) return static_cast<double>(v->get());
+      throw mismatch();
+    case ValueType::integer:
+      if (auto v = node.as_integer()) return static_cast<long>(v->get());
+      throw mismatch();
+    case ValueType::boolean:
+      if (auto v = node.as_boolean()) return v->get();
+      throw mismatch();
+    case ValueType::text:
+    case ValueType::choice:
+      if (auto v = node.as_string()) return v->get();
+      throw mismatch();
+  }
+  throw mismatch();
+}
+
+std::string known_keys_of(std::string_view section) {
+  std::vector<std::string> names;
+  for (const KeySpec& spec : key_specs())
+    if (spec.key.starts_with(std::string(section) + ".")) names.push_back(spec.key.substr(section.size() + 1));
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+void read_section(const toml::table& table, const std::string& section, ParameterSet& into, std::string_view source) {
+  for (const auto& [name, node] : table) {
+    const std::string key = section + "." + std::string(name.str());
+    const std::string where = location(source, node);
+    const KeySpec* spec = find_key(key);
+    if (spec == nullptr)
+      throw ScenarioError(fmt::format("{}: unknown key '{}'; keys of [{}] are: {}", where, key, section,
+                                      known_keys_of(section)));
+    Value value = to_value(*spec, node, where);
+    validate(*spec, value, where);
+    into.set(key, std::move(value));
+  }
+}
+
+void fill_defaults(ParameterSet& set, std::string_view prefix) {
+  for (const KeySpec& spec : key_specs())
+    if (spec.key.starts_with(prefix) && spec.default_value && !set.has(spec.key)) set.set(spec.key, *spec.default_value);
+}
+
+void check_consistency(const Scenario& s, std::string_view source) {
+  const ParameterSet& g = s.global;
+  if (g.real("sample.diameter_min") > g.real("sample.diameter_max"))
+    throw ScenarioError(fmt::format("{}: key 'sample.diameter_min' = {} is not allowed: expected <= sample.diameter_max = {} (m)",
+                                    source, g.real("sample.diameter_min"), g.real("sample.diameter_max")));
+  if (g.text("sample.source") == "file" && g.text("sample.file").empty())
+    throw ScenarioError(fmt::format("{}: key 'sample.file' = \"\" is not allowed: sample.source = \"file\" needs a file name",
+                                    source));
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view toml_text, std::string_view source_name,
+                        const std::filesystem::path& base_directory) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", source_name, e.source().begin.line, e.description()));
+  }
+  Scenario scenario;
+  scenario.base_directory = base_directory;
+  for (const auto& [name, node] : root) {
+    const std::string section(name.str());
+    const std::string where = location(source_name, node);
+    if (section == "stage") {
+      const toml::array* stages = node.as_array();
+      if (stages == nullptr || !stages->is_array_of_tables())
+        throw ScenarioError(fmt::format("{}: 'stage' must be written as [[stage]] tables", where));
+      for (const toml::node& stage : *stages) {
+        ParameterSet set;
+        read_section(*stage.as_table(), "stage", set, source_name);
+        fill_defaults(set, "stage.");
+        scenario.stages.push_back(std::move(set));
+      }
+      continue;
+    }
+    const bool known = section == "sample" || section == "contact" || section == "integration" || section == "servo" ||
+                       section == "output";
+    if (!known || !node.is_table())
+      throw ScenarioError(fmt::format(
+          "{}: unknown section '{}'; allowed: [sample], [contact], [integration], [servo], [output], [[stage]]", where,
+          section));
+    read_section(*node.as_table(), section, scenario.global, source_name);
+  }
+  for (const char* prefix : {"sample.", "contact.", "integration.", "servo.", "output."})
+    fill_defaults(scenario.global, prefix);
+  check_consistency(scenario, source_name);
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ScenarioError(fmt::format("cannot read scenario file '{}'", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string(), file.parent_path());
+}
+
+std::string_view default_scenario_text() {
+  return R"(# creepdem built-in default: the Kwok & Bolton (2010) Table 1 sample, isotropically
+# compressed to p0 = 1 MPa with all six walls servo-controlled.
+[sample]
+source = "generate"
+length_x = 0.02
+length_y = 0.02
+length_z = 0.04
+diameter_min = 1.5e-3
+diameter_max = 2.0e-3
+density = 2650.0
+porosity = 0.4
+seed = 1
+
+[contact]
+normal_stiffness = 1e6
+tangential_stiffness = 1e6
+friction_coefficient = 0.5
+
+[[stage]]
+name = "isotropic"
+axial_control = "stress"
+lateral_control = "stress"
+axial_stress = 1e6
+lateral_stress = 1e6
+stop_at_target_stress = true
+max_duration = 0.5
+)";
+}
+
+std::string resolved_scenario_toml(const Scenario& scenario) {
+  auto to_node_value = [](toml::table& table, const std::string& name, const Value& value) {
+    std::visit([&](const auto& v) { table.insert_or_assign(name, v); }, value);
+  };
+  toml::table root;
+  for (const auto& [key, value] : scenario.global.values()) {
+    const auto dot = key.find('.');
+    const std::string section = key.substr(0, dot);
+    if (!root.contains(section)) root.insert(section, toml::table{});
+    to_node_value(*root[section].as_table(), key.substr(dot + 1), value);
+  }
+  toml::array stages;
+  for (const ParameterSet& stage : scenario.stages) {
+    toml::table t;
+    for (const auto& [key, value] : stage.values()) to_node_value(t, key.substr(key.find('.') + 1), value);
+    stages.push_back(std::move(t));
+  }
+  if (!stages.empty()) root.insert("stage", std::move(stages));
+  std::ostringstream out;
+  out << "# Resolved scenario: every key with the value the run used.\n" << root << "\n";
+  return out.str();
+}
+
+}  // namespace creepdem::io

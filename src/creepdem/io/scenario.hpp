@@ -1,0 +1,29 @@
+#pragma once
+// A scenario: TOML text resolved against the key registry into global and per-stage values.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "creepdem/io/parameters.hpp"
+
+namespace creepdem::io {
+
+struct Scenario {
+  ParameterSet global;              // sample.*, contact.*, integration.*, servo.*, output.*
+  std::vector<ParameterSet> stages; // stage.* for each [[stage]], in order
+  std::filesystem::path base_directory;  // relative file names resolve against this
+};
+
+// Parses and validates; throws ScenarioError naming the key, the value and what is allowed.
+Scenario parse_scenario(std::string_view toml_text, std::string_view source_name,
+                        const std::filesystem::path& base_directory);
+Scenario load_scenario(const std::filesystem::path& file);
+
+// The built-in default: the Table 1 sample compressed isotropically to 1 MPa.
+std::string_view default_scenario_text();
+
+// Every resolved value as TOML, so a run folder records exactly what ran.
+std::string resolved_scenario_toml(const Scenario& scenario);
+
+}  // namespace creepdem::io

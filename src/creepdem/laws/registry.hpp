@@ -1,0 +1,54 @@
+#pragma once
+// The one registry of contact laws: a contact is a normal law, a tangential law and a
+// friction law, each chosen by name. The choice is made once per run; the hot loop is
+// instantiated for it (no virtual call per contact).
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "creepdem/laws/coulomb.hpp"
+#include "creepdem/laws/linear_spring.hpp"
+
+namespace creepdem::laws {
+
+enum class NormalLawKind { linear };
+enum class TangentialLawKind { linear_incremental };
+enum class FrictionLawKind { coulomb };
+
+template <typename Kind>
+struct LawEntry {
+  std::string_view name;
+  Kind kind;
+  std::string_view description;
+};
+
+inline constexpr std::array normal_laws = {
+    LawEntry<NormalLawKind>{"linear", NormalLawKind::linear, "Fn = kn * overlap (Table 1)"},
+};
+inline constexpr std::array tangential_laws = {
+    LawEntry<TangentialLawKind>{"linear_incremental", TangentialLawKind::linear_incremental,
+                                "Fs += -ks * du_s, history rotated into the tangent plane"},
+};
+inline constexpr std::array friction_laws = {
+    LawEntry<FrictionLawKind>{"coulomb", FrictionLawKind::coulomb, "|Fs| <= mu * Fn, constant mu"},
+};
+
+template <typename Table>
+constexpr auto find_law(const Table& table, std::string_view name)
+    -> std::optional<decltype(table[0].kind)> {
+  for (const auto& entry : table)
+    if (entry.name == name) return entry.kind;
+  return std::nullopt;
+}
+
+// Every parameter of every law, resolved for one run.
+struct ContactModel {
+  LinearNormal normal{1e6};
+  LinearTangential tangential{1e6};
+  FrictionLawKind friction = FrictionLawKind::coulomb;
+  Coulomb coulomb{0.5};
+  LinearNormal wall_normal{1e6};
+  Coulomb wall_friction{0.0};  // walls are frictionless unless set
+};
+
+}  // namespace creepdem::laws

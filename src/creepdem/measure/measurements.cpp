@@ -1,0 +1,120 @@
+#include "creepdem/measure/measurements.hpp"
+
+#include <cmath>
+
+namespace creepdem {
+namespace {
+
+using Tensor = std::array<std::array<double, 3>, 3>;
+
+void add_outer(Tensor& t, const Vec3& a, const Vec3& b) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) t[r][c] += a[r] * b[c];
+}
+
+struct ContactSums {
+  Tensor fabric_stress{};  // sum of branch (x) force, N m
+  long sphere_contacts = 0, wall_contacts = 0, sliding = 0;
+  double force_magnitude = 0, elastic_energy = 0;
+};
+
+void sum_sphere_contacts(const System& s, ContactSums& sums) {
+  const auto& row_start = s.neighbours.row_start();
+  const auto& partner = s.neighbours.partner();
+  const auto& state = s.neighbours.state();
+  const Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const Vec3 branch = p.position[j] - p.position[i];
+      const double distance = norm(branch);
+      const double normal_overlap = p.radius[i] + p.radius[j] - distance;
+      if (normal_overlap <= 0.0) continue;
+      const Vec3 unit_normal = branch * (1.0 / distance);
+      const double normal_force = laws::normal_force(s.model.normal, normal_overlap);
+      const Vec3 force_on_j = normal_force * unit_normal + state[k].shear_force;
+      add_outer(sums.fabric_stress, branch, force_on_j);
+      ++sums.sphere_contacts;
+      if (state[k].sliding_speed > 0.0) ++sums.sliding;
+      sums.force_magnitude += norm(force_on_j);
+      sums.elastic_energy += laws::normal_energy(s.model.normal, normal_overlap) +
+                             laws::tangential_energy(s.model.tangential, state[k].shear_force);
+    }
+  }
+}
+
+void sum_wall_contacts(const System& s, ContactSums& sums) {
+  if (!s.walls.enabled) return;
+  const Particles& p = s.particles;
+  const Box& box = s.walls.box;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int side = 0; side < 2; ++side) {
+        const double gap = side == 0 ? p.position[i][axis] - box.lower[axis] : box.upper[axis] - p.position[i][axis];
+        const double normal_overlap = p.radius[i] - gap;
+        if (normal_overlap <= 0.0) continue;
+        Vec3 unit_normal{};  // sphere towards wall
+        unit_normal[axis] = side == 0 ? -1.0 : 1.0;
+        const Vec3& shear = s.wall_states[6 * i + static_cast<std::size_t>(wall_index(axis, side))].shear_force;
+        const double normal_force = laws::normal_force(s.model.wall_normal, normal_overlap);
+        // The wall is the "second body": branch from the centre to the contact point on the wall plane.
+        const Vec3 force_on_wall = normal_force * unit_normal + shear;
+        add_outer(sums.fabric_stress, gap * unit_normal, force_on_wall);
+        ++sums.wall_contacts;
+        sums.force_magnitude += norm(force_on_wall);
+        sums.elastic_energy += laws::normal_energy(s.model.wall_normal, normal_overlap) +
+                               laws::tangential_energy(s.model.tangential, shear);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Measurement measure(const System& s, const StrainReference& reference) {
+  Measurement m;
+  m.time = s.time;
+  m.step = s.step_count;
+  const Box& box = s.walls.box;
+  for (int a = 0; a < 3; ++a) {
+    m.wall_stress[a] = s.walls.stress(a);
+    m.box_length[a] = box.length(a);
+    m.strain[a] = (reference.length[a] - m.box_length[a]) / reference.length[a];
+  }
+  m.volume = box.volume();
+  m.porosity = 1.0 - s.particles.solid_volume() / m.volume;
+  m.axial_strain = m.strain.z;
+  m.volumetric_strain = (reference.volume - m.volume) / reference.volume;
+  const double sigma1 = m.wall_stress.z, sigma3 = 0.5 * (m.wall_stress.x + m.wall_stress.y);
+  m.mean_stress = (sigma1 + 2.0 * sigma3) / 3.0;
+  m.deviator_stress = sigma1 - sigma3;
+
+  ContactSums sums;
+  sum_sphere_contacts(s, sums);
+  sum_wall_contacts(s, sums);
+  // Repulsive forces give positive (compressive) stress: sigma = (1/V) sum branch (x) f.
+  const Tensor& t = sums.fabric_stress;
+  m.contact_stress = {t[0][0] / m.volume, t[1][1] / m.volume, t[2][2] / m.volume,
+                      0.5 * (t[0][1] + t[1][0]) / m.volume, 0.5 * (t[1][2] + t[2][1]) / m.volume,
+                      0.5 * (t[2][0] + t[0][2]) / m.volume};
+  m.sphere_contacts = sums.sphere_contacts;
+  m.wall_contacts = sums.wall_contacts;
+  const double n = static_cast<double>(s.particles.size());
+  m.coordination_number = n > 0 ? 2.0 * static_cast<double>(sums.sphere_contacts) / n : 0.0;
+  m.sliding_fraction = sums.sphere_contacts > 0 ? static_cast<double>(sums.sliding) / static_cast<double>(sums.sphere_contacts) : 0.0;
+  m.elastic_energy = sums.elastic_energy;
+
+  double net_force = 0.0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const Particles& p = s.particles;
+    m.kinetic_energy += 0.5 * p.mass[i] * norm_squared(p.velocity[i]) +
+                        0.5 * norm_squared(p.angular_velocity[i]) / p.inverse_inertia[i];
+    net_force += norm(p.force[i]);
+  }
+  const long contacts = sums.sphere_contacts + sums.wall_contacts;
+  m.unbalanced_force_ratio =
+      contacts > 0 && sums.force_magnitude > 0 ? (net_force / n) / (sums.force_magnitude / static_cast<double>(contacts)) : 0.0;
+  return m;
+}
+
+}  // namespace creepdem

@@ -1,0 +1,42 @@
+#pragma once
+// What a run reports about the sample: stresses (walls and contacts), strains, packing,
+// contact statistics and energies. Compression positive throughout.
+#include <array>
+
+#include "creepdem/simulation/system.hpp"
+
+namespace creepdem {
+
+// Sample dimensions that strains are measured from.
+struct StrainReference {
+  Vec3 length;    // m
+  double volume;  // m^3
+
+  static StrainReference of(const Box& box) { return {{box.length(0), box.length(1), box.length(2)}, box.volume()}; }
+};
+
+struct Measurement {
+  double time = 0;                   // s
+  long step = 0;
+  Vec3 wall_stress;                  // Pa, sigma_xx, sigma_yy, sigma_zz on the walls
+  std::array<double, 6> contact_stress{};  // Pa, Love-Weber xx, yy, zz, xy, yz, zx (symmetric part)
+  double mean_stress = 0;            // p = (s1 + 2 s3)/3, Pa, walls
+  double deviator_stress = 0;        // q = s1 - s3, Pa, walls (s1 = zz, s3 = mean of xx, yy)
+  Vec3 box_length;                   // m
+  double volume = 0;                 // m^3
+  double porosity = 0;
+  Vec3 strain;                       // e_xx, e_yy, e_zz = -(L - L0)/L0
+  double axial_strain = 0;           // e1 = e_zz
+  double volumetric_strain = 0;      // ev = -(V - V0)/V0
+  long sphere_contacts = 0;
+  long wall_contacts = 0;
+  double coordination_number = 0;    // 2 * sphere contacts / spheres
+  double sliding_fraction = 0;       // share of sphere contacts that slipped in the last step
+  double kinetic_energy = 0;         // J, translation + rotation
+  double elastic_energy = 0;         // J, stored in normal and tangential springs
+  double unbalanced_force_ratio = 0; // mean |net force on a sphere| / mean |contact force|
+};
+
+Measurement measure(const System& system, const StrainReference& reference);
+
+}  // namespace creepdem

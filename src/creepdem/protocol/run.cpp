@@ -1,0 +1,137 @@
+#include "creepdem/protocol/run.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <chrono>
+#include <ostream>
+
+#include "creepdem/integrate/integrator.hpp"
+#include "creepdem/io/atomic_file.hpp"
+#include "creepdem/io/sphere_file.hpp"
+#include "creepdem/io/timeseries.hpp"
+#include "creepdem/protocol/sample_generation.hpp"
+
+namespace creepdem {
+
+laws::ContactModel contact_model_from(const io::ParameterSet& g) {
+  laws::ContactModel model;
+  model.normal = {g.real("contact.normal_stiffness")};
+  model.tangential = {g.real("contact.tangential_stiffness")};
+  model.friction = *laws::find_law(laws::friction_laws, g.text("contact.friction_law"));
+  model.coulomb = {g.real("contact.friction_coefficient")};
+  model.wall_normal = {g.optional_real("contact.wall_normal_stiffness").value_or(model.normal.stiffness)};
+  model.wall_friction = {g.real("contact.wall_friction_coefficient")};
+  return model;
+}
+
+namespace {
+
+GenerationSettings generation_from(const io::ParameterSet& g) {
+  GenerationSettings s;
+  s.box = {{0, 0, 0}, {g.real("sample.length_x"), g.real("sample.length_y"), g.real("sample.length_z")}};
+  s.diameter_min = g.real("sample.diameter_min");
+  s.diameter_max = g.real("sample.diameter_max");
+  s.density = g.real("sample.density");
+  s.porosity = g.real("sample.porosity");
+  s.seed = static_cast<std::uint64_t>(g.integer("sample.seed"));
+  s.initial_radius_ratio = g.real("sample.initial_radius_ratio");
+  s.growth_steps = g.integer("sample.growth_steps");
+  s.settle_steps = g.integer("sample.settle_steps");
+  s.growth_friction_coefficient = g.real("sample.growth_friction_coefficient");
+  return s;
+}
+
+void set_time_step_and_skin(System& system, const io::ParameterSet& g, double smallest_diameter) {
+  system.time_step = g.optional_real("integration.time_step")
+                         .value_or(g.real("integration.time_step_safety") *
+                                   critical_time_step(system.particles, system.max_stiffness()));
+  system.neighbours.set_skin(g.optional_real("integration.neighbour_skin").value_or(0.1 * smallest_diameter));
+}
+
+}  // namespace
+
+System make_system(const io::Scenario& scenario, std::ostream& log) {
+  const io::ParameterSet& g = scenario.global;
+  System system;
+  system.model = contact_model_from(g);
+  system.damping = g.real("integration.damping");
+  if (g.text("sample.source") == "file") {
+    const auto path = scenario.base_directory / g.text("sample.file");
+    const io::SpherePacking packing = io::read_sphere_file(path);
+    for (std::size_t i = 0; i < packing.centre.size(); ++i)
+      system.particles.add_sphere(packing.centre[i], packing.radius[i], g.real("sample.density"));
+    system.walls.box = packing.walls();
+    const double smallest = 2.0 * *std::min_element(packing.radius.begin(), packing.radius.end());
+    set_time_step_and_skin(system, g, smallest);
+    system.prepare();
+    fmt::print(log, "sample: {} spheres read from {}\n", system.particles.size(), path.string());
+  } else {
+    const GenerationSettings settings = generation_from(g);
+    const auto full_radii = place_spheres(system, settings);
+    set_time_step_and_skin(system, g, settings.diameter_min);
+    const auto started = std::chrono::steady_clock::now();
+    grow_to_full_size(system, settings, full_radii);
+    fmt::print(log, "sample: {} spheres generated (seed {}) by radius expansion in {:.1f} s\n",
+               system.particles.size(), settings.seed,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+  const Box& box = system.walls.box;
+  fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
+             box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
+  fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
+             system.time_step, critical_time_step(system.particles, system.max_stiffness()),
+             system.neighbours.skin(), system.damping);
+  return system;
+}
+
+std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory,
+                                      std::ostream& log) {
+  const io::ParameterSet& g = scenario.global;
+  System system = make_system(scenario, log);
+  std::filesystem::create_directories(output_directory);
+  io::write_file_atomically(output_directory / "config.toml", io::resolved_scenario_toml(scenario));
+
+  ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
+  StrainReference reference = StrainReference::of(system.walls.box);
+  io::Progress progress(g.text("output.progress"));
+  io::AtomicFile timeseries(output_directory / "timeseries.csv");
+  timeseries.write(io::timeseries_header());
+
+  std::vector<StageReport> reports;
+  for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+    const StageSettings stage = StageSettings::from(scenario.stages[k]);
+    const auto sink = [&](const Measurement& m) { timeseries.write(io::timeseries_row(m, static_cast<int>(k))); };
+    const auto started = std::chrono::steady_clock::now();
+    const StageOutcome outcome = run_stage(system, stage, servo, reference, g.integer("output.every_steps"), sink, progress);
+    timeseries.flush();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const Measurement& m = outcome.last;
+    fmt::print(log,
+               "stage {} '{}': {} after {:.6g} s ({} steps, {:.1f} s wall, {:.3g} particle-steps/s); "
+               "sigma = ({:.6g}, {:.6g}, {:.6g}) Pa, p = {:.6g} Pa, q = {:.6g} Pa, e1 = {:.5g}, ev = {:.5g}, "
+               "porosity {:.4f}, Z = {:.3f}\n",
+               k, stage.name, to_string(outcome.end), outcome.duration, outcome.steps, wall,
+               static_cast<double>(outcome.steps) * static_cast<double>(system.particles.size()) / std::max(wall, 1e-9),
+               m.wall_stress.x, m.wall_stress.y, m.wall_stress.z, m.mean_stress, m.deviator_stress, m.axial_strain,
+               m.volumetric_strain, m.porosity, m.coordination_number);
+    reports.push_back({stage.name, outcome});
+  }
+  timeseries.commit();
+
+  io::AtomicFile stages(output_directory / "stages.csv");
+  stages.write("stage,name,end,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const auto& r = reports[k];
+    const Measurement& m = r.outcome.last;
+    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end),
+                             r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
+                             m.volumetric_strain, m.porosity));
+  }
+  stages.commit();
+  if (g.boolean("output.final_state"))
+    io::write_sphere_file(output_directory / "final_state.csv", system.particles, system.walls.box);
+  return reports;
+}
+
+}  // namespace creepdem

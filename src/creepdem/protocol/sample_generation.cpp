@@ -1,0 +1,99 @@
+#include "creepdem/protocol/sample_generation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "creepdem/protocol/random.hpp"
+
+namespace creepdem {
+namespace {
+
+// E[d^3] for d uniform in [a, b].
+double mean_diameter_cubed(double a, double b) {
+  if (b - a < 1e-15 * b) return a * a * a;
+  return (b * b * b * b - a * a * a * a) / (4.0 * (b - a));
+}
+
+}  // namespace
+
+std::size_t sphere_count_for_porosity(const GenerationSettings& s) {
+  const double mean_volume = std::numbers::pi / 6.0 * mean_diameter_cubed(s.diameter_min, s.diameter_max);
+  return static_cast<std::size_t>(std::llround((1.0 - s.porosity) * s.box.volume() / mean_volume));
+}
+
+std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
+  Random random(s.seed);
+  const std::size_t count = sphere_count_for_porosity(s);
+  Particles& particles = system.particles;
+  particles = Particles{};
+  const double max_reduced = 0.5 * s.diameter_max * s.initial_radius_ratio;
+  // A hash grid of placed spheres with cells of the largest reduced diameter.
+  const double cell = 2.0 * max_reduced;
+  auto key = [&](int x, int y, int z) { return (static_cast<long long>(x) * 73856093LL) ^ (static_cast<long long>(y) * 19349663LL) ^ (static_cast<long long>(z) * 83492791LL); };
+  std::unordered_map<long long, std::vector<std::uint32_t>> grid;
+  const long max_attempts = 100000;
+  std::vector<double> full_radii;
+  for (std::size_t n = 0; n < count; ++n) {
+    const double radius = 0.5 * random.uniform(s.diameter_min, s.diameter_max);
+    const double reduced = radius * s.initial_radius_ratio;
+    bool placed = false;
+    for (long attempt = 0; attempt < max_attempts && !placed; ++attempt) {
+      Vec3 centre;
+      for (int a = 0; a < 3; ++a) centre[a] = random.uniform(s.box.lower[a] + reduced, s.box.upper[a] - reduced);
+      const int cx = static_cast<int>(std::floor(centre.x / cell)), cy = static_cast<int>(std::floor(centre.y / cell)),
+                cz = static_cast<int>(std::floor(centre.z / cell));
+      bool overlaps = false;
+      for (int dz = -1; dz <= 1 && !overlaps; ++dz)
+        for (int dy = -1; dy <= 1 && !overlaps; ++dy)
+          for (int dx = -1; dx <= 1 && !overlaps; ++dx) {
+            auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+            if (it == grid.end()) continue;
+            for (std::uint32_t j : it->second) {
+              const double reach = reduced + particles.radius[j];
+              if (norm_squared(particles.position[j] - centre) < reach * reach) { overlaps = true; break; }
+            }
+          }
+      if (overlaps) continue;
+      grid[key(cx, cy, cz)].push_back(static_cast<std::uint32_t>(particles.size()));
+      particles.add_sphere(centre, radius, s.density);
+      particles.radius.back() = reduced;
+      full_radii.push_back(radius);
+      placed = true;
+    }
+    if (!placed)
+      throw std::runtime_error(fmt::format(
+          "sample generation: could not place sphere {} of {} without overlap; lower sample.initial_radius_ratio "
+          "(now {}) or sample.porosity is too low for this box",
+          n + 1, count, s.initial_radius_ratio));
+  }
+  system.walls.box = s.box;
+  system.walls.velocity = {};
+  return full_radii;
+}
+
+void grow_to_full_size(System& system, const GenerationSettings& s, const std::vector<double>& full_radii) {
+  Particles& particles = system.particles;
+  if (full_radii.size() != particles.size()) throw std::logic_error("grow_to_full_size: one full radius per sphere");
+  const laws::Coulomb friction = system.model.coulomb;
+  system.model.coulomb.friction_coefficient = s.growth_friction_coefficient;
+  system.walls.velocity = {};
+  system.prepare();
+  for (long step = 1; step <= s.growth_steps; ++step) {
+    const double fraction = s.initial_radius_ratio + (1.0 - s.initial_radius_ratio) * static_cast<double>(step) /
+                                                         static_cast<double>(s.growth_steps);
+    for (std::size_t i = 0; i < particles.size(); ++i) particles.radius[i] = full_radii[i] * fraction;
+    system.step();
+  }
+  particles.radius = full_radii;
+  for (long step = 0; step < s.settle_steps; ++step) system.step();
+  system.model.coulomb = friction;
+  // Generation is not part of the test: the clock starts with the first stage.
+  system.time = 0.0;
+  system.step_count = 0;
+}
+
+}  // namespace creepdem

@@ -1,0 +1,48 @@
+#pragma once
+// A stage of a laboratory test: a wall control per axis held until a stop condition.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "creepdem/io/parameters.hpp"
+#include "creepdem/io/progress.hpp"
+#include "creepdem/measure/measurements.hpp"
+#include "creepdem/walls/servo.hpp"
+
+namespace creepdem {
+
+struct StageSettings {
+  std::string name = "stage";
+  std::array<AxisControl, 3> controls{};  // x, y, z
+  double max_duration = 1.0;              // s
+  bool stop_at_target_stress = false;
+  double stress_tolerance = 0.005;
+  double unbalanced_force_tolerance = 1e-3;
+  std::optional<double> stop_axial_strain;
+  bool zero_strain = false;
+
+  static StageSettings from(const io::ParameterSet& stage);
+};
+
+enum class StageEnd { target_reached, strain_reached, duration_elapsed };
+const char* to_string(StageEnd end);
+
+struct StageOutcome {
+  StageEnd end = StageEnd::duration_elapsed;
+  Measurement last;
+  long steps = 0;
+  double duration = 0.0;  // s
+};
+
+using MeasurementSink = std::function<void(const Measurement&)>;
+
+// True when every stress-controlled axis is within tolerance of its target and the sample is at rest.
+bool stress_target_reached(const Measurement& m, const StageSettings& stage);
+
+// Runs one stage, handing a measurement to `sink` every output_every steps and at both ends.
+// `reference` is reset at the start when the stage asks for zero_strain.
+StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
+                       StrainReference& reference, long output_every, const MeasurementSink& sink,
+                       io::Progress& progress);
+
+}  // namespace creepdem

@@ -1,0 +1,33 @@
+#pragma once
+// The DEM system: spheres, walls, contacts and the clock, advanced one step at a time.
+#include "creepdem/contact/forces.hpp"
+#include "creepdem/contact/neighbour_list.hpp"
+#include "creepdem/laws/registry.hpp"
+#include "creepdem/particles/particles.hpp"
+#include "creepdem/walls/walls.hpp"
+
+namespace creepdem {
+
+struct System {
+  Particles particles;
+  Walls walls;
+  laws::ContactModel model;
+  NeighbourList neighbours;
+  WallContactStates wall_states;
+  double time_step = 0.0;  // s
+  double damping = 0.7;    // local damping coefficient alpha
+  double time = 0.0;       // s, simulated
+  long step_count = 0;
+
+  // Builds the neighbour list and evaluates the forces of the initial state; call once
+  // after setting up particles and walls, and again after changing them by hand.
+  void prepare();
+
+  // Advances one time step. Wall velocities must already be set for this step.
+  void step();
+
+  // The largest stiffness any contact can have (N/m), which limits the time step.
+  double max_stiffness() const;
+};
+
+}  // namespace creepdem

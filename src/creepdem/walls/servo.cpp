@@ -1,0 +1,42 @@
+#include "creepdem/walls/servo.hpp"
+
+#include <algorithm>
+
+namespace creepdem {
+
+double servo_inward_speed(const Walls& walls, int axis, double target_stress, const ServoSettings& servo,
+                          double time_step) {
+  const double error = target_stress - walls.stress(axis);
+  const double pair_stiffness =
+      0.5 * (walls.loads.stiffness[wall_index(axis, 0)] + walls.loads.stiffness[wall_index(axis, 1)]);
+  double speed;
+  if (pair_stiffness > 0.0) {
+    speed = servo.gain_factor * walls.box.face_area(axis) * error / (pair_stiffness * time_step);
+  } else {
+    // No contact yet: close in (or open out) at the cap until contacts form.
+    speed = error > 0.0 ? servo.max_speed : (error < 0.0 ? -servo.max_speed : 0.0);
+  }
+  return std::clamp(speed, -servo.max_speed, servo.max_speed);
+}
+
+void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
+                         double time_step, double time_in_stage) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const AxisControl& control = controls[axis];
+    switch (control.mode) {
+      case WallControl::fixed:
+        walls.set_inward_speed(axis, 0.0);
+        break;
+      case WallControl::velocity: {
+        const double ramp = control.ramp_time > 0.0 ? std::min(1.0, time_in_stage / control.ramp_time) : 1.0;
+        walls.set_inward_speed(axis, control.inward_speed * ramp);
+        break;
+      }
+      case WallControl::stress:
+        walls.set_inward_speed(axis, servo_inward_speed(walls, axis, control.target_stress, servo, time_step));
+        break;
+    }
+  }
+}
+
+}  // namespace creepdem

@@ -1,0 +1,33 @@
+#pragma once
+// Boundary control per pair of opposite walls: fixed, given velocity, or stress servo.
+#include <array>
+#include <string_view>
+
+#include "creepdem/walls/walls.hpp"
+
+namespace creepdem {
+
+enum class WallControl { fixed, velocity, stress };
+
+struct AxisControl {
+  WallControl mode = WallControl::fixed;
+  double target_stress = 0.0;  // Pa, for stress control
+  double inward_speed = 0.0;   // m/s each wall, compression positive, for velocity control
+  double ramp_time = 0.0;      // s, velocity rises linearly from 0 over this time
+};
+
+struct ServoSettings {
+  double gain_factor = 0.5;   // alpha_servo: fraction of the stress error removed per step
+  double max_speed = 0.05;    // m/s, cap on a servo wall's speed
+};
+
+// PFC-style servo: v = G (sigma_target - sigma), G = alpha A / (K dt), K the wall pair's mean
+// contact stiffness, so a wall removes the fraction alpha of its stress error each step.
+double servo_inward_speed(const Walls& walls, int axis, double target_stress, const ServoSettings& servo,
+                          double time_step);
+
+// Sets every wall's velocity for this step from its axis control.
+void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
+                         double time_step, double time_in_stage);
+
+}  // namespace creepdem
