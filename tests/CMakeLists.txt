@@ -1,1 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(creepdem_tests
+  test_collision.cpp
+  test_tangential.cpp
+  test_conservation.cpp
+  test_neighbour_list.cpp
+  test_stress.cpp
+  test_scenario.cpp
+  test_sphere_file.cpp
+  test_cli_runs.cpp
+)
+target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
+target_compile_definitions(creepdem_tests PRIVATE
+  CREEPDEM_CLI="$<TARGET_FILE:creepdem_cli>"
+  CREEPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(creepdem_tests creepdem_cli)
+gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,75 @@
+// Engine speed on the paper's problem: a dense Table 1 packing (3421 spheres) at 1 MPa under
+// slow platen compression (1 mm/s) with servo lateral walls, single thread.
+// Reports particle-steps per second (spheres x steps / wall seconds).
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "creepdem/integrate/integrator.hpp"
+#include "creepdem/measure/measurements.hpp"
+#include "creepdem/protocol/sample_generation.hpp"
+#include "creepdem/protocol/stage.hpp"
+
+namespace {
+
+using namespace creepdem;
+
+constexpr std::size_t paper_sphere_count = 3421;
+
+// The Table 1 box and grading, with the porosity that yields the paper's 3421 spheres.
+GenerationSettings paper_generation() {
+  GenerationSettings g;
+  g.box = {{0, 0, 0}, {0.02, 0.02, 0.04}};
+  const double a = g.diameter_min, b = g.diameter_max;
+  const double mean_volume = std::numbers::pi / 6.0 * (b * b * b * b - a * a * a * a) / (4.0 * (b - a));
+  g.porosity = 1.0 - static_cast<double>(paper_sphere_count) * mean_volume / g.box.volume();
+  return g;
+}
+
+// Built once per process: generation and isotropic compression to 1 MPa are not timed.
+const System& dense_packing() {
+  static const System packed = [] {
+    System s;
+    s.model.coulomb.friction_coefficient = 0.5;
+    const GenerationSettings g = paper_generation();
+    const auto radii = place_spheres(s, g);
+    s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
+    s.neighbours.set_skin(0.1 * g.diameter_min);
+    grow_to_full_size(s, g, radii);
+    StageSettings iso;
+    for (auto& c : iso.controls) c = {WallControl::stress, 1e6, 0.0, 0.0};
+    iso.max_duration = 0.05;
+    iso.stop_at_target_stress = true;
+    StrainReference reference = StrainReference::of(s.walls.box);
+    io::Progress quiet("never");
+    run_stage(s, iso, ServoSettings{}, reference, 1000000, [](const Measurement&) {}, quiet);
+    return s;
+  }();
+  return packed;
+}
+
+void BM_PlatenCompression(benchmark::State& state) {
+  System s = dense_packing();
+  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
+  const ServoSettings servo;
+  const long steps = state.range(0);
+  for (auto _ : state) {
+    for (long k = 0; k < steps; ++k) {
+      apply_wall_controls(s.walls, controls, servo, s.time_step, s.time);
+      s.step();
+    }
+  }
+  const double particle_steps = static_cast<double>(s.particles.size()) * static_cast<double>(steps);
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["spheres"] = static_cast<double>(s.particles.size());
+  state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
+  state.counters["list_builds"] = static_cast<double>(s.neighbours.build_count());
+}
+BENCHMARK(BM_PlatenCompression)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+BENCHMARK_MAIN();

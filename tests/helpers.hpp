@@ -1,0 +1,42 @@
+#pragma once
+// Small systems for tests.
+#include <cmath>
+
+#include "creepdem/integrate/integrator.hpp"
+#include "creepdem/protocol/random.hpp"
+#include "creepdem/simulation/system.hpp"
+
+namespace creepdem::testing {
+
+constexpr double density = 2650.0;
+
+// A system without walls, no damping, Table 1 springs, the given friction.
+inline System free_system(double friction_coefficient = 0.0) {
+  System s;
+  s.walls.enabled = false;
+  s.damping = 0.0;
+  s.model.coulomb.friction_coefficient = friction_coefficient;
+  s.neighbours.set_skin(1e-4);
+  return s;
+}
+
+inline double sphere_mass(double radius) { return density * 4.0 / 3.0 * M_PI * radius * radius * radius; }
+
+// A random gas of n spheres (radii 0.75-1 mm) in a cube of side `side`, without overlap, with
+// random velocities up to `speed` and spins up to `spin`.
+inline void fill_random_gas(System& s, std::size_t n, double side, double speed, double spin, std::uint64_t seed) {
+  Random random(seed);
+  while (s.particles.size() < n) {
+    const double r = random.uniform(0.75e-3, 1.0e-3);
+    const Vec3 c{random.uniform(r, side - r), random.uniform(r, side - r), random.uniform(r, side - r)};
+    bool overlaps = false;
+    for (std::size_t j = 0; j < s.particles.size() && !overlaps; ++j)
+      overlaps = norm(s.particles.position[j] - c) < r + s.particles.radius[j];
+    if (overlaps) continue;
+    s.particles.add_sphere(c, r, density);
+    s.particles.velocity.back() = {random.uniform(-speed, speed), random.uniform(-speed, speed), random.uniform(-speed, speed)};
+    s.particles.angular_velocity.back() = {random.uniform(-spin, spin), random.uniform(-spin, spin), random.uniform(-spin, spin)};
+  }
+}
+
+}  // namespace creepdem::testing

@@ -1,0 +1,141 @@
+// Scenario validation: every bad input stops the run before any step, with a message naming
+// the key, the value and what is allowed, and leaves no output behind.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "creepdem/io/scenario.hpp"
+
+namespace creepdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string error_of(const std::string& toml) {
+  try {
+    io::parse_scenario(toml, "test.toml", ".");
+  } catch (const io::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, DefaultsResolveAndMatchTableOne) {
+  const io::Scenario s = io::parse_scenario(io::default_scenario_text(), "default", ".");
+  EXPECT_EQ(s.global.real("contact.normal_stiffness"), 1e6);
+  EXPECT_EQ(s.global.real("contact.tangential_stiffness"), 1e6);
+  EXPECT_EQ(s.global.real("sample.density"), 2650.0);
+  EXPECT_EQ(s.global.real("sample.length_z"), 0.04);
+  EXPECT_EQ(s.global.real("integration.damping"), 0.7);
+  ASSERT_EQ(s.stages.size(), 1u);
+  EXPECT_EQ(s.stages[0].real("stage.axial_stress"), 1e6);
+  // Resolved output parses back to the same values.
+  const io::Scenario again = io::parse_scenario(io::resolved_scenario_toml(s), "resolved", ".");
+  EXPECT_EQ(again.global.values(), s.global.values());
+  EXPECT_EQ(again.stages[0].values(), s.stages[0].values());
+}
+
+TEST(Scenario, UnknownKeyIsNamedWithTheKnownOnes) {
+  const std::string e = error_of("[contact]\nnormal_stifness = 1e6\n");
+  EXPECT_NE(e.find("contact.normal_stifness"), std::string::npos) << e;
+  EXPECT_NE(e.find("normal_stiffness"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypeIsNamed) {
+  const std::string e = error_of("[sample]\nseed = \"one\"\n");
+  EXPECT_NE(e.find("sample.seed"), std::string::npos) << e;
+  EXPECT_NE(e.find("integer"), std::string::npos) << e;
+}
+
+TEST(Scenario, OutOfRangeNamesValueAndRange) {
+  const std::string e = error_of("[contact]\nnormal_stiffness = -5.0\n");
+  EXPECT_NE(e.find("contact.normal_stiffness"), std::string::npos) << e;
+  EXPECT_NE(e.find("-5"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("N/m"), std::string::npos) << e;
+}
+
+TEST(Scenario, BadChoiceListsChoices) {
+  const std::string e = error_of("[[stage]]\naxial_control = \"servo\"\n");
+  EXPECT_NE(e.find("stage.axial_control"), std::string::npos) << e;
+  EXPECT_NE(e.find("stress, velocity, fixed"), std::string::npos) << e;
+}
+
+TEST(Scenario, InconsistentDiametersAreRefused) {
+  const std::string e = error_of("[sample]\ndiameter_min = 3e-3\ndiameter_max = 2e-3\n");
+  EXPECT_NE(e.find("sample.diameter_min"), std::string::npos) << e;
+}
+
+TEST(Scenario, UnknownSectionAndSyntaxErrorsAreNamed) {
+  EXPECT_NE(error_of("[contacts]\nx = 1\n").find("contacts"), std::string::npos);
+  EXPECT_NE(error_of("[contact\n").find("syntax"), std::string::npos);
+  EXPECT_NE(error_of("[stage]\nname = \"a\"\n").find("[[stage]]"), std::string::npos);
+}
+
+// The command line on bad files: non-zero exit, the problem on stderr, nothing written.
+struct CliResult {
+  int exit_code;
+  std::string output;
+};
+
+CliResult run_cli(const std::string& arguments) {
+  const std::string command = std::string(CREEPDEM_CLI) + " " + arguments + " 2>&1";
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (pipe && fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class CliBadInput : public ::testing::TestWithParam<std::array<const char*, 2>> {};
+
+TEST_P(CliBadInput, FailsNamingTheProblemAndWritesNothing) {
+  const auto [toml, expected] = GetParam();
+  // One folder per case: ctest runs cases in parallel.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("creepdem_bad_input_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                        "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "bad.toml") << toml;
+    std::ofstream(dir / "spheres.txt") << "0 0 0 0.001\n0.002 0 0 oops\n";
+  }
+  const fs::path out = dir / "out";
+  const CliResult r = run_cli("run " + (dir / "bad.toml").string() + " --out " + out.string());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "output written for a bad input";
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, CliBadInput,
+    ::testing::Values(std::array<const char*, 2>{"[integration]\ndamping = 1.5\n", "integration.damping"},
+                      std::array<const char*, 2>{"[output]\nevery_steps = 0\n", "output.every_steps"},
+                      std::array<const char*, 2>{"[sample]\nporosity = true\n", "sample.porosity"},
+                      std::array<const char*, 2>{"[servo]\nspeed = 1.0\n", "servo.speed"},
+                      std::array<const char*, 2>{"[[stage]]\nmax_duration = 0\n", "stage.max_duration"},
+                      std::array<const char*, 2>{"[sample]\nsource = \"file\"\nfile = \"spheres.txt\"\n",
+                                                 "spheres.txt:2"},
+                      std::array<const char*, 2>{"[sample]\nsource = \"file\"\nfile = \"missing.txt\"\n",
+                                                 "missing.txt"}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(Cli, VersionAndHelpKeys) {
+  EXPECT_NE(run_cli("--version").output.find("creepdem"), std::string::npos);
+  const CliResult keys = run_cli("--help-keys");
+  EXPECT_EQ(keys.exit_code, 0);
+  EXPECT_NE(keys.output.find("contact.normal_stiffness"), std::string::npos);
+  EXPECT_NE(keys.output.find("N/m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace creepdem
