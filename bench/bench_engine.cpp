@@ -42,14 +42,16 @@ const System& dense_packing() {
     iso.stop_at_target_stress = true;
     StrainReference reference = StrainReference::of(s.walls.box);
     io::Progress quiet("never");
-    run_stage(s, iso, ServoSettings{}, reference, 1000000, [](const Measurement&) {}, quiet);
+    run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet);
     return s;
   }();
   return packed;
 }
 
-void BM_PlatenCompression(benchmark::State& state) {
+// Runs the timed compression with the given friction law on a copy of the packing.
+void platen_compression(benchmark::State& state, laws::FrictionLawKind friction) {
   System s = dense_packing();
+  s.model.friction = friction;
   const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
@@ -66,9 +68,16 @@ void BM_PlatenCompression(benchmark::State& state) {
       benchmark::Counter(particle_steps, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(s.particles.size());
   state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
-  state.counters["list_builds"] = static_cast<double>(s.neighbours.build_count());
 }
-BENCHMARK(BM_PlatenCompression)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
+void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }
+void BM_RateProcessPaper(benchmark::State& state) {
+  platen_compression(state, laws::FrictionLawKind::rate_process_paper);
+}
+BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -13,7 +13,13 @@ add_library(creepdem
   creepdem/io/sphere_file.cpp
   creepdem/io/timeseries.cpp
   creepdem/io/progress.cpp
+  creepdem/io/contact_file.cpp
 )
 target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(creepdem PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
 target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")
+# Neither errno from math functions nor floating-point exception flags are ever read. Without
+# them sqrt inlines, dead math vanishes, and branch-free selects can vectorise (the slider's
+# batch loop). No value changes: these flags permit no reassociation or other value-changing
+# rewrite (unlike -ffast-math).
+target_compile_options(creepdem PRIVATE -fno-math-errno -fno-trapping-math)

@@ -10,6 +10,8 @@ add_executable(creepdem_tests
   test_scenario.cpp
   test_sphere_file.cpp
   test_cli_runs.cpp
+  test_rate_process.cpp
+  test_rate_process_stages.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

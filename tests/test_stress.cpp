@@ -42,7 +42,7 @@ TEST(Stress, WallAndContactStressAgreeInStaticIsotropicState) {
   StrainReference reference = StrainReference::of(s.walls.box);
   io::Progress quiet("never");
   const StageOutcome outcome =
-      run_stage(s, isotropic(1e6), ServoSettings{}, reference, 1000000, [](const Measurement&) {}, quiet);
+      run_stage(s, isotropic(1e6), ServoSettings{}, reference, Recorder{}, quiet);
   ASSERT_EQ(outcome.end, StageEnd::target_reached);
   const Measurement& m = outcome.last;
   for (int a = 0; a < 3; ++a) {
@@ -60,7 +60,7 @@ TEST(Stress, ServoFollowsTargetUpAndDown) {
   io::Progress quiet("never");
   for (double target : {2e5, 5e5}) {
     const StageOutcome outcome =
-        run_stage(s, isotropic(target), ServoSettings{}, reference, 1000000, [](const Measurement&) {}, quiet);
+        run_stage(s, isotropic(target), ServoSettings{}, reference, Recorder{}, quiet);
     EXPECT_EQ(outcome.end, StageEnd::target_reached) << target;
     EXPECT_NEAR(outcome.last.mean_stress, target, 0.005 * target);
   }

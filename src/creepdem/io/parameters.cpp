@@ -68,10 +68,17 @@ std::vector<KeySpec> make_registry() {
       choice_key("contact.normal_law", "linear", {"linear"}, "normal force law: Fn = kn * overlap"),
       choice_key("contact.tangential_law", "linear_incremental", {"linear_incremental"},
                  "tangential law: incremental spring Fs += -ks du_s"),
-      choice_key("contact.friction_law", "coulomb", {"coulomb"}, "friction law limiting the tangential force"),
+      choice_key("contact.friction_law", "coulomb", {"coulomb", "rate_process", "rate_process_paper"},
+                 "friction law: constant mu, Eyring slider (eq. 1, implicit), or the paper's mu(sdot) cap"),
       real_key("contact.normal_stiffness", "N/m", 1e6, positive, "kn of sphere-sphere contacts"),
       real_key("contact.tangential_stiffness", "N/m", 1e6, positive, "ks of sphere-sphere and sphere-wall contacts"),
       real_key("contact.friction_coefficient", "-", 0.5, {0.0, 10.0, false}, "Coulomb mu of sphere-sphere contacts"),
+      real_key("contact.temperature", "K", 293.0, positive, "absolute temperature T of eq. (1)"),
+      real_key("contact.flow_unit", "m", 2.8e-10, positive, "flow unit lambda of eq. (1): distance between equilibrium positions"),
+      real_key("contact.bonds_per_newton", "1/N", 1e9, positive, "n1 of eq. (1): bonds per newton of normal force"),
+      real_key("contact.activation_energy", "J/mol", 105e3, positive, "activation energy dF of eq. (1), in J/mol (105 kJ/mol = 105e3)"),
+      real_key("contact.initial_friction_coefficient", "-", 0.0, {0.0, 10.0, false},
+               "rate_process_paper: mu of a contact that has not slid yet (Fig. 5: 0, 0.5, 0.9)"),
       real_key("contact.wall_normal_stiffness", "N/m", std::nullopt, positive, "kn of sphere-wall contacts",
                "contact.normal_stiffness"),
       real_key("contact.wall_friction_coefficient", "-", 0.0, {0.0, 10.0, false},
@@ -94,6 +101,9 @@ std::vector<KeySpec> make_registry() {
       // Output.
       integer_key("output.every_steps", 1000, {1, 1e12, false}, "time steps between rows of timeseries.csv"),
       boolean_key("output.final_state", true, "write final_state.csv (a sphere file a later run can load)"),
+      real_key("output.sliding_speed_threshold", "m/s", 1e-9, non_negative,
+               "a contact counts as sliding when its slip rate exceeds this"),
+      boolean_key("output.final_contacts", true, "write final_contacts.csv (per-contact forces, slip and rates)"),
       choice_key("output.progress", "auto", {"auto", "always", "never"},
                  "progress line on the terminal (auto: only when stderr is a terminal)"),
 
@@ -119,6 +129,10 @@ std::vector<KeySpec> make_registry() {
       real_key("stage.stop_axial_strain", "-", std::nullopt, {-1.0, 1.0, false}, "end once axial strain reaches this",
                "no strain limit"),
       boolean_key("stage.zero_strain", false, "measure strains from the sample's size at the start of this stage"),
+      real_key("stage.temperature", "K", std::nullopt, positive, "temperature T from this stage on",
+               "unchanged (contact.temperature at the start)"),
+      real_key("stage.activation_energy", "J/mol", std::nullopt, positive, "activation energy dF from this stage on",
+               "unchanged (contact.activation_energy at the start)"),
   };
 }
 

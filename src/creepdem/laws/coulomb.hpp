@@ -15,7 +15,17 @@ struct FrictionInput {
   double normal_force;          // N, > 0
   double tangential_stiffness;  // N/m
   double time_step;             // s
+  double tangential_speed = 0;  // m/s, relative tangential speed of the contact point this step
 };
+
+// The friction step over a batch of contacts; a law may specialise it to vectorise.
+template <typename Law>
+inline void apply_friction_batch(const Law& law, ContactState* const* states, const double* normal_force,
+                                 const double* tangential_speed, int count, double tangential_stiffness,
+                                 double time_step) {
+  for (int c = 0; c < count; ++c)
+    apply_friction(law, *states[c], {normal_force[c], tangential_stiffness, time_step, tangential_speed[c]});
+}
 
 // Caps the elastic trial shear force in `state` at mu Fn. The excess is frictional slip:
 // slip = (|Fs_trial| - mu Fn) / ks, recorded with its rate. Returns true while sliding.

@@ -8,12 +8,13 @@
 
 #include "creepdem/laws/coulomb.hpp"
 #include "creepdem/laws/linear_spring.hpp"
+#include "creepdem/laws/rate_process.hpp"
 
 namespace creepdem::laws {
 
 enum class NormalLawKind { linear };
 enum class TangentialLawKind { linear_incremental };
-enum class FrictionLawKind { coulomb };
+enum class FrictionLawKind { coulomb, rate_process, rate_process_paper };
 
 template <typename Kind>
 struct LawEntry {
@@ -31,6 +32,10 @@ inline constexpr std::array tangential_laws = {
 };
 inline constexpr std::array friction_laws = {
     LawEntry<FrictionLawKind>{"coulomb", FrictionLawKind::coulomb, "|Fs| <= mu * Fn, constant mu"},
+    LawEntry<FrictionLawKind>{"rate_process", FrictionLawKind::rate_process,
+                              "Eyring slider: spring in series with slip rate A sinh(|Fs|/(B Fn)), implicit"},
+    LawEntry<FrictionLawKind>{"rate_process_paper", FrictionLawKind::rate_process_paper,
+                              "paper mode: |Fs| <= mu(sdot) Fn, mu = B asinh(sdot/A) from last step's sdot"},
 };
 
 template <typename Table>
@@ -47,6 +52,10 @@ struct ContactModel {
   LinearTangential tangential{1e6};
   FrictionLawKind friction = FrictionLawKind::coulomb;
   Coulomb coulomb{0.5};
+  RateProcessInputs rate_inputs{};   // T, lambda, n1, dF of eq. (1)
+  double initial_friction_coefficient = 0.0;  // paper mode: mu before a contact first slides
+
+  RateProcess rate_process() const { return RateProcess::from(rate_inputs); }
   LinearNormal wall_normal{1e6};
   Coulomb wall_friction{0.0};  // walls are frictionless unless set
 };

@@ -1,6 +1,8 @@
 #include "creepdem/measure/measurements.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace creepdem {
 namespace {
@@ -15,10 +17,11 @@ void add_outer(Tensor& t, const Vec3& a, const Vec3& b) {
 struct ContactSums {
   Tensor fabric_stress{};  // sum of branch (x) force, N m
   long sphere_contacts = 0, wall_contacts = 0, sliding = 0;
-  double force_magnitude = 0, elastic_energy = 0;
+  double force_magnitude = 0, elastic_energy = 0, mobilised_friction = 0;
+  std::vector<double> sliding_speeds;
 };
 
-void sum_sphere_contacts(const System& s, ContactSums& sums) {
+void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums& sums) {
   const auto& row_start = s.neighbours.row_start();
   const auto& partner = s.neighbours.partner();
   const auto& state = s.neighbours.state();
@@ -35,7 +38,9 @@ void sum_sphere_contacts(const System& s, ContactSums& sums) {
       const Vec3 force_on_j = normal_force * unit_normal + state[k].shear_force;
       add_outer(sums.fabric_stress, branch, force_on_j);
       ++sums.sphere_contacts;
-      if (state[k].sliding_speed > 0.0) ++sums.sliding;
+      if (state[k].sliding_speed > sliding_threshold) ++sums.sliding;
+      sums.sliding_speeds.push_back(state[k].sliding_speed);
+      sums.mobilised_friction += norm(state[k].shear_force) / normal_force;
       sums.force_magnitude += norm(force_on_j);
       sums.elastic_energy += laws::normal_energy(s.model.normal, normal_overlap) +
                              laws::tangential_energy(s.model.tangential, state[k].shear_force);
@@ -71,7 +76,16 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
 
 }  // namespace
 
-Measurement measure(const System& s, const StrainReference& reference) {
+// The q-quantile of `values` (nearest rank), reordering them.
+double quantile(std::vector<double>& values, double q) {
+  if (values.empty()) return 0.0;
+  const auto rank = static_cast<std::ptrdiff_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
+  auto nth = values.begin() + std::clamp<std::ptrdiff_t>(rank, 0, static_cast<std::ptrdiff_t>(values.size()) - 1);
+  std::nth_element(values.begin(), nth, values.end());
+  return *nth;
+}
+
+Measurement measure(const System& s, const StrainReference& reference, const MeasureSettings& settings) {
   Measurement m;
   m.time = s.time;
   m.step = s.step_count;
@@ -90,7 +104,7 @@ Measurement measure(const System& s, const StrainReference& reference) {
   m.deviator_stress = sigma1 - sigma3;
 
   ContactSums sums;
-  sum_sphere_contacts(s, sums);
+  sum_sphere_contacts(s, settings.sliding_speed_threshold, sums);
   sum_wall_contacts(s, sums);
   // Repulsive forces give positive (compressive) stress: sigma = (1/V) sum branch (x) f.
   const Tensor& t = sums.fabric_stress;
@@ -103,6 +117,16 @@ Measurement measure(const System& s, const StrainReference& reference) {
   m.coordination_number = n > 0 ? 2.0 * static_cast<double>(sums.sphere_contacts) / n : 0.0;
   m.sliding_fraction = sums.sphere_contacts > 0 ? static_cast<double>(sums.sliding) / static_cast<double>(sums.sphere_contacts) : 0.0;
   m.elastic_energy = sums.elastic_energy;
+  if (sums.sphere_contacts > 0) {
+    const double contacts = static_cast<double>(sums.sphere_contacts);
+    double total_speed = 0.0;
+    for (double v : sums.sliding_speeds) total_speed += v;
+    m.mean_sliding_speed = total_speed / contacts;
+    m.mean_mobilised_friction = sums.mobilised_friction / contacts;
+    m.sliding_speed_p50 = quantile(sums.sliding_speeds, 0.5);
+    m.sliding_speed_p90 = quantile(sums.sliding_speeds, 0.9);
+    m.sliding_speed_p99 = quantile(sums.sliding_speeds, 0.99);
+  }
 
   double net_force = 0.0;
   for (std::size_t i = 0; i < s.particles.size(); ++i) {

@@ -31,12 +31,21 @@ struct Measurement {
   long sphere_contacts = 0;
   long wall_contacts = 0;
   double coordination_number = 0;    // 2 * sphere contacts / spheres
-  double sliding_fraction = 0;       // share of sphere contacts that slipped in the last step
+  double sliding_fraction = 0;       // share of sphere contacts slipping faster than the threshold
+  double mean_sliding_speed = 0;     // m/s, over sphere contacts
+  double sliding_speed_p50 = 0;      // m/s, median over sphere contacts
+  double sliding_speed_p90 = 0;      // m/s
+  double sliding_speed_p99 = 0;      // m/s
+  double mean_mobilised_friction = 0; // mean |Fs|/Fn over sphere contacts
   double kinetic_energy = 0;         // J, translation + rotation
   double elastic_energy = 0;         // J, stored in normal and tangential springs
   double unbalanced_force_ratio = 0; // mean |net force on a sphere| / mean |contact force|
 };
 
-Measurement measure(const System& system, const StrainReference& reference);
+struct MeasureSettings {
+  double sliding_speed_threshold = 0.0;  // m/s, a contact slipping faster counts as sliding
+};
+
+Measurement measure(const System& system, const StrainReference& reference, const MeasureSettings& settings = {});
 
 }  // namespace creepdem

@@ -8,6 +8,7 @@
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
+#include "creepdem/io/contact_file.hpp"
 #include "creepdem/io/sphere_file.hpp"
 #include "creepdem/io/timeseries.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
@@ -20,12 +21,26 @@ laws::ContactModel contact_model_from(const io::ParameterSet& g) {
   model.tangential = {g.real("contact.tangential_stiffness")};
   model.friction = *laws::find_law(laws::friction_laws, g.text("contact.friction_law"));
   model.coulomb = {g.real("contact.friction_coefficient")};
+  model.rate_inputs = {g.real("contact.temperature"), g.real("contact.flow_unit"), g.real("contact.bonds_per_newton"),
+                       g.real("contact.activation_energy")};
+  model.initial_friction_coefficient = g.real("contact.initial_friction_coefficient");
   model.wall_normal = {g.optional_real("contact.wall_normal_stiffness").value_or(model.normal.stiffness)};
   model.wall_friction = {g.real("contact.wall_friction_coefficient")};
   return model;
 }
 
 namespace {
+
+void log_contact_model(const laws::ContactModel& model, std::ostream& log) {
+  const auto& in = model.rate_inputs;
+  const laws::RateProcess rate = model.rate_process();
+  fmt::print(log,
+             "rate process: T = {} K, lambda = {} m, n1 = {} /N, dF = {} J/mol -> A = {:.4g} m/s, B = {:.5g} "
+             "(1/B = {:.4g}), v0 = lambda kT/h = {:.4g} m/s\n",
+             in.temperature, in.flow_unit, in.bonds_per_newton, in.activation_energy, rate.rate_prefactor,
+             rate.friction_scale, 1.0 / rate.friction_scale,
+             in.flow_unit * constants::boltzmann * in.temperature / constants::planck);
+}
 
 GenerationSettings generation_from(const io::ParameterSet& g) {
   GenerationSettings s;
@@ -79,6 +94,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   const Box& box = system.walls.box;
   fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
              box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
+  if (system.model.friction != laws::FrictionLawKind::coulomb) log_contact_model(system.model, log);
   fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
              system.time_step, critical_time_step(system.particles, system.max_stiffness()),
              system.neighbours.skin(), system.damping);
@@ -101,9 +117,17 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
   std::vector<StageReport> reports;
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
-    const auto sink = [&](const Measurement& m) { timeseries.write(io::timeseries_row(m, static_cast<int>(k))); };
+    Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
+                      [&](const Measurement& m) { timeseries.write(io::timeseries_row(m, static_cast<int>(k))); }};
     const auto started = std::chrono::steady_clock::now();
-    const StageOutcome outcome = run_stage(system, stage, servo, reference, g.integer("output.every_steps"), sink, progress);
+    const laws::RateProcessInputs rate_before = system.model.rate_inputs;
+    const StageOutcome outcome = run_stage(system, stage, servo, reference, recorder, progress);
+    if (system.model.friction != laws::FrictionLawKind::coulomb &&
+        (rate_before.temperature != system.model.rate_inputs.temperature ||
+         rate_before.activation_energy != system.model.rate_inputs.activation_energy)) {
+      fmt::print(log, "stage {} '{}' changed the rate process: ", k, stage.name);
+      log_contact_model(system.model, log);
+    }
     timeseries.flush();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const Measurement& m = outcome.last;
@@ -131,6 +155,7 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
   stages.commit();
   if (g.boolean("output.final_state"))
     io::write_sphere_file(output_directory / "final_state.csv", system.particles, system.walls.box);
+  if (g.boolean("output.final_contacts")) io::write_contact_file(output_directory / "final_contacts.csv", system);
   return reports;
 }
 

@@ -78,7 +78,9 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
 void grow_to_full_size(System& system, const GenerationSettings& s, const std::vector<double>& full_radii) {
   Particles& particles = system.particles;
   if (full_radii.size() != particles.size()) throw std::logic_error("grow_to_full_size: one full radius per sphere");
-  const laws::Coulomb friction = system.model.coulomb;
+  // Growth is a packing method, not the test: Coulomb friction at the growth coefficient.
+  const laws::ContactModel test_model = system.model;
+  system.model.friction = laws::FrictionLawKind::coulomb;
   system.model.coulomb.friction_coefficient = s.growth_friction_coefficient;
   system.walls.velocity = {};
   system.prepare();
@@ -90,7 +92,7 @@ void grow_to_full_size(System& system, const GenerationSettings& s, const std::v
   }
   particles.radius = full_radii;
   for (long step = 0; step < s.settle_steps; ++step) system.step();
-  system.model.coulomb = friction;
+  system.model = test_model;
   // Generation is not part of the test: the clock starts with the first stage.
   system.time = 0.0;
   system.step_count = 0;

@@ -30,6 +30,8 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   s.unbalanced_force_tolerance = p.real("stage.unbalanced_force_tolerance");
   s.stop_axial_strain = p.optional_real("stage.stop_axial_strain");
   s.zero_strain = p.boolean("stage.zero_strain");
+  s.temperature = p.optional_real("stage.temperature");
+  s.activation_energy = p.optional_real("stage.activation_energy");
   return s;
 }
 
@@ -54,13 +56,17 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
 }
 
 StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
-                       StrainReference& reference, long output_every, const MeasurementSink& sink,
-                       io::Progress& progress) {
+                       StrainReference& reference, const Recorder& recorder, io::Progress& progress) {
   if (stage.zero_strain) reference = StrainReference::of(system.walls.box);
+  if (stage.temperature) system.model.rate_inputs.temperature = *stage.temperature;
+  if (stage.activation_energy) system.model.rate_inputs.activation_energy = *stage.activation_energy;
+  const long output_every = recorder.every_steps;
+  const auto& sink = recorder.sink;
+  const auto take_measurement = [&] { return measure(system, reference, recorder.settings); };
   const double start_time = system.time;
   StageOutcome outcome;
   progress.start_stage(stage.name, stage.max_duration);
-  sink(measure(system, reference));
+  sink(take_measurement());
   // A stage ends at the step boundary that first reaches its duration (small slack for round-off).
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
   for (long step = 1; step <= steps_for_duration; ++step) {
@@ -69,7 +75,7 @@ StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSe
     const bool output_due = step % output_every == 0;
     const bool check_due = step % check_every_steps == 0;
     if (output_due || check_due) {
-      const Measurement m = measure(system, reference);
+      const Measurement m = take_measurement();
       if (output_due) sink(m);
       if (check_due) {
         progress.update(system.time - start_time, step);
@@ -92,7 +98,7 @@ StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSe
     outcome.steps = step;
   }
   if (outcome.end == StageEnd::duration_elapsed) {
-    outcome.last = measure(system, reference);
+    outcome.last = take_measurement();
     if (outcome.steps % output_every != 0) sink(outcome.last);
   }
   outcome.duration = system.time - start_time;

@@ -11,6 +11,8 @@
 
 namespace creepdem {
 
+using MeasurementSink = std::function<void(const Measurement&)>;
+
 struct StageSettings {
   std::string name = "stage";
   std::array<AxisControl, 3> controls{};  // x, y, z
@@ -20,8 +22,17 @@ struct StageSettings {
   double unbalanced_force_tolerance = 1e-3;
   std::optional<double> stop_axial_strain;
   bool zero_strain = false;
+  std::optional<double> temperature;        // K, set from this stage on
+  std::optional<double> activation_energy;  // J/mol, set from this stage on
 
   static StageSettings from(const io::ParameterSet& stage);
+};
+
+// Where and how often a stage reports its measurements.
+struct Recorder {
+  long every_steps = 1000;
+  MeasureSettings settings;
+  MeasurementSink sink = [](const Measurement&) {};
 };
 
 enum class StageEnd { target_reached, strain_reached, duration_elapsed };
@@ -34,15 +45,13 @@ struct StageOutcome {
   double duration = 0.0;  // s
 };
 
-using MeasurementSink = std::function<void(const Measurement&)>;
-
 // True when every stress-controlled axis is within tolerance of its target and the sample is at rest.
 bool stress_target_reached(const Measurement& m, const StageSettings& stage);
 
-// Runs one stage, handing a measurement to `sink` every output_every steps and at both ends.
-// `reference` is reset at the start when the stage asks for zero_strain.
+// Runs one stage, handing a measurement to the recorder's sink every every_steps and at both
+// ends. `reference` is reset at the start when the stage asks for zero_strain; temperature
+// and activation energy, when the stage sets them, stay set for the stages after it.
 StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
-                       StrainReference& reference, long output_every, const MeasurementSink& sink,
-                       io::Progress& progress);
+                       StrainReference& reference, const Recorder& recorder, io::Progress& progress);
 
 }  // namespace creepdem

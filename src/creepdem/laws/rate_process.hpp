@@ -1,0 +1,186 @@
+#pragma once
+// Rate-process (Eyring) contact friction, eq. (1) of Kwok & Bolton (2010):
+//   sdot = A sinh(mu / B),  A = lambda (2kT/h) exp(-dF/RT),  B = 2kT n1 / lambda.
+// Two ways to apply it: an elastic spring in series with an Eyring slider (implicit slip), or
+// the paper's Coulomb cap with mu(sdot) from the previous step.
+#include <cmath>
+
+#include "creepdem/laws/contact_state.hpp"
+#include "creepdem/laws/coulomb.hpp"
+#include "creepdem/laws/exponential.hpp"
+#include "creepdem/laws/physical_constants.hpp"
+
+namespace creepdem::laws {
+
+// Physical inputs of eq. (1).
+struct RateProcessInputs {
+  double temperature = 293.0;          // T, K
+  double flow_unit = 2.8e-10;          // lambda, m
+  double bonds_per_newton = 1e9;       // n1, 1/N
+  double activation_energy = 105e3;    // dF, J/mol
+};
+
+// The two numbers eq. (1) reduces to.
+struct RateProcess {
+  double rate_prefactor;  // A, m/s
+  double friction_scale;  // B, dimensionless
+
+  static RateProcess from(const RateProcessInputs& in, const constants::PhysicalConstants& c = constants::codata) {
+    const double thermal_energy = c.boltzmann * in.temperature;
+    return {in.flow_unit * 2.0 * thermal_energy / c.planck *
+                std::exp(-in.activation_energy / (c.gas_constant * in.temperature)),
+            2.0 * thermal_energy * in.bonds_per_newton / in.flow_unit};
+  }
+};
+
+// Sliding speed at mobilised friction mu (m/s). For mu/B beyond ~700 sinh would overflow;
+// use log_sliding_speed there.
+inline double sliding_speed(const RateProcess& law, double mu) { return law.rate_prefactor * std::sinh(mu / law.friction_scale); }
+
+// ln(sdot), finite for any mu > 0: ln A + x + ln((1 - e^{-2x})/2) with x = mu/B.
+inline double log_sliding_speed(const RateProcess& law, double mu) {
+  const double x = mu / law.friction_scale;
+  return std::log(law.rate_prefactor) + x + std::log(-std::expm1(-2.0 * x) / 2.0);
+}
+
+// Inverse of eq. (1): mu = B asinh(sdot / A). For sdot >> A this is eq. (2).
+inline double mobilised_friction(const RateProcess& law, double speed) {
+  return law.friction_scale * std::asinh(speed / law.rate_prefactor);
+}
+
+// ---- Eyring slider: spring ks in series with a slider of rate A sinh(|Fs|/(B Fn)). ----
+struct EyringSlider {
+  RateProcess rate;
+};
+
+// Backward Euler on the slip: find ds >= 0 with |Fs_trial| - ks ds = B Fn asinh(ds / (A dt)).
+// In u = asinh(ds/(A dt)): h(u) = T - ks A dt sinh(u) - B Fn u, decreasing and concave for
+// u > 0, so Newton started right of the root descends to it monotonically. Both
+// T/(B Fn) and asinh(T/(ks A dt)) are right of the root; the start is the smaller, which
+// also keeps sinh from overflowing. In slow creep the first bound is within round-off of the
+// root and one step suffices.
+struct SliderSolution {
+  double force_scale;  // |Fs| after the step over |Fs_trial|
+  double slip_rate;    // ds/dt, m/s
+  int iterations;      // Newton steps taken
+};
+
+inline SliderSolution solve_slider_slip(double trial, double normal_force, double tangential_stiffness,
+                                        double time_step, const RateProcess& rate) {
+  const double a = rate.rate_prefactor;
+  const double b_fn = rate.friction_scale * normal_force;
+  const double spring = tangential_stiffness * a * time_step;  // ks A dt, N
+  // One division gives both 1/T and 1/(B Fn).
+  const double inverse_product = 1.0 / (trial * b_fn);
+  const double inverse_trial = b_fn * inverse_product, inverse_b_fn = trial * inverse_product;
+  double u = trial * inverse_b_fn;
+  // exp(u) and exp(-u) are independent, so they overlap; sinh and cosh need no division.
+  // Beyond 700, sinh would overflow: the clipped value still shows the second bound is lower.
+  double e_plus = inline_exp(std::min(u, 700.0)), e_minus = inline_exp(-std::min(u, 700.0));
+  double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
+  // Newton's error after a step of size s is at most |h''/(2h')| s^2 <= s^2/2 (sinh < cosh),
+  // so a step below 1e-7 leaves an error below 5e-15 in u: converged.
+  constexpr double converged_step = 1e-7;
+  const double relative_spring = spring * cosh_u * inverse_b_fn;
+  if (relative_spring <= converged_step) {
+    // Slow creep: h(u0) = -spring sinh(u0), and 1/(spring cosh + B Fn) = (1 - x + ...)/(B Fn)
+    // with x <= 1e-7, so the x^2 term left out is below 1e-14 of a step that is itself < 1e-7.
+    const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
+    if (std::abs(step) <= converged_step) {
+      // |Fs| = B Fn (u0 + s) = T + B Fn s; sinh(u0 + s) = sinh + s cosh + O(s^2 sinh).
+      return {1.0 + b_fn * step * inverse_trial, a * (sinh_u + step * cosh_u), 1};
+    }
+  }
+  if (spring * sinh_u > trial) {  // past asinh(T/spring): start there instead
+    u = std::asinh(trial / spring);
+    e_plus = inline_exp(u);
+    e_minus = inline_exp(-u);
+    sinh_u = 0.5 * (e_plus - e_minus);
+    cosh_u = 0.5 * (e_plus + e_minus);
+  }
+  for (int iterations = 1;; ++iterations) {
+    const double h = trial - spring * sinh_u - b_fn * u;
+    const double step = h / (spring * cosh_u + b_fn);  // <= 0 right of the root
+    if (std::abs(step) <= converged_step || iterations == 100) {
+      u = std::max(u + step, 0.0);
+      const double slip_rate = std::max(a * (sinh_u + step * cosh_u), 0.0);
+      return {b_fn * u * inverse_trial, slip_rate, iterations};
+    }
+    u += step;
+    e_plus = inline_exp(u);
+    e_minus = inline_exp(-u);
+    sinh_u = 0.5 * (e_plus - e_minus);
+    cosh_u = 0.5 * (e_plus + e_minus);
+  }
+}
+
+inline bool apply_friction(const EyringSlider& law, ContactState& state, const FrictionInput& in) {
+  const double trial_squared = norm_squared(state.shear_force);
+  if (trial_squared == 0.0 || in.time_step <= 0.0) return false;  // nothing to relax, or no time to do it in
+  const SliderSolution s =
+      solve_slider_slip(std::sqrt(trial_squared), in.normal_force, in.tangential_stiffness, in.time_step, law.rate);
+  state.shear_force *= s.force_scale;
+  state.accumulated_slip += s.slip_rate * in.time_step;
+  state.sliding_speed = s.slip_rate;
+  return s.slip_rate > 0.0;
+}
+
+// The slider over a batch of contacts. Most contacts creep slowly and take the one-step
+// solution; that part is a loop of plain arithmetic (inline exp, selects), which the compiler
+// vectorises. Contacts outside it are solved one by one by solve_slider_slip.
+inline constexpr int slider_batch = 32;
+
+inline void apply_friction_batch(const EyringSlider& law, ContactState* const* states, const double* normal_force,
+                                 const double* /*tangential_speed*/, int count, double tangential_stiffness,
+                                 double time_step) {
+  const double a = law.rate.rate_prefactor, b = law.rate.friction_scale;
+  const double spring = tangential_stiffness * a * time_step;
+  double trial[slider_batch], force_scale[slider_batch], slip_rate[slider_batch];
+  for (int c = 0; c < count; ++c) trial[c] = norm(states[c]->shear_force);
+  constexpr double converged_step = 1e-7;  // as in solve_slider_slip
+  for (int c = 0; c < count; ++c) {
+    const double t = trial[c], b_fn = b * normal_force[c];
+    const double inverse_product = 1.0 / (t * b_fn);
+    const double inverse_trial = b_fn * inverse_product, inverse_b_fn = t * inverse_product;
+    const double u = std::min(t * inverse_b_fn, 700.0);
+    const double e_plus = inline_exp(u), e_minus = inline_exp(-u);
+    const double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
+    const double relative_spring = spring * cosh_u * inverse_b_fn;
+    const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
+    // Bitwise &: no short-circuit branches, so the loop stays vectorisable.
+    const bool one_step = (t > 0.0) & (relative_spring <= converged_step) & (std::abs(step) <= converged_step);
+    force_scale[c] = one_step ? 1.0 + b_fn * step * inverse_trial : 1.0;
+    slip_rate[c] = one_step ? a * (sinh_u + step * cosh_u) : -1.0;  // -1: not solved yet
+  }
+  for (int c = 0; c < count; ++c) {
+    if (slip_rate[c] >= 0.0) continue;
+    if (trial[c] == 0.0 || time_step <= 0.0) {  // nothing to relax, or no time to do it in
+      slip_rate[c] = 0.0;
+      continue;
+    }
+    const SliderSolution s = solve_slider_slip(trial[c], normal_force[c], tangential_stiffness, time_step, law.rate);
+    force_scale[c] = s.force_scale;
+    slip_rate[c] = s.slip_rate;
+  }
+  for (int c = 0; c < count; ++c) {
+    ContactState& state = *states[c];
+    state.shear_force *= force_scale[c];
+    state.accumulated_slip += slip_rate[c] * time_step;
+    state.sliding_speed = slip_rate[c];
+  }
+}
+
+// ---- Paper mode: Coulomb cap with mu(sdot), sdot the contact's tangential speed last step. ----
+struct RateProcessPaper {
+  RateProcess rate;
+  double initial_friction_coefficient;  // mu of a contact that has not slid yet
+};
+
+inline bool apply_friction(const RateProcessPaper& law, ContactState& state, const FrictionInput& in) {
+  const double mu = state.accumulated_slip > 0.0 ? mobilised_friction(law.rate, state.tangential_speed)
+                                                 : law.initial_friction_coefficient;
+  state.tangential_speed = in.tangential_speed;
+  return apply_friction(Coulomb{mu}, state, in);
+}
+
+}  // namespace creepdem::laws

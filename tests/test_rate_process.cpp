@@ -1,0 +1,214 @@
+// Rate-process friction against eq. (1)-(3) of Kwok & Bolton (2010) and the closed forms of
+// a single contact: steady creep under constant load, steady friction under constant speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "creepdem/laws/rate_process.hpp"
+
+namespace creepdem::laws {
+namespace {
+
+const RateProcess paper = RateProcess::from(RateProcessInputs{});  // T 293 K, lambda 2.8e-10 m, n1 1e9 /N, dF 105 kJ/mol
+constexpr double normal_force = 3.0, stiffness = 1e6;
+
+TEST(RateProcess, DerivedConstantsReproduceEquationThree) {
+  // Eq. (3): sdot = 6.4e-16 sinh(34 mu), from the paper's inputs and its 3-digit k, h, R.
+  const RateProcess as_paper = RateProcess::from(RateProcessInputs{}, constants::paper_rounded);
+  EXPECT_NEAR(as_paper.rate_prefactor / 6.4e-16, 1.0, 0.02);      // 6.39e-16
+  EXPECT_NEAR((1.0 / as_paper.friction_scale) / 34.0, 1.0, 0.02);  // 34.6, printed as 34
+  // With CODATA constants 1/B is the same to 4 digits, while A moves by dF/RT * dR/R
+  // = 43.1 * 5.4e-4 = 2.3% (R = 8.3145 against the paper's 8.31): a 2.5% bound is that shift.
+  EXPECT_NEAR((1.0 / paper.friction_scale) / 34.0, 1.0, 0.02);
+  EXPECT_NEAR(paper.rate_prefactor / 6.4e-16, 1.0, 0.025);
+  // The rate law with eq. (3)'s own constants is eq. (3) at every mu (round-off only). With
+  // the unrounded 1/B = 34.6 the rate at mu = 1 is e^0.6 = 1.8 times eq. (3): the paper's
+  // rounding of B, amplified by the exponent, not a difference in the law.
+  const RateProcess eq3_constants{6.4e-16, 1.0 / 34.0};
+  for (double mu : {0.2, 0.5, 0.8, 1.0}) {
+    const double eq3 = 6.4e-16 * std::sinh(34.0 * mu);
+    EXPECT_NEAR(sliding_speed(eq3_constants, mu) / eq3, 1.0, 1e-12) << mu;
+    EXPECT_NEAR(std::exp(log_sliding_speed(eq3_constants, mu)) / eq3, 1.0, 1e-12) << mu;
+  }
+}
+
+TEST(RateProcess, FrictionFromSpeedInvertsTheRateLaw) {
+  for (double mu : {1e-6, 0.01, 0.2, 0.5, 0.8, 1.0, 1.5}) {
+    EXPECT_NEAR(mobilised_friction(paper, sliding_speed(paper, mu)), mu, 1e-12 * std::max(mu, 1.0)) << mu;
+  }
+  // Eq. (2) is the large-speed form: mu = B (ln(sdot/v0) + dF/RT), v0 = lambda kT/h.
+  const RateProcessInputs in;
+  const double v0 = in.flow_unit * constants::boltzmann * in.temperature / constants::planck;
+  for (double v : {1e-9, 1e-6, 1e-2}) {
+    const double eq2 = paper.friction_scale *
+                       (std::log(v / v0) + in.activation_energy / (constants::gas_constant * in.temperature));
+    EXPECT_NEAR(mobilised_friction(paper, v), eq2, 1e-12);
+  }
+}
+
+TEST(RateProcess, LogFormStaysFiniteWhereSinhOverflows) {
+  const double mu = 1000.0 * paper.friction_scale;  // sinh(1000) overflows a double
+  EXPECT_TRUE(std::isinf(std::sinh(1000.0)));
+  EXPECT_NEAR(log_sliding_speed(paper, mu), std::log(paper.rate_prefactor) + 1000.0 - std::log(2.0), 1e-9);
+  EXPECT_NEAR(log_sliding_speed(paper, 0.5), std::log(sliding_speed(paper, 0.5)), 1e-12);
+}
+
+// The slider's slip in one step when the spring starts at `force`, with no new displacement.
+double creep_rate_under_load(const RateProcess& rate, double mu, double dt) {
+  ContactState state;
+  state.shear_force = {0, mu * normal_force, 0};
+  apply_friction(EyringSlider{rate}, state, {normal_force, stiffness, dt});
+  return state.sliding_speed;
+}
+
+TEST(EyringSlider, SteadyCreepUnderConstantLoadFollowsEquationOne) {
+  // Over a step short enough that the spring unloads by less than 1e-5 of B Fn, the slider
+  // slips at the rate of the load it starts with: sdot = A sinh(mu/B).
+  for (double mu : {0.2, 0.5, 0.8, 1.0}) {
+    const double expected = sliding_speed(paper, mu);
+    const double dt = 1e-5 * paper.friction_scale * normal_force / (stiffness * expected);
+    EXPECT_NEAR(creep_rate_under_load(paper, mu, dt) / expected, 1.0, 0.01) << mu;
+  }
+}
+
+// Drives one contact at constant tangential speed: the spring loads until the slider slips
+// at the driving speed, where |Fs| / Fn = mu(v). Returns the final mobilised friction.
+double steady_friction_at_speed(double v, double dt, double duration) {
+  ContactState state;
+  const EyringSlider law{paper};
+  const auto steps = static_cast<long>(std::ceil(duration / dt));
+  for (long k = 0; k < steps; ++k) {
+    state.shear_force -= stiffness * Vec3{0, v * dt, 0};
+    apply_friction(law, state, {normal_force, stiffness, dt});
+    if (!std::isfinite(state.shear_force.y)) return NAN;
+  }
+  return norm(state.shear_force) / normal_force;
+}
+
+TEST(EyringSlider, ConstantSpeedConvergesToEquationTwo) {
+  for (double v : {1e-9, 1e-7, 1e-5, 1e-3, 1e-2}) {
+    const double mu = mobilised_friction(paper, v);
+    // Spring loading time mu Fn/(ks v) and slider relaxation time B Fn/(ks v) set the scales.
+    const double loading = mu * normal_force / (stiffness * v);
+    const double relaxation = paper.friction_scale * normal_force / (stiffness * v);
+    const double mobilised = steady_friction_at_speed(v, 0.1 * relaxation, 2.0 * loading + 30.0 * relaxation);
+    EXPECT_NEAR(mobilised / mu, 1.0, 0.01) << "v = " << v;
+  }
+}
+
+TEST(EyringSlider, StableAtHugeStepsAndFastSliding) {
+  // 1 m/s, dt = 100 x sqrt(m/k) of a Table 1 sphere (2.2e-4 s): a step slips ~2e-4 m, far more
+  // than the spring's reach (mu Fn / ks ~ 3e-6 m). The implicit slip must stay bounded.
+  const double v = 1.0, critical = 2.16e-6;
+  const double mu = mobilised_friction(paper, v);
+  double previous_error = INFINITY;
+  for (double dt : {100 * critical, 10 * critical, critical, 0.1 * critical, 0.01 * critical}) {
+    const double mobilised = steady_friction_at_speed(v, dt, 400 * critical);
+    ASSERT_TRUE(std::isfinite(mobilised)) << dt;
+    EXPECT_LE(mobilised, mu * (1 + 1e-9)) << dt;  // never above the steady value: no growth
+    const double error = std::abs(mobilised - mu);
+    EXPECT_LE(error, previous_error + 1e-12) << "error grows as dt falls at dt = " << dt;
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error / mu, 1e-3);
+}
+
+TEST(EyringSlider, NoOverflowOverTheWholeRange) {
+  for (double v = 1e-20; v <= 10.0; v *= 10.0)
+    for (double dt = 1e-9; dt <= 1e3; dt *= 100.0) {
+      ContactState state;
+      for (int k = 0; k < 20; ++k) {
+        state.shear_force -= stiffness * Vec3{v * dt, 0, 0};
+        apply_friction(EyringSlider{paper}, state, {normal_force, stiffness, dt});
+      }
+      ASSERT_TRUE(std::isfinite(state.shear_force.x) && std::isfinite(state.sliding_speed)) << v << " " << dt;
+      // The slider never holds more than its steady force at the driving speed (first-order
+      // relaxation from below), and never reverses the load.
+      EXPECT_LE(norm(state.shear_force), normal_force * mobilised_friction(paper, v) * (1 + 1e-9) + 1e-300);
+      EXPECT_LE(state.shear_force.x, 0.0);
+    }
+}
+
+TEST(EyringSlider, ActivationEnergyRescalesTheRate) {
+  // Raising dF by 5 kJ/mol divides A, hence the creep rate at fixed mu, by exp(5000/(RT)).
+  RateProcessInputs higher;
+  higher.activation_energy += 5e3;
+  const RateProcess slower = RateProcess::from(higher);
+  const double factor = std::exp(5e3 / (constants::gas_constant * higher.temperature));
+  for (double mu : {0.3, 0.6}) {
+    const double dt = 1e-5 * paper.friction_scale * normal_force / (stiffness * sliding_speed(paper, mu));
+    const double ratio = creep_rate_under_load(paper, mu, dt) / creep_rate_under_load(slower, mu, dt);
+    EXPECT_NEAR(ratio / factor, 1.0, 0.01) << mu;
+  }
+}
+
+TEST(PaperMode, StickUntilInitialFrictionThenRateDependentCap) {
+  const RateProcessPaper law{paper, 0.9};
+  ContactState state;
+  const double v = 1e-3, dt = 1e-7;
+  bool slid = false;
+  for (int k = 1; k <= 60000; ++k) {
+    const double before = norm(state.shear_force);
+    state.shear_force -= stiffness * Vec3{0, v * dt, 0};
+    const bool sliding = apply_friction(law, state, {normal_force, stiffness, dt, v});
+    if (!slid) {
+      if (sliding) {
+        // First slip: the spring had just passed 0.9 Fn.
+        EXPECT_GT(before + stiffness * v * dt, 0.9 * normal_force * (1 - 1e-12));
+        EXPECT_NEAR(norm(state.shear_force), 0.9 * normal_force, 1e-12);
+        slid = true;
+      } else {
+        EXPECT_EQ(state.accumulated_slip, 0.0);
+        EXPECT_LE(norm(state.shear_force), 0.9 * normal_force);
+      }
+    }
+  }
+  ASSERT_TRUE(slid);
+  // Once sliding at v, the cap is mu(v) = B asinh(v/A) from the previous step's speed.
+  EXPECT_NEAR(norm(state.shear_force) / normal_force, mobilised_friction(paper, v), 1e-12);
+}
+
+}  // namespace
+}  // namespace creepdem::laws
+
+namespace creepdem::laws {
+namespace {
+
+TEST(InlineExp, WithinTwoUlpOfLibm) {
+  // The slider's exponential must be as good as libm's over the range the slider uses
+  // (|u| <= 700): 2 ulp = 4.4e-16 relative.
+  double worst = 0.0;
+  for (double x = -700.0; x <= 700.0; x += 0.0137) {
+    const double expected = std::exp(x);
+    worst = std::max(worst, std::abs(inline_exp(x) - expected) / expected);
+  }
+  EXPECT_LT(worst, 4.5e-16);
+  EXPECT_EQ(inline_exp(0.0), 1.0);
+}
+
+TEST(EyringSlider, BatchEqualsOneContactAtATime) {
+  // The vectorised batch and the scalar solve implement one equation: they agree to round-off
+  // on slow creep, fast sliding and unloaded contacts alike.
+  const EyringSlider law{RateProcess::from(RateProcessInputs{})};
+  constexpr int count = 24;
+  ContactState one[count], many[count];
+  ContactState* pointers[count];
+  double normal[count], speed[count];
+  for (int c = 0; c < count; ++c) {
+    normal[c] = 0.2 + 0.15 * c;
+    speed[c] = 0.0;
+    const double mu = c == 0 ? 0.0 : 0.05 * c;  // up to 1.15: from creep to fast sliding
+    one[c].shear_force = many[c].shear_force = {mu * normal[c], -0.3 * mu * normal[c], 0};
+    pointers[c] = &many[c];
+  }
+  const double ks = 1e6, dt = 4.33e-7;
+  apply_friction_batch(law, pointers, normal, speed, count, ks, dt);
+  for (int c = 0; c < count; ++c) {
+    apply_friction(law, one[c], {normal[c], ks, dt, 0.0});
+    EXPECT_NEAR(norm(many[c].shear_force), norm(one[c].shear_force), 1e-15 * normal[c]) << c;
+    EXPECT_NEAR(many[c].sliding_speed, one[c].sliding_speed, 1e-13 * std::max(one[c].sliding_speed, 1e-300)) << c;
+  }
+}
+
+}  // namespace
+}  // namespace creepdem::laws

@@ -1,0 +1,57 @@
+// Rate-process parameters in scenarios and stages: keys resolve to the law, and a stage can
+// change temperature and activation energy for itself and the stages after it.
+#include <gtest/gtest.h>
+
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/run.hpp"
+#include "creepdem/protocol/stage.hpp"
+#include "helpers.hpp"
+
+namespace creepdem {
+namespace {
+
+TEST(RateProcessScenario, KeysReachTheContactModel) {
+  const io::Scenario s = io::parse_scenario(
+      "[contact]\nfriction_law = \"rate_process_paper\"\ntemperature = 300.0\nflow_unit = 3e-10\n"
+      "bonds_per_newton = 2e9\nactivation_energy = 140e3\ninitial_friction_coefficient = 0.9\n",
+      "t", ".");
+  const laws::ContactModel model = contact_model_from(s.global);
+  EXPECT_EQ(model.friction, laws::FrictionLawKind::rate_process_paper);
+  EXPECT_EQ(model.rate_inputs.temperature, 300.0);
+  EXPECT_EQ(model.rate_inputs.flow_unit, 3e-10);
+  EXPECT_EQ(model.rate_inputs.bonds_per_newton, 2e9);
+  EXPECT_EQ(model.rate_inputs.activation_energy, 140e3);
+  EXPECT_EQ(model.initial_friction_coefficient, 0.9);
+  // B = 2 k T n1 / lambda from these inputs.
+  EXPECT_NEAR(model.rate_process().friction_scale, 2 * constants::boltzmann * 300.0 * 2e9 / 3e-10, 1e-15);
+}
+
+TEST(RateProcessScenario, StageChangesActivationEnergyAndTemperature) {
+  System s = testing::free_system();
+  s.model.friction = laws::FrictionLawKind::rate_process;
+  s.particles.add_sphere({0, 0, 0}, 1e-3, testing::density);
+  s.time_step = 1e-7;
+  s.prepare();
+  StageSettings stage;
+  stage.max_duration = 1e-6;
+  stage.activation_energy = 140e3;
+  stage.temperature = 310.0;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  const double rate_before = s.model.rate_process().rate_prefactor;
+  run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet);
+  EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
+  EXPECT_EQ(s.model.rate_inputs.temperature, 310.0);
+  // A = lambda 2kT/h exp(-dF/RT): the ratio of two states is closed-form.
+  const double R = constants::gas_constant;
+  const double expected = (310.0 / 293.0) * std::exp(-140e3 / (R * 310.0) + 105e3 / (R * 293.0));
+  EXPECT_NEAR(s.model.rate_process().rate_prefactor / rate_before, expected, 1e-12 * expected);
+  // A later stage without the keys keeps them.
+  StageSettings plain;
+  plain.max_duration = 1e-6;
+  run_stage(s, plain, ServoSettings{}, reference, Recorder{}, quiet);
+  EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
+}
+
+}  // namespace
+}  // namespace creepdem
