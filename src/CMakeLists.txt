@@ -14,6 +14,7 @@ add_library(creepdem
   creepdem/io/timeseries.cpp
   creepdem/io/progress.cpp
   creepdem/io/contact_file.cpp
+  creepdem/analysis/creep_rate.cpp
 )
 target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(creepdem PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)

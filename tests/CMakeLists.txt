@@ -12,6 +12,7 @@ add_executable(creepdem_tests
   test_cli_runs.cpp
   test_rate_process.cpp
   test_rate_process_stages.cpp
+  test_protocols.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

@@ -36,12 +36,14 @@ TEST(CliRuns, SameSeedSameOutputBitForBit) {
   const fs::path a = scratch("creepdem_run_a"), b = scratch("creepdem_run_b");
   ASSERT_EQ(run_cli("run " + small_example + " --out " + a.string()), 0);
   ASSERT_EQ(run_cli("run " + small_example + " --out " + b.string()), 0);
-  for (const char* file : {"config.toml", "timeseries.csv", "stages.csv", "final_state.csv"}) {
+  // run.log holds wall-clock times, so it is the one file left out.
+  for (const char* file : {"config.toml", "timeseries.csv", "stages.csv", "final_state.csv", "final_contacts.csv",
+                           "creep_rates.csv"}) {
     ASSERT_TRUE(fs::exists(a / file)) << file;
     EXPECT_FALSE(fs::exists(a / (std::string(file) + ".part"))) << file;
     EXPECT_EQ(read(a / file), read(b / file)) << file;
   }
-  EXPECT_NE(read(a / "timeseries.csv").find("time_s,step,axial_strain"), std::string::npos);
+  EXPECT_NE(read(a / "timeseries.csv").find("time_s,time_in_stage_s,step,axial_strain"), std::string::npos);
   fs::remove_all(a);
   fs::remove_all(b);
 }

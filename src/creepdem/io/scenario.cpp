@@ -82,6 +82,18 @@ void check_consistency(const Scenario& s, std::string_view source) {
   if (g.real("sample.diameter_min") > g.real("sample.diameter_max"))
     throw ScenarioError(fmt::format("{}: key 'sample.diameter_min' = {} is not allowed: expected <= sample.diameter_max = {} (m)",
                                     source, g.real("sample.diameter_min"), g.real("sample.diameter_max")));
+  for (std::size_t k = 0; k < s.stages.size(); ++k) {
+    const ParameterSet& stage = s.stages[k];
+    if (stage.has("stage.stop_mobilisation") && !stage.has("stage.peak_deviator_stress"))
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.stop_mobilisation' needs "
+                                      "'stage.peak_deviator_stress' (qmax, Pa) in the same stage",
+                                      source, k + 1, stage.text("stage.name")));
+    const std::string& name = stage.text("stage.name");
+    if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
+      throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "
+                                      "name without commas or quotes",
+                                      source, k + 1, name));
+  }
   if (g.text("sample.source") == "file" && g.text("sample.file").empty())
     throw ScenarioError(fmt::format("{}: key 'sample.file' = \"\" is not allowed: sample.source = \"file\" needs a file name",
                                     source));

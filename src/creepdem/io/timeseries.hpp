@@ -6,7 +6,15 @@
 
 namespace creepdem::io {
 
+// Context of a row that the instantaneous measurement does not hold.
+struct RowContext {
+  int stage_index = 0;
+  double stage_start_time = 0.0;    // s
+  double reference_pressure = 1e6;  // p0 for q/p0, Pa
+  double axial_strain_rate = 0.0;   // 1/s, since the previous row of the stage
+};
+
 std::string timeseries_header();
-std::string timeseries_row(const Measurement& m, int stage_index);
+std::string timeseries_row(const Measurement& m, const RowContext& context);
 
 }  // namespace creepdem::io

@@ -4,6 +4,8 @@
 #include <fmt/ostream.h>
 
 #include <chrono>
+#include <optional>
+#include <sstream>
 #include <ostream>
 
 #include "creepdem/integrate/integrator.hpp"
@@ -101,10 +103,45 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   return system;
 }
 
+namespace {
+
+// Log lines go to the caller's stream and into run.log.
+class RunLog {
+ public:
+  explicit RunLog(std::ostream& out) : out_(out) {}
+  void write(const std::string& text) {
+    out_ << text << std::flush;
+    kept_ += text;
+  }
+  const std::string& text() const { return kept_; }
+
+ private:
+  std::ostream& out_;
+  std::string kept_;
+};
+
+std::string stage_summary(std::size_t k, const StageSettings& stage, const StageOutcome& outcome, double wall_seconds,
+                          std::size_t spheres) {
+  const Measurement& m = outcome.last;
+  return fmt::format(
+      "stage {} '{}': {} after {:.6g} s ({} steps, {:.1f} s wall, {:.3g} particle-steps/s); "
+      "sigma = ({:.6g}, {:.6g}, {:.6g}) Pa, p = {:.6g} Pa, q = {:.6g} Pa, e1 = {:.5g}, ev = {:.5g}, "
+      "porosity {:.4f}, Z = {:.3f}\n",
+      k, stage.name, to_string(outcome.end), outcome.duration, outcome.steps, wall_seconds,
+      static_cast<double>(outcome.steps) * static_cast<double>(spheres) / std::max(wall_seconds, 1e-9), m.wall_stress.x,
+      m.wall_stress.y, m.wall_stress.z, m.mean_stress, m.deviator_stress, m.axial_strain, m.volumetric_strain,
+      m.porosity, m.coordination_number);
+}
+
+}  // namespace
+
 std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory,
-                                      std::ostream& log) {
+                                      std::ostream& out) {
   const io::ParameterSet& g = scenario.global;
-  System system = make_system(scenario, log);
+  RunLog log(out);
+  std::ostringstream setup;
+  System system = make_system(scenario, setup);
+  log.write(setup.str());
   std::filesystem::create_directories(output_directory);
   io::write_file_atomically(output_directory / "config.toml", io::resolved_scenario_toml(scenario));
 
@@ -113,49 +150,59 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
   io::Progress progress(g.text("output.progress"));
   io::AtomicFile timeseries(output_directory / "timeseries.csv");
   timeseries.write(io::timeseries_header());
+  io::AtomicFile rates(output_directory / "creep_rates.csv");
+  rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
 
   std::vector<StageReport> reports;
   for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
+    io::RowContext row{static_cast<int>(k), system.time, g.real("output.reference_pressure"), 0.0};
+    std::optional<Measurement> previous;
     Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
-                      [&](const Measurement& m) { timeseries.write(io::timeseries_row(m, static_cast<int>(k))); }};
+                      [&](const Measurement& m) {
+                        row.axial_strain_rate = previous && m.time > previous->time
+                                                    ? (m.axial_strain - previous->axial_strain) / (m.time - previous->time)
+                                                    : 0.0;
+                        timeseries.write(io::timeseries_row(m, row));
+                        previous = m;
+                      }};
     const auto started = std::chrono::steady_clock::now();
     const laws::RateProcessInputs rate_before = system.model.rate_inputs;
     const StageOutcome outcome = run_stage(system, stage, servo, reference, recorder, progress);
     if (system.model.friction != laws::FrictionLawKind::coulomb &&
         (rate_before.temperature != system.model.rate_inputs.temperature ||
          rate_before.activation_energy != system.model.rate_inputs.activation_energy)) {
-      fmt::print(log, "stage {} '{}' changed the rate process: ", k, stage.name);
-      log_contact_model(system.model, log);
+      std::ostringstream changed;
+      fmt::print(changed, "stage {} '{}' set the rate process: ", k, stage.name);
+      log_contact_model(system.model, changed);
+      log.write(changed.str());
     }
     timeseries.flush();
+    for (const analysis::RateSample& r : outcome.rates)
+      rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const Measurement& m = outcome.last;
-    fmt::print(log,
-               "stage {} '{}': {} after {:.6g} s ({} steps, {:.1f} s wall, {:.3g} particle-steps/s); "
-               "sigma = ({:.6g}, {:.6g}, {:.6g}) Pa, p = {:.6g} Pa, q = {:.6g} Pa, e1 = {:.5g}, ev = {:.5g}, "
-               "porosity {:.4f}, Z = {:.3f}\n",
-               k, stage.name, to_string(outcome.end), outcome.duration, outcome.steps, wall,
-               static_cast<double>(outcome.steps) * static_cast<double>(system.particles.size()) / std::max(wall, 1e-9),
-               m.wall_stress.x, m.wall_stress.y, m.wall_stress.z, m.mean_stress, m.deviator_stress, m.axial_strain,
-               m.volumetric_strain, m.porosity, m.coordination_number);
+    log.write(stage_summary(k, stage, outcome, wall, system.particles.size()));
     reports.push_back({stage.name, outcome});
   }
   timeseries.commit();
+  rates.commit();
 
   io::AtomicFile stages(output_directory / "stages.csv");
-  stages.write("stage,name,end,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
+  stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
+  double start = 0.0;
   for (std::size_t k = 0; k < reports.size(); ++k) {
     const auto& r = reports[k];
     const Measurement& m = r.outcome.last;
-    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end),
+    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
                              r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
                              m.volumetric_strain, m.porosity));
+    start += r.outcome.duration;
   }
   stages.commit();
   if (g.boolean("output.final_state"))
     io::write_sphere_file(output_directory / "final_state.csv", system.particles, system.walls.box);
   if (g.boolean("output.final_contacts")) io::write_contact_file(output_directory / "final_contacts.csv", system);
+  io::write_file_atomically(output_directory / "run.log", log.text());
   return reports;
 }
 

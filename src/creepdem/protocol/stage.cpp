@@ -14,6 +14,18 @@ WallControl control_from(const std::string& name) {
 // Stop conditions are checked this often: cheap against the run, fine against any stage.
 constexpr long check_every_steps = 100;
 
+// The first stop condition the measurement meets, if any.
+std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& stage,
+                                    const analysis::LogTimeRate& rate) {
+  if (stage.stop_at_target_stress && stress_target_reached(m, stage)) return StageEnd::target_reached;
+  if (stage.stop_axial_strain && m.axial_strain >= *stage.stop_axial_strain) return StageEnd::strain_reached;
+  if (stage.stop_deviator_stress && m.deviator_stress >= *stage.stop_deviator_stress) return StageEnd::deviator_reached;
+  if (stage.stop_deviator_stress_below && m.deviator_stress <= *stage.stop_deviator_stress_below)
+    return StageEnd::deviator_reached;
+  if (stage.stop_at_creep_failure && rate.accelerating(stage.creep_failure_rate_ratio)) return StageEnd::creep_failure;
+  return std::nullopt;
+}
+
 }  // namespace
 
 StageSettings StageSettings::from(const io::ParameterSet& p) {
@@ -24,11 +36,21 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   AxisControl axial{control_from(p.text("stage.axial_control")), p.real("stage.axial_stress"),
                     p.real("stage.axial_velocity"), p.real("stage.velocity_ramp_time")};
   s.controls = {lateral, lateral, axial};
+  s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
+  s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");
   s.max_duration = p.real("stage.max_duration");
   s.stop_at_target_stress = p.boolean("stage.stop_at_target_stress");
   s.stress_tolerance = p.real("stage.stress_tolerance");
   s.unbalanced_force_tolerance = p.real("stage.unbalanced_force_tolerance");
   s.stop_axial_strain = p.optional_real("stage.stop_axial_strain");
+  s.stop_deviator_stress = p.optional_real("stage.stop_deviator_stress");
+  if (p.has("stage.stop_mobilisation"))
+    s.stop_deviator_stress = p.real("stage.stop_mobilisation") * p.real("stage.peak_deviator_stress");
+  s.stop_deviator_stress_below = p.optional_real("stage.stop_deviator_stress_below");
+  s.stop_at_creep_failure = p.boolean("stage.stop_at_creep_failure");
+  s.creep_failure_rate_ratio = p.real("stage.creep_failure_rate_ratio");
+  s.rate_first_window = p.real("stage.rate_first_window");
+  s.rate_windows_per_decade = p.real("stage.rate_windows_per_decade");
   s.zero_strain = p.boolean("stage.zero_strain");
   s.temperature = p.optional_real("stage.temperature");
   s.activation_energy = p.optional_real("stage.activation_energy");
@@ -39,6 +61,8 @@ const char* to_string(StageEnd end) {
   switch (end) {
     case StageEnd::target_reached: return "target_reached";
     case StageEnd::strain_reached: return "strain_reached";
+    case StageEnd::deviator_reached: return "deviator_reached";
+    case StageEnd::creep_failure: return "creep_failure";
     case StageEnd::duration_elapsed: return "duration_elapsed";
   }
   return "?";
@@ -55,53 +79,54 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
   return m.unbalanced_force_ratio <= stage.unbalanced_force_tolerance;
 }
 
-StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
+StageOutcome run_stage(System& system, const StageSettings& requested, const ServoSettings& servo,
                        StrainReference& reference, const Recorder& recorder, io::Progress& progress) {
-  if (stage.zero_strain) reference = StrainReference::of(system.walls.box);
-  if (stage.temperature) system.model.rate_inputs.temperature = *stage.temperature;
-  if (stage.activation_energy) system.model.rate_inputs.activation_energy = *stage.activation_energy;
-  const long output_every = recorder.every_steps;
-  const auto& sink = recorder.sink;
+  if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
+  if (requested.temperature) system.model.rate_inputs.temperature = *requested.temperature;
+  if (requested.activation_energy) system.model.rate_inputs.activation_energy = *requested.activation_energy;
   const auto take_measurement = [&] { return measure(system, reference, recorder.settings); };
-  const double start_time = system.time;
+
   StageOutcome outcome;
+  outcome.first = take_measurement();
+  StageSettings stage = requested;
+  // Holding the stresses of the start: the targets are what the walls carry now.
+  if (stage.hold_lateral_stress) stage.controls[0].target_stress = outcome.first.wall_stress.x;
+  if (stage.hold_lateral_stress) stage.controls[1].target_stress = outcome.first.wall_stress.y;
+  if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
+
+  const double start_time = system.time;
+  analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade);
+  rate.add(0.0, outcome.first.axial_strain);
   progress.start_stage(stage.name, stage.max_duration);
-  sink(take_measurement());
+  recorder.sink(outcome.first);
   // A stage ends at the step boundary that first reaches its duration (small slack for round-off).
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
-  for (long step = 1; step <= steps_for_duration; ++step) {
+  bool stopped = false;
+  for (long step = 1; step <= steps_for_duration && !stopped; ++step) {
     apply_wall_controls(system.walls, stage.controls, servo, system.time_step, system.time - start_time);
     system.step();
-    const bool output_due = step % output_every == 0;
+    outcome.steps = step;
+    const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;
-    if (output_due || check_due) {
-      const Measurement m = take_measurement();
-      if (output_due) sink(m);
-      if (check_due) {
-        progress.update(system.time - start_time, step);
-        bool stop = false;
-        if (stage.stop_at_target_stress && stress_target_reached(m, stage)) {
-          outcome.end = StageEnd::target_reached;
-          stop = true;
-        } else if (stage.stop_axial_strain && m.axial_strain >= *stage.stop_axial_strain) {
-          outcome.end = StageEnd::strain_reached;
-          stop = true;
-        }
-        if (stop) {
-          outcome.steps = step;
-          if (!output_due) sink(m);
-          outcome.last = m;
-          break;
-        }
+    if (!output_due && !check_due) continue;
+    const Measurement m = take_measurement();
+    if (check_due) {
+      rate.add(system.time - start_time, m.axial_strain);
+      progress.update(system.time - start_time, step);
+      if (const auto reason = stop_reason(m, stage, rate)) {
+        outcome.end = *reason;
+        stopped = true;
       }
     }
-    outcome.steps = step;
+    if (output_due || stopped) recorder.sink(m);
+    outcome.last = m;
   }
-  if (outcome.end == StageEnd::duration_elapsed) {
+  if (!stopped) {
     outcome.last = take_measurement();
-    if (outcome.steps % output_every != 0) sink(outcome.last);
+    if (outcome.steps % recorder.every_steps != 0) recorder.sink(outcome.last);
   }
   outcome.duration = system.time - start_time;
+  outcome.rates = rate.samples();
   progress.finish_stage();
   return outcome;
 }

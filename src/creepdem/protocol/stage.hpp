@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "creepdem/analysis/creep_rate.hpp"
 #include "creepdem/io/parameters.hpp"
 #include "creepdem/io/progress.hpp"
 #include "creepdem/measure/measurements.hpp"
@@ -16,15 +17,24 @@ using MeasurementSink = std::function<void(const Measurement&)>;
 struct StageSettings {
   std::string name = "stage";
   std::array<AxisControl, 3> controls{};  // x, y, z
+  bool hold_axial_stress = false;         // stress targets from the state at the start
+  bool hold_lateral_stress = false;
   double max_duration = 1.0;              // s
   bool stop_at_target_stress = false;
   double stress_tolerance = 0.005;
   double unbalanced_force_tolerance = 1e-3;
   std::optional<double> stop_axial_strain;
+  std::optional<double> stop_deviator_stress;        // Pa, q rising to it
+  std::optional<double> stop_deviator_stress_below;  // Pa, q falling to it
+  bool stop_at_creep_failure = false;
+  double creep_failure_rate_ratio = 10.0;
+  double rate_first_window = 1e-4;  // s
+  double rate_windows_per_decade = 10.0;
   bool zero_strain = false;
   std::optional<double> temperature;        // K, set from this stage on
   std::optional<double> activation_energy;  // J/mol, set from this stage on
 
+  // stop_mobilisation * peak_deviator_stress becomes stop_deviator_stress.
   static StageSettings from(const io::ParameterSet& stage);
 };
 
@@ -35,14 +45,15 @@ struct Recorder {
   MeasurementSink sink = [](const Measurement&) {};
 };
 
-enum class StageEnd { target_reached, strain_reached, duration_elapsed };
+enum class StageEnd { target_reached, strain_reached, deviator_reached, creep_failure, duration_elapsed };
 const char* to_string(StageEnd end);
 
 struct StageOutcome {
   StageEnd end = StageEnd::duration_elapsed;
-  Measurement last;
+  Measurement first, last;
   long steps = 0;
-  double duration = 0.0;  // s
+  double duration = 0.0;                       // s
+  std::vector<analysis::RateSample> rates;     // log-time axial strain rate over the stage
 };
 
 // True when every stress-controlled axis is within tolerance of its target and the sample is at rest.

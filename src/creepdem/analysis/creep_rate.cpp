@@ -1,0 +1,37 @@
+#include "creepdem/analysis/creep_rate.hpp"
+
+#include <cmath>
+
+namespace creepdem::analysis {
+
+LogTimeRate::LogTimeRate(double first_window, double windows_per_decade)
+    : ratio_(std::pow(10.0, 1.0 / windows_per_decade)), next_end_(first_window), minimum_rate_(INFINITY) {}
+
+bool LogTimeRate::add(double time, double strain) {
+  if (!started_) {
+    started_ = true;
+    window_start_time_ = time;
+    window_start_strain_ = strain;
+    return false;
+  }
+  if (time < next_end_) return false;
+  const double duration = time - window_start_time_;
+  const double rate = (strain - window_start_strain_) / duration;
+  // Geometric centre: where a power-law rate equals its window mean most nearly.
+  const double centre = window_start_time_ > 0.0 ? std::sqrt(window_start_time_ * time) : 0.5 * time;
+  samples_.push_back({centre, strain, rate});
+  if (rate > 0.0 && rate < minimum_rate_) minimum_rate_ = rate;
+  window_start_time_ = time;
+  window_start_strain_ = strain;
+  while (next_end_ <= time) next_end_ *= ratio_;
+  return true;
+}
+
+bool LogTimeRate::accelerating(double factor) const {
+  const std::size_t n = samples_.size();
+  if (n < 3 || !(minimum_rate_ > 0.0)) return false;
+  return samples_[n - 1].rate > factor * minimum_rate_ && samples_[n - 2].rate > factor * minimum_rate_ &&
+         samples_[n - 1].rate >= samples_[n - 2].rate;
+}
+
+}  // namespace creepdem::analysis

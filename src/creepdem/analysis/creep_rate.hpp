@@ -1,0 +1,40 @@
+#pragma once
+// Axial strain rate over windows evenly spaced in log time, as creep is read (Figs 7, 12):
+// raw per-step rates are noise at the strain increments of creep, and log-spaced windows
+// give every decade of time the same weight. Also the creep-failure test: the rate has
+// passed a minimum and risen again by a given factor.
+#include <vector>
+
+namespace creepdem::analysis {
+
+struct RateSample {
+  double time;       // s since the start of the stage, at the window's geometric centre
+  double strain;     // axial strain at the end of the window
+  double rate;       // 1/s, mean axial strain rate over the window
+};
+
+class LogTimeRate {
+ public:
+  // Windows end at first_window * ratio^k after the start.
+  LogTimeRate(double first_window, double windows_per_decade);
+
+  // Feed (time since start, axial strain) in increasing time; returns true when a window closed.
+  bool add(double time, double strain);
+  const std::vector<RateSample>& samples() const { return samples_; }
+
+  // Lowest positive windowed rate so far (INFINITY before any).
+  double minimum_rate() const { return minimum_rate_; }
+  // True once the rate, after a minimum, has risen above factor * minimum in the last two
+  // windows in a row: accelerating (tertiary) creep.
+  bool accelerating(double factor) const;
+
+ private:
+  double ratio_;
+  double next_end_;
+  double window_start_time_ = 0.0, window_start_strain_ = 0.0;
+  bool started_ = false;
+  double minimum_rate_;
+  std::vector<RateSample> samples_;
+};
+
+}  // namespace creepdem::analysis

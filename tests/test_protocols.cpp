@@ -1,0 +1,142 @@
+// The paper's laboratory protocol on the small variants of examples/kwok2010/small: isotropic
+// compression, drained triaxial compression at a set strain rate, drained creep, each checked
+// against its control targets, and the trends the paper reports.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/run.hpp"
+#include "csv_table.hpp"
+
+namespace creepdem {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double p0 = 1e6;
+
+struct SmallRun {
+  std::vector<StageReport> stages;
+  testing::CsvTable series;
+  fs::path folder;
+};
+
+SmallRun run_small(const std::string& name) {
+  const fs::path scenario = fs::path(CREEPDEM_SOURCE_DIR) / "examples/kwok2010/small" / (name + ".toml");
+  const fs::path out = fs::temp_directory_path() / ("creepdem_" + name + "_" + std::to_string(getpid()));
+  std::ostringstream log;
+  auto stages = run_scenario(io::load_scenario(scenario), out, log);
+  return {std::move(stages), testing::CsvTable(out / "timeseries.csv"), out};
+}
+
+double relative(double value, double target) { return std::abs(value - target) / std::abs(target); }
+
+TEST(Protocols, WorkflowToCreepFailureHoldsEveryTarget) {
+  const SmallRun run = run_small("creep_high_rate_process");
+  ASSERT_EQ(run.stages.size(), 3u);
+
+  // 1. Isotropic compression ends isotropic at p0 (stage tolerance 0.5%), and at rest the wall
+  // and contact (Love-Weber) stresses agree: the unbalanced force tolerance 1e-3 leaves < 1%.
+  const Measurement& iso = run.stages[0].outcome.last;
+  EXPECT_EQ(run.stages[0].outcome.end, StageEnd::target_reached);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_LT(relative(iso.wall_stress[a], p0), 0.005) << a;
+    EXPECT_LT(relative(iso.contact_stress[a], iso.wall_stress[a]), 0.01) << a;
+  }
+
+  // 2. Triaxial compression: lateral stress within 1% of p0 throughout, and after the ramp the
+  // axial strain rate is the set one, 2 v / H0 (walls move exactly v dt a step).
+  const auto triaxial = run.series.stage_rows(1);
+  ASSERT_GT(triaxial.size(), 100u);
+  const double h0 = run.series.at(triaxial.front(), "length_z_m");
+  const double set_rate = 2 * 0.004 / h0, ramp = 0.008;
+  int checked = 0;
+  for (std::size_t r : triaxial) {
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_xx_Pa"), p0), 0.01);
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_yy_Pa"), p0), 0.01);
+    // The rate is a difference over 200 steps since the previous row: one full row past the ramp.
+    if (run.series.at(r, "time_in_stage_s") > ramp + 1e-4 && r != triaxial.back()) {
+      EXPECT_NEAR(run.series.at(r, "axial_strain_rate_per_s") / set_rate, 1.0, 1e-6);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_EQ(run.stages[1].outcome.end, StageEnd::strain_reached);
+
+  // 3. Creep: the stresses held within 0.5% of their targets (sigma_zz as reached) while the
+  // sample creeps slower than 1/s. The proportional servo lags by about 0.1% per 1/s of axial
+  // strain rate (measured here); in the collapse of creep failure (bursts of 5-20/s, walls at
+  // their speed cap) it cannot hold, and the stage ends there.
+  const auto creep = run.series.stage_rows(2);
+  const double axial_target = run.stages[2].outcome.first.wall_stress.z;
+  int slow_rows = 0;
+  for (std::size_t r : creep) {
+    if (std::abs(run.series.at(r, "axial_strain_rate_per_s")) >= 1.0) continue;
+    ++slow_rows;
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_xx_Pa"), p0), 0.005);
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_yy_Pa"), p0), 0.005);
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_zz_Pa"), axial_target), 0.005);
+  }
+  EXPECT_GT(slow_rows, 10);
+  const auto& rates = run.stages[2].outcome.rates;
+  double lowest = INFINITY;
+  for (const auto& w : rates) lowest = w.rate > 0 ? std::min(lowest, w.rate) : lowest;
+  EXPECT_EQ(run.stages[2].outcome.end, StageEnd::creep_failure);
+  EXPECT_GT(rates.back().rate, 10 * lowest);  // the rate rose again: tertiary creep
+  fs::remove_all(run.folder);
+}
+
+TEST(Protocols, CreepAtLowStressRatioDecelerates) {
+  const SmallRun run = run_small("creep_low_rate_process");
+  ASSERT_EQ(run.stages.size(), 3u);
+  EXPECT_EQ(run.stages[1].outcome.end, StageEnd::deviator_reached);
+  EXPECT_EQ(run.stages[2].outcome.end, StageEnd::duration_elapsed);
+  const auto& rates = run.stages[2].outcome.rates;
+  ASSERT_GT(rates.size(), 10u);
+  // Primary creep: the windowed rate falls by over a decade across two decades of time
+  // (the paper's slope m of -0.8 to -1 predicts two decades).
+  EXPECT_LT(rates.back().rate, 0.1 * rates.front().rate);
+  EXPECT_GT(rates.back().rate, 0.0);
+  EXPECT_GT(rates.back().time / rates.front().time, 50.0);
+  // The stresses are held within 0.5% throughout.
+  const auto creep = run.series.stage_rows(2);
+  const double axial_target = run.stages[2].outcome.first.wall_stress.z;
+  for (std::size_t r : creep) {
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_xx_Pa"), p0), 0.005);
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_yy_Pa"), p0), 0.005);
+    EXPECT_LT(relative(run.series.at(r, "wall_stress_zz_Pa"), axial_target), 0.005);
+  }
+  // Creep strain accumulates: axial strain grows through the stage.
+  EXPECT_GT(run.stages[2].outcome.last.axial_strain, run.stages[2].outcome.first.axial_strain);
+  fs::remove_all(run.folder);
+}
+
+TEST(Protocols, RateIndependentStrengthRisesWithFrictionAndDenseSamplesDilate) {
+  double peak[3];
+  const char* names[3] = {"triaxial_coulomb_mu0", "triaxial_coulomb_mu05", "triaxial_coulomb_mu09"};
+  for (int k = 0; k < 3; ++k) {
+    const SmallRun run = run_small(names[k]);
+    const auto rows = run.series.stage_rows(1);
+    peak[k] = 0.0;
+    double ev_max = -INFINITY;
+    for (std::size_t r : rows) {
+      peak[k] = std::max(peak[k], run.series.at(r, "q_Pa"));
+      ev_max = std::max(ev_max, run.series.at(r, "volumetric_strain"));
+    }
+    const double ev_end = run.series.at(rows.back(), "volumetric_strain");
+    if (k > 0) {
+      // Frictional samples contract first, then dilate past their starting volume.
+      EXPECT_GT(ev_max, 0.0) << names[k];
+      EXPECT_LT(ev_end, 0.0) << names[k];
+    }
+    fs::remove_all(run.folder);
+  }
+  EXPECT_LT(peak[0], 0.5 * peak[1]);  // mu = 0: a much lower peak
+  EXPECT_LT(peak[1], peak[2]);
+}
+
+}  // namespace
+}  // namespace creepdem
