@@ -17,7 +17,7 @@ add_library(creepdem
   creepdem/analysis/creep_rate.cpp
 )
 target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(creepdem PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
+target_link_libraries(creepdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
 target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")
 # Neither errno from math functions nor floating-point exception flags are ever read. Without
 # them sqrt inlines, dead math vanishes, and branch-free selects can vectorise (the slider's

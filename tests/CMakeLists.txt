@@ -13,10 +13,17 @@ add_executable(creepdem_tests
   test_rate_process.cpp
   test_rate_process_stages.cpp
   test_protocols.cpp
+  test_threads.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE
   CREEPDEM_CLI="$<TARGET_FILE:creepdem_cli>"
   CREEPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(creepdem_tests creepdem_cli)
-gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60)
+# One OpenMP thread per test: ctest runs tests side by side; the thread test sets its own.
+gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The Python figure scripts, through Debian's python3 (numpy, matplotlib, pytest).
+add_test(NAME python_figures
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+set_tests_properties(python_figures PROPERTIES ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>" TIMEOUT 300)

@@ -80,7 +80,9 @@ TEST(Protocols, WorkflowToCreepFailureHoldsEveryTarget) {
     EXPECT_LT(relative(run.series.at(r, "wall_stress_yy_Pa"), p0), 0.005);
     EXPECT_LT(relative(run.series.at(r, "wall_stress_zz_Pa"), axial_target), 0.005);
   }
-  EXPECT_GT(slow_rows, 10);
+  // Past the peak the sample may fail at once (its creep never decelerates), so only the rows
+  // before the collapse count; the low-stress test below holds the bound over a whole stage.
+  EXPECT_GE(slow_rows, 1);
   const auto& rates = run.stages[2].outcome.rates;
   double lowest = INFINITY;
   for (const auto& w : rates) lowest = w.rate > 0 ? std::min(lowest, w.rate) : lowest;

@@ -32,8 +32,12 @@ TEST(Scenario, DefaultsResolveAndMatchTableOne) {
   EXPECT_EQ(s.global.real("sample.density"), 2650.0);
   EXPECT_EQ(s.global.real("sample.length_z"), 0.04);
   EXPECT_EQ(s.global.real("integration.damping"), 0.7);
-  ASSERT_EQ(s.stages.size(), 1u);
+  // The paper's workflow: isotropic compression, triaxial compression at 5 %/s, creep.
+  ASSERT_EQ(s.stages.size(), 3u);
   EXPECT_EQ(s.stages[0].real("stage.axial_stress"), 1e6);
+  EXPECT_EQ(s.stages[1].real("stage.axial_velocity"), 0.001);  // 2 x 1 mm/s over 40 mm = 5 %/s
+  EXPECT_EQ(s.stages[1].real("stage.velocity_ramp_time"), 0.08);
+  EXPECT_TRUE(s.stages[2].boolean("stage.hold_axial_stress"));
   // Resolved output parses back to the same values.
   const io::Scenario again = io::parse_scenario(io::resolved_scenario_toml(s), "resolved", ".");
   EXPECT_EQ(again.global.values(), s.global.values());
@@ -127,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
                                                  "spheres.txt:2"},
                       std::array<const char*, 2>{"[sample]\nsource = \"file\"\nfile = \"missing.txt\"\n",
                                                  "missing.txt"}),
-    [](const auto& info) { return "case" + std::to_string(info.index); });
+    [](const auto& case_info) { return "case" + std::to_string(case_info.index); });
 
 TEST(Cli, VersionAndHelpKeys) {
   EXPECT_NE(run_cli("--version").output.find("creepdem"), std::string::npos);

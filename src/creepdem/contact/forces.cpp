@@ -1,3 +1,4 @@
+#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/contact/forces.hpp"
 
 #include <array>
@@ -29,157 +30,206 @@ template <int N>
 struct ContactBatch {
   int count = 0;
   std::array<ContactState*, N> state;
+  std::array<std::uint32_t, N> pair;
   std::array<Vec3, N> unit_normal;
-  std::array<double, N> lever_first, lever_second;  // m
-  std::array<double, N> normal_force;               // N
-  std::array<double, N> tangential_speed;           // m/s
-  std::array<std::uint32_t, N> first, second;
+  std::array<double, N> normal_force;      // N
+  std::array<double, N> tangential_speed;  // m/s
 };
 
 // Contacts are handled in batches: kinematics and elastic trial, then the friction law over
-// the batch, then forces. A law that costs an exponential runs over the batch in a loop of
-// its own, which the compiler can vectorise, instead of interleaved with the pair loop;
-// cheap laws take batches of one, which is the plain fused loop.
+// the batch, then the pair's contributions. A law that costs an exponential runs over the
+// batch in a loop of its own, which the compiler vectorises, instead of interleaved with the
+// pair loop; cheap laws take batches of one, the plain fused loop. Batches never change a
+// contact's result (each is solved on its own values), so neither do threads.
 template <typename FrictionLaw>
 inline constexpr int contact_batch = 1;
 template <>
 inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
 
+// Phase 1: every listed pair's force and moment, into `out`, rows shared among threads.
 template <typename FrictionLaw>
-void sphere_sphere_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                          const FrictionLaw& friction, double time_step) {
-  const auto& row_start = neighbours.row_start();
-  const auto& partner = neighbours.partner();
+void pair_contributions(const Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+                        const FrictionLaw& friction, double time_step, PairContributions& out) {
+  const std::uint32_t* row_start = neighbours.row_start().data();
+  const std::uint32_t* partner = neighbours.partner().data();
   ContactState* state = neighbours.state().data();
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
   const Vec3* spin = particles.angular_velocity.data();
   const double* radius = particles.radius.data();
-  Vec3* force = particles.force.data();
-  Vec3* torque = particles.torque.data();
-  const auto n = static_cast<std::uint32_t>(particles.size());
+  Vec3* force_on_second = out.force_on_second.data();
+  Vec3* normal_cross_shear = out.normal_cross_shear.data();
+  double* lever_first = out.lever_first.data();
+  double* lever_second = out.lever_second.data();
+  const auto n = static_cast<std::int64_t>(particles.size());
 
-  ContactBatch<contact_batch<FrictionLaw>> batch{};
-  const auto resolve_batch = [&] {
-    apply_friction_batch(friction, batch.state.data(), batch.normal_force.data(), batch.tangential_speed.data(),
-                         batch.count, model.tangential.stiffness, time_step);
-    for (int c = 0; c < batch.count; ++c) {
-      const Vec3 shear = batch.state[c]->shear_force;
-      const Vec3 force_on_second = batch.normal_force[c] * batch.unit_normal[c] + shear;
-      const Vec3 normal_cross_shear = cross(batch.unit_normal[c], shear);
-      force[batch.second[c]] += force_on_second;
-      torque[batch.second[c]] -= batch.lever_second[c] * normal_cross_shear;
-      force[batch.first[c]] -= force_on_second;
-      torque[batch.first[c]] -= batch.lever_first[c] * normal_cross_shear;
-    }
-    batch.count = 0;
-  };
-
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Vec3 xi = position[i];
-    const double ri = radius[i];
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const Vec3 branch = position[j] - xi;
-      const double distance_squared = norm_squared(branch);
-      const double touch = ri + radius[j];
-      if (distance_squared >= touch * touch) {
-        state[k] = ContactState{};  // separated: the contact and its history end
-        continue;
+#pragma omp parallel if (n >= min_parallel_spheres)
+  {
+    constexpr int size = contact_batch<FrictionLaw>;
+    ContactBatch<size> batch{};
+    const auto resolve_batch = [&] {
+      apply_friction_batch(friction, batch.state.data(), batch.normal_force.data(), batch.tangential_speed.data(),
+                           batch.count, model.tangential.stiffness, time_step);
+      for (int c = 0; c < batch.count; ++c) {
+        const Vec3 shear = batch.state[c]->shear_force;
+        force_on_second[batch.pair[c]] = batch.normal_force[c] * batch.unit_normal[c] + shear;
+        normal_cross_shear[batch.pair[c]] = cross(batch.unit_normal[c], shear);
       }
-      const double distance = std::sqrt(distance_squared);
-      const Vec3 unit_normal = branch * (1.0 / distance);
-      const double normal_overlap = touch - distance;
-      // Both lever arms end at the same contact point, mid-way through the overlap.
-      const double lever_i = ri - 0.5 * normal_overlap;
-      const double lever_j = radius[j] - 0.5 * normal_overlap;
-      const Vec3 relative_velocity =
-          relative_contact_velocity(velocity[i], spin[i], lever_i, velocity[j], spin[j], lever_j, unit_normal);
-      const Vec3 tangential_velocity = relative_velocity - dot(relative_velocity, unit_normal) * unit_normal;
-      laws::rotate_into_tangent_plane(state[k].shear_force, unit_normal);
-      laws::add_elastic_increment(model.tangential, state[k].shear_force, tangential_velocity * time_step);
-      const int c = batch.count++;
-      batch.state[c] = &state[k];
-      batch.unit_normal[c] = unit_normal;
-      batch.lever_first[c] = lever_i;
-      batch.lever_second[c] = lever_j;
-      batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
-      batch.tangential_speed[c] = norm(tangential_velocity);
-      batch.first[c] = i;
-      batch.second[c] = j;
-      if (batch.count == contact_batch<FrictionLaw>) resolve_batch();
-    }
-  }
-  resolve_batch();
-}
-
-void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& wall_states,
-                        const laws::ContactModel& model, double time_step) {
-  const bool frictional = model.wall_friction.friction_coefficient > 0.0;
-  const std::size_t n = particles.size();
-  const Box& box = walls.box;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = particles.position[i];
-    const double r = particles.radius[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int side = 0; side < 2; ++side) {
-        const int w = wall_index(axis, side);
-        const double gap = side == 0 ? x[axis] - box.lower[axis] : box.upper[axis] - x[axis];
-        ContactState& state = wall_states[6 * i + static_cast<std::size_t>(w)];
-        const double normal_overlap = r - gap;
-        if (normal_overlap <= 0.0) {
-          state = ContactState{};
+      batch.count = 0;
+    };
+#pragma omp for schedule(static, 64)
+    for (std::int64_t row = 0; row < n; ++row) {
+      const auto i = static_cast<std::uint32_t>(row);
+      const Vec3 xi = position[i];
+      const double ri = radius[i];
+      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+        const std::uint32_t j = partner[k];
+        const Vec3 branch = position[j] - xi;
+        const double distance_squared = norm_squared(branch);
+        const double touch = ri + radius[j];
+        if (distance_squared >= touch * touch) {
+          state[k] = ContactState{};  // separated: the contact and its history end
+          force_on_second[k] = normal_cross_shear[k] = Vec3{};
           continue;
         }
-        // Unit normal from the sphere towards the wall; the wall pushes back along -normal.
-        Vec3 unit_normal{};
-        unit_normal[axis] = side == 0 ? -1.0 : 1.0;
-        const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
-        Vec3 force_on_sphere = -normal_force * unit_normal;
-        if (frictional) {
-          // Lever to the contact point on the wall plane; the wall moves only along its normal.
-          const double lever = r - normal_overlap;
-          Vec3 wall_velocity{};
-          wall_velocity[axis] = walls.velocity[w];
-          const Vec3 relative_velocity = relative_contact_velocity(particles.velocity[i], particles.angular_velocity[i],
-                                                                   lever, wall_velocity, {}, 0.0, unit_normal);
-          update_shear(state, model.tangential, model.wall_friction, unit_normal, relative_velocity, normal_force,
-                       time_step);
-          // state.shear_force acts on the wall; the sphere feels the opposite.
-          force_on_sphere -= state.shear_force;
-          particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
+        const double distance = std::sqrt(distance_squared);
+        const Vec3 unit_normal = branch * (1.0 / distance);
+        const double normal_overlap = touch - distance;
+        // Both lever arms end at the same contact point, mid-way through the overlap.
+        lever_first[k] = ri - 0.5 * normal_overlap;
+        lever_second[k] = radius[j] - 0.5 * normal_overlap;
+        const Vec3 relative_velocity = relative_contact_velocity(velocity[i], spin[i], lever_first[k], velocity[j],
+                                                                 spin[j], lever_second[k], unit_normal);
+        const Vec3 tangential_velocity = relative_velocity - dot(relative_velocity, unit_normal) * unit_normal;
+        laws::rotate_into_tangent_plane(state[k].shear_force, unit_normal);
+        laws::add_elastic_increment(model.tangential, state[k].shear_force, tangential_velocity * time_step);
+        const int c = batch.count++;
+        batch.state[c] = &state[k];
+        batch.pair[c] = k;
+        batch.unit_normal[c] = unit_normal;
+        batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
+        batch.tangential_speed[c] = norm(tangential_velocity);
+        if (batch.count == size) resolve_batch();
+      }
+    }
+    resolve_batch();
+  }
+}
+
+// Phase 2: each sphere sums what its pairs give it, rows then columns, in pair order.
+void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, const PairContributions& in) {
+  const std::uint32_t* row_start = neighbours.row_start().data();
+  const std::uint32_t* column_start = neighbours.column_start().data();
+  const std::uint32_t* column_pair = neighbours.column_pair().data();
+  const auto n = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel for schedule(static, 256) if (n >= min_parallel_spheres)
+  for (std::int64_t s = 0; s < n; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    Vec3 force{}, torque{};
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      force -= in.force_on_second[k];
+      torque -= in.lever_first[k] * in.normal_cross_shear[k];
+    }
+    for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {
+      const std::uint32_t k = column_pair[c];
+      force += in.force_on_second[k];
+      torque -= in.lever_second[k] * in.normal_cross_shear[k];
+    }
+    particles.force[i] = force;
+    particles.torque[i] = torque;
+  }
+}
+
+// Wall loads are summed per block of this many spheres, then over blocks in order: a fixed
+// order whatever the thread count.
+constexpr std::size_t wall_block = 512;
+
+void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& wall_states,
+                        const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+  const bool frictional = model.wall_friction.friction_coefficient > 0.0;
+  const std::size_t n = particles.size();
+  const Box box = walls.box;
+  const auto blocks = static_cast<std::int64_t>((n + wall_block - 1) / wall_block);
+  scratch.wall_chunk_loads.assign(static_cast<std::size_t>(blocks), WallLoads{});
+#pragma omp parallel for schedule(static, 1) if (static_cast<std::int64_t>(n) >= min_parallel_spheres)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    WallLoads& loads = scratch.wall_chunk_loads[static_cast<std::size_t>(b)];
+    const std::size_t end = std::min(n, static_cast<std::size_t>(b + 1) * wall_block);
+    for (std::size_t i = static_cast<std::size_t>(b) * wall_block; i < end; ++i) {
+      const Vec3& x = particles.position[i];
+      const double r = particles.radius[i];
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int side = 0; side < 2; ++side) {
+          const int w = wall_index(axis, side);
+          const double gap = side == 0 ? x[axis] - box.lower[axis] : box.upper[axis] - x[axis];
+          ContactState& state = wall_states[6 * i + static_cast<std::size_t>(w)];
+          const double normal_overlap = r - gap;
+          if (normal_overlap <= 0.0) {
+            state = ContactState{};
+            continue;
+          }
+          // Unit normal from the sphere towards the wall; the wall pushes back along -normal.
+          Vec3 unit_normal{};
+          unit_normal[axis] = side == 0 ? -1.0 : 1.0;
+          const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
+          Vec3 force_on_sphere = -normal_force * unit_normal;
+          if (frictional) {
+            // Lever to the contact point on the wall plane; the wall moves only along its normal.
+            const double lever = r - normal_overlap;
+            Vec3 wall_velocity{};
+            wall_velocity[axis] = walls.velocity[w];
+            const Vec3 relative_velocity = relative_contact_velocity(
+                particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
+            update_shear(state, model.tangential, model.wall_friction, unit_normal, relative_velocity, normal_force,
+                         time_step);
+            // state.shear_force acts on the wall; the sphere feels the opposite.
+            force_on_sphere -= state.shear_force;
+            particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
+          }
+          particles.force[i] += force_on_sphere;
+          loads.normal_force[w] += normal_force;
+          loads.stiffness[w] += model.wall_normal.stiffness;
+          ++loads.contact_count[w];
         }
-        particles.force[i] += force_on_sphere;
-        walls.loads.normal_force[w] += normal_force;
-        walls.loads.stiffness[w] += model.wall_normal.stiffness;
-        ++walls.loads.contact_count[w];
       }
     }
   }
+  for (const WallLoads& block : scratch.wall_chunk_loads)
+    for (int w = 0; w < wall_count; ++w) {
+      walls.loads.normal_force[w] += block.normal_force[w];
+      walls.loads.stiffness[w] += block.stiffness[w];
+      walls.loads.contact_count[w] += block.contact_count[w];
+    }
 }
 
 }  // namespace
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallContactStates& wall_states, const laws::ContactModel& model, double time_step) {
-  std::fill(particles.force.begin(), particles.force.end(), Vec3{});
-  std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
-  walls.loads.clear();
+                            WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
+                            PairContributions& scratch) {
+  const std::size_t pairs = neighbours.pair_count();
+  scratch.force_on_second.resize(pairs);
+  scratch.normal_cross_shear.resize(pairs);
+  scratch.lever_first.resize(pairs);
+  scratch.lever_second.resize(pairs);
   switch (model.friction) {
     case laws::FrictionLawKind::coulomb:
-      sphere_sphere_forces(particles, neighbours, model, model.coulomb, time_step);
+      pair_contributions(particles, neighbours, model, model.coulomb, time_step, scratch);
       break;
     case laws::FrictionLawKind::rate_process:
-      sphere_sphere_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step);
+      pair_contributions(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
       break;
     case laws::FrictionLawKind::rate_process_paper:
-      sphere_sphere_forces(particles, neighbours, model,
-                           laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step);
+      pair_contributions(particles, neighbours, model,
+                         laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
+                         scratch);
       break;
   }
+  gather_pair_forces(particles, neighbours, scratch);
+  walls.loads.clear();
   if (walls.enabled) {
     wall_states.resize(6 * particles.size());
-    sphere_wall_forces(particles, walls, wall_states, model, time_step);
+    sphere_wall_forces(particles, walls, wall_states, model, time_step, scratch);
   }
 }
 

@@ -1,3 +1,4 @@
+#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/contact/neighbour_list.hpp"
 
 #include <algorithm>
@@ -10,12 +11,25 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
   if (reference_position_.size() != n) return true;
   // Two spheres can close their gap by at most the sum of their moves and growths.
   const double half_skin = 0.5 * skin_;
-  for (std::size_t i = 0; i < n; ++i) {
+  int exceeded = 0;  // a logical OR: the same answer in any order
+#pragma omp parallel for schedule(static) reduction(| : exceeded) if (n >= min_parallel_spheres)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
+    const auto i = static_cast<std::size_t>(s);
     const double moved = norm(particles.position[i] - reference_position_[i]);
     const double grown = particles.radius[i] - reference_radius_[i];
-    if (moved + std::max(grown, 0.0) > half_skin) return true;
+    exceeded |= moved + std::max(grown, 0.0) > half_skin ? 1 : 0;
   }
-  return false;
+  return exceeded != 0;
+}
+
+void NeighbourList::build_columns(std::size_t n) {
+  // Counting sort of pairs by partner; pairs are visited in ascending k, so columns are sorted.
+  column_start_.assign(n + 1, 0);
+  for (std::uint32_t j : partner_) ++column_start_[j + 1];
+  for (std::size_t j = 0; j < n; ++j) column_start_[j + 1] += column_start_[j];
+  column_pair_.resize(partner_.size());
+  std::vector<std::uint32_t> fill(column_start_.begin(), column_start_.end() - 1);
+  for (std::uint32_t k = 0; k < partner_.size(); ++k) column_pair_[fill[partner_[k]]++] = k;
 }
 
 namespace {
@@ -113,6 +127,7 @@ void NeighbourList::build(const Particles& particles) {
   row_start_.swap(new_row_start_);
   partner_.swap(new_partner_);
   state_.swap(new_state_);
+  build_columns(n);
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;
   ++build_count_;

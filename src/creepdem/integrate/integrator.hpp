@@ -2,7 +2,9 @@
 // Explicit central-difference time stepping (velocity Verlet: half kick, drift, forces,
 // half kick) with local non-viscous damping F_d = -alpha |F| sign(v) per component.
 #include <cmath>
+#include <cstdint>
 
+#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/particles/particles.hpp"
 
 namespace creepdem {
@@ -15,8 +17,9 @@ inline double damped(double load, double speed, double damping) {
 
 // v += dt_half * F_damped / m for translations and rotations.
 inline void kick(Particles& particles, double half_step, double damping) {
-  const std::size_t n = particles.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto n = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_spheres)
+  for (std::int64_t i = 0; i < n; ++i) {
     const double a = half_step * particles.inverse_mass[i];
     const double b = half_step * particles.inverse_inertia[i];
     Vec3& v = particles.velocity[i];
@@ -31,8 +34,9 @@ inline void kick(Particles& particles, double half_step, double damping) {
 }
 
 inline void drift(Particles& particles, double time_step) {
-  const std::size_t n = particles.size();
-  for (std::size_t i = 0; i < n; ++i) particles.position[i] += time_step * particles.velocity[i];
+  const auto n = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel for schedule(static) if (n >= min_parallel_spheres)
+  for (std::int64_t i = 0; i < n; ++i) particles.position[i] += time_step * particles.velocity[i];
 }
 
 // The critical time step estimate sqrt(m_min / k_max) (s); multiply by a safety factor.

@@ -149,8 +149,10 @@ Scenario load_scenario(const std::filesystem::path& file) {
 }
 
 std::string_view default_scenario_text() {
-  return R"(# creepdem built-in default: the Kwok & Bolton (2010) Table 1 sample, isotropically
-# compressed to p0 = 1 MPa with all six walls servo-controlled.
+  return R"(# creepdem built-in default: the paper's workflow (Kwok & Bolton 2010, "Simulation steps")
+# on the Table 1 sample, shortened to run in minutes: radius expansion, isotropic compression
+# to p0 = 1 MPa, drained triaxial compression at 5 %/s to q = 0.5 MPa (q/p0 = 0.5), then
+# 20 ms of drained creep at that stress (the paper runs 40 s: see examples/kwok2010/).
 [sample]
 source = "generate"
 length_x = 0.02
@@ -165,16 +167,37 @@ seed = 1
 [contact]
 normal_stiffness = 1e6
 tangential_stiffness = 1e6
-friction_coefficient = 0.5
+friction_law = "rate_process"
+temperature = 293.0
+flow_unit = 2.8e-10
+bonds_per_newton = 1e9
+activation_energy = 105e3
+
+[output]
+every_steps = 1000
 
 [[stage]]
 name = "isotropic"
-axial_control = "stress"
-lateral_control = "stress"
 axial_stress = 1e6
 lateral_stress = 1e6
 stop_at_target_stress = true
 max_duration = 0.5
+
+[[stage]]
+name = "triaxial"
+axial_control = "velocity"
+axial_velocity = 0.001
+velocity_ramp_time = 0.08
+lateral_stress = 1e6
+zero_strain = true
+stop_deviator_stress = 5e5
+max_duration = 1.0
+
+[[stage]]
+name = "creep"
+hold_axial_stress = true
+lateral_stress = 1e6
+max_duration = 0.02
 )";
 }
 

@@ -9,7 +9,7 @@ namespace creepdem {
 void System::prepare() {
   neighbours.build(particles);
   // The initial forces are evaluated with zero tangential increment (the past is unknown).
-  compute_contact_forces(particles, neighbours, walls, wall_states, model, 0.0);
+  compute_contact_forces(particles, neighbours, walls, wall_states, model, 0.0, pair_scratch);
 }
 
 void System::step() {
@@ -18,7 +18,7 @@ void System::step() {
   drift(particles, time_step);
   walls.move(time_step);
   neighbours.update(particles);
-  compute_contact_forces(particles, neighbours, walls, wall_states, model, time_step);
+  compute_contact_forces(particles, neighbours, walls, wall_states, model, time_step, pair_scratch);
   kick(particles, half_step, damping);
   time += time_step;
   ++step_count;

@@ -14,6 +14,7 @@ struct System {
   laws::ContactModel model;
   NeighbourList neighbours;
   WallContactStates wall_states;
+  PairContributions pair_scratch;  // per-pair force workspace, reused every step
   double time_step = 0.0;  // s
   double damping = 0.7;    // local damping coefficient alpha
   double time = 0.0;       // s, simulated

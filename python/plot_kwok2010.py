@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""Figures in the manner of Kwok & Bolton (2010) from creepdem run folders.
+
+  /usr/bin/python3 python/plot_kwok2010.py fig5 RUN [RUN ...] --out fig5.png
+  /usr/bin/python3 python/plot_kwok2010.py fig6 RUN [RUN ...] --qmax 2.1e6 --out fig6.png
+  /usr/bin/python3 python/plot_kwok2010.py fig7 RUN [RUN ...] --out fig7.png
+  /usr/bin/python3 python/plot_kwok2010.py fig8 RUN [RUN ...] --out fig8.png
+
+fig5: q/p0 against axial strain from the start of triaxial compression (stage "triaxial" on).
+fig6: (a) q/qmax and (b) volumetric strain against axial strain, triaxial and creep stages.
+fig7: log axial strain rate (%/min) against log time since the start of triaxial compression.
+fig8: log axial strain against log time since the start of triaxial compression.
+"""
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from creepdem_results import Run  # noqa: E402
+
+PER_S_TO_PERCENT_PER_MIN = 100.0 * 60.0
+
+
+def from_triaxial(run):
+    """Rows from the triaxial stage to the end, and the time since that stage began."""
+    first = run.stage_index("triaxial")
+    mask = run.series["stage"] >= first
+    return mask, run.series["time_s"][mask] - run.stage_start_time(first), first
+
+
+def fig5(runs, args):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run in runs:
+        mask, _, _ = from_triaxial(run)
+        ax.plot(100 * run.series["axial_strain"][mask], run.series["q_over_p0"][mask], label=run.name)
+    ax.set_xlabel("axial strain, %")
+    ax.set_ylabel("q / p0")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def fig6(runs, args):
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    for run in runs:
+        mask, _, _ = from_triaxial(run)
+        e1 = 100 * run.series["axial_strain"][mask]
+        top.plot(e1, run.series["q_Pa"][mask] / args.qmax, label=run.name)
+        bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
+    top.set_ylabel("q / qmax")
+    top.legend(fontsize=8)
+    bottom.set_xlabel("axial strain, %")
+    bottom.set_ylabel("volumetric strain, %")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def rate_history(run):
+    """Axial strain rate (1/s) and time since the start of triaxial compression (s):
+    the imposed rate while loading, then the log-time windows of each creep stage."""
+    mask, time, first = from_triaxial(run)
+    loading = mask & (run.series["stage"] == first)
+    t = [time[loading[mask]]]
+    rate = [run.series["axial_strain_rate_per_s"][loading]]
+    r = run.rates
+    later = r["stage"] > first
+    t.append(r["time_s"][later] - run.stage_start_time(first))
+    rate.append(r["axial_strain_rate_per_s"][later])
+    t, rate = np.concatenate(t), np.concatenate(rate)
+    keep = (t > 0) & (rate > 0)
+    return t[keep], rate[keep]
+
+
+def fig7(runs, args):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run in runs:
+        t, rate = rate_history(run)
+        ax.loglog(t, rate * PER_S_TO_PERCENT_PER_MIN, ".-", ms=3, label=run.name)
+    ax.set_xlabel("time since start of triaxial compression, s")
+    ax.set_ylabel("axial strain rate, %/min")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    return fig
+
+
+def fig8(runs, args):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run in runs:
+        mask, time, _ = from_triaxial(run)
+        e1 = run.series["axial_strain"][mask]
+        keep = (time > 0) & (e1 > 0)
+        ax.loglog(time[keep], 100 * e1[keep], label=run.name)
+    ax.set_xlabel("time since start of triaxial compression, s")
+    ax.set_ylabel("axial strain, %")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    return fig
+
+
+FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("figure", choices=sorted(FIGURES))
+    parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
+    parser.add_argument("--out", required=True, help="PNG file to write")
+    parser.add_argument("--qmax", type=float, default=None, help="fig6: peak deviator stress qmax, Pa")
+    args = parser.parse_args(argv)
+    if args.figure == "fig6" and not args.qmax:
+        parser.error("fig6 needs --qmax (the peak q of a monotonic triaxial test, Pa)")
+    runs = [Run(folder) for folder in args.runs]
+    fig = FIGURES[args.figure](runs, args)
+    fig.tight_layout()
+    partial = Path(args.out).with_suffix(".part.png")
+    fig.savefig(partial, dpi=150)
+    partial.replace(args.out)  # whole or absent
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,42 @@
+"""The figure script on a real (small) run: every figure is written and has content."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python"))
+import plot_kwok2010  # noqa: E402
+from creepdem_results import Run  # noqa: E402
+
+CLI = os.environ.get("CREEPDEM_CLI", str(ROOT / "build" / "creepdem"))
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "creep_low"
+    scenario = ROOT / "examples" / "kwok2010" / "small" / "creep_low_rate_process.toml"
+    subprocess.run([CLI, "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
+    return out
+
+
+def test_run_reader_finds_stages_and_columns(small_run):
+    run = Run(small_run)
+    assert [s["name"] for s in run.stages] == ["isotropic", "triaxial", "creep"]
+    assert run.stage_index("creep") == 2
+    assert len(run.series["time_s"]) == len(run.series["q_over_p0"]) > 10
+    # Creep-rate windows exist for the creep stage and decay (primary creep).
+    creep = run.rates["stage"] == 2
+    rates = run.rates["axial_strain_rate_per_s"][creep]
+    assert rates[-1] < 0.1 * rates[0]
+
+
+@pytest.mark.parametrize("figure", ["fig5", "fig6", "fig7", "fig8"])
+def test_figures_are_written(small_run, tmp_path, figure):
+    out = tmp_path / f"{figure}.png"
+    extra = ["--qmax", "1.6e6"] if figure == "fig6" else []
+    plot_kwok2010.main([figure, str(small_run), "--out", str(out)] + extra)
+    assert out.stat().st_size > 10_000  # a real picture, not an empty canvas
+    assert not out.with_suffix(".part.png").exists()
