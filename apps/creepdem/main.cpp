@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <omp.h>
+
 #include <iostream>
 
 #include "creepdem/io/parameters.hpp"
@@ -20,6 +22,10 @@ int main(int argc, char** argv) {
   std::string output_directory = "runs/default";
   run->add_option("scenario", scenario_file, "Scenario file (TOML)")->check(CLI::ExistingFile);
   run->add_option("--out,-o", output_directory, "Output folder (created if missing)")->capture_default_str();
+  int threads = 0;
+  run->add_option("--threads,-j", threads,
+                  "OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not depend on it")
+      ->check(CLI::Range(1, 1024));
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
 
@@ -37,6 +43,7 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
+  if (threads > 0) omp_set_num_threads(threads);
   try {
     const creepdem::io::Scenario scenario =
         scenario_file.empty()

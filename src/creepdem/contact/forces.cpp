@@ -153,7 +153,7 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
   scratch.wall_chunk_loads.assign(static_cast<std::size_t>(blocks), WallLoads{});
 #pragma omp parallel for schedule(static, 1) if (static_cast<std::int64_t>(n) >= min_parallel_spheres)
   for (std::int64_t b = 0; b < blocks; ++b) {
-    WallLoads& loads = scratch.wall_chunk_loads[static_cast<std::size_t>(b)];
+    WallLoads loads;  // local, stored once: neighbouring blocks share cache lines
     const std::size_t end = std::min(n, static_cast<std::size_t>(b + 1) * wall_block);
     for (std::size_t i = static_cast<std::size_t>(b) * wall_block; i < end; ++i) {
       const Vec3& x = particles.position[i];
@@ -193,6 +193,7 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
         }
       }
     }
+    scratch.wall_chunk_loads[static_cast<std::size_t>(b)] = loads;
   }
   for (const WallLoads& block : scratch.wall_chunk_loads)
     for (int w = 0; w < wall_count; ++w) {
