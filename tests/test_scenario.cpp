@@ -143,3 +143,20 @@ TEST(Cli, VersionAndHelpKeys) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// Every scenario shipped in examples/ is valid against the registry as it is now.
+TEST(Scenario, EveryExampleValidates) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(CREEPDEM_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(io::load_scenario(entry.path())) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+}  // namespace
+}  // namespace creepdem
