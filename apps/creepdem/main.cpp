@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "creepdem/io/parameters.hpp"
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   run->add_option("--out,-o", output_directory, "Output folder (created if missing)")->capture_default_str();
   int threads = 0;
   run->add_option("--threads,-j", threads,
-                  "OpenMP threads (default: OMP_NUM_THREADS or all cores); results do not depend on it")
+                  "OpenMP threads (default: OMP_NUM_THREADS, else 1); results do not depend on it")
       ->check(CLI::Range(1, 1024));
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
@@ -43,7 +44,11 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
-  if (threads > 0) omp_set_num_threads(threads);
+  // One thread unless asked: two have not yet been reliably faster (docs/performance.md).
+  if (threads > 0)
+    omp_set_num_threads(threads);
+  else if (std::getenv("OMP_NUM_THREADS") == nullptr)
+    omp_set_num_threads(1);
   try {
     const creepdem::io::Scenario scenario =
         scenario_file.empty()
