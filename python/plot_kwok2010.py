@@ -10,6 +10,11 @@ fig5: q/p0 against axial strain from the start of triaxial compression (stage "t
 fig6: (a) q/qmax and (b) volumetric strain against axial strain, triaxial and creep stages.
 fig7: log axial strain rate (%/min) against log time since the start of triaxial compression.
 fig8: log axial strain against log time since the start of triaxial compression.
+
+  /usr/bin/python3 python/plot_kwok2010.py peak RUN [RUN ...]
+
+peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
+peak_deviator_stress), the axial strain there, and the largest dilatancy rate -dev/de1.
 """
 import argparse
 import sys
@@ -107,13 +112,33 @@ def fig8(runs, args):
 FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8}
 
 
+def peak(runs):
+    """qmax, the strain there and the largest dilatancy rate of each run's triaxial stage."""
+    for run in runs:
+        loading = run.series["stage"] == run.stage_index("triaxial")
+        q = run.series["q_Pa"][loading]
+        e1 = run.series["axial_strain"][loading]
+        ev = run.series["volumetric_strain"][loading]
+        k = int(np.argmax(q))
+        # Dilatancy rate over steps of at least 0.1 % axial strain, to see through the noise.
+        marks = np.searchsorted(e1, np.arange(e1[0], e1[-1], 1e-3)) if np.all(np.diff(e1) >= 0) else np.arange(len(e1))
+        rate = -np.diff(ev[marks]) / np.maximum(np.diff(e1[marks]), 1e-12)
+        print(f"{run.name}: qmax = {q[k]:.6g} Pa (q/p0 = {run.series['q_over_p0'][loading][k]:.4g}) "
+              f"at e1 = {100 * e1[k]:.3g} %; largest -dev/de1 = {rate.max() if rate.size else float('nan'):.3g}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("figure", choices=sorted(FIGURES))
+    parser.add_argument("figure", choices=sorted(FIGURES) + ["peak"])
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
-    parser.add_argument("--out", required=True, help="PNG file to write")
+    parser.add_argument("--out", help="PNG file to write (figures)")
     parser.add_argument("--qmax", type=float, default=None, help="fig6: peak deviator stress qmax, Pa")
     args = parser.parse_args(argv)
+    if args.figure == "peak":
+        peak([Run(folder) for folder in args.runs])
+        return
+    if not args.out:
+        parser.error(f"{args.figure} needs --out FILE.png")
     if args.figure == "fig6" and not args.qmax:
         parser.error("fig6 needs --qmax (the peak q of a monotonic triaxial test, Pa)")
     runs = [Run(folder) for folder in args.runs]

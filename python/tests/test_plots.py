@@ -40,3 +40,9 @@ def test_figures_are_written(small_run, tmp_path, figure):
     plot_kwok2010.main([figure, str(small_run), "--out", str(out)] + extra)
     assert out.stat().st_size > 10_000  # a real picture, not an empty canvas
     assert not out.with_suffix(".part.png").exists()
+
+
+def test_peak_reports_qmax(small_run, capsys):
+    plot_kwok2010.main(["peak", str(small_run)])
+    out = capsys.readouterr().out
+    assert "qmax = " in out and "largest -dev/de1" in out
