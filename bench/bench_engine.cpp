@@ -70,6 +70,52 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
   state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
 }
 
+// The packing tiled n x n x n inside one box of walls: the same local structure at 8 and 64
+// times the size, for the cost per particle-step as the system grows.
+System tiled_packing(int tiles) {
+  const System& one = dense_packing();
+  System s;
+  s.model = one.model;
+  s.damping = one.damping;
+  s.time_step = one.time_step;
+  s.neighbours.set_skin(one.neighbours.skin());
+  const Box& box = one.walls.box;
+  for (int a = 0; a < tiles; ++a)
+    for (int b = 0; b < tiles; ++b)
+      for (int c = 0; c < tiles; ++c) {
+        const Vec3 shift{a * box.length(0), b * box.length(1), c * box.length(2)};
+        for (std::size_t i = 0; i < one.particles.size(); ++i)
+          s.particles.add_sphere(one.particles.position[i] + shift, one.particles.radius[i], 2650.0);
+      }
+  s.walls.box = {box.lower, box.lower + Vec3{tiles * box.length(0), tiles * box.length(1), tiles * box.length(2)}};
+  s.prepare();
+  return s;
+}
+
+void BM_Growth(benchmark::State& state) {
+  System s = tiled_packing(static_cast<int>(state.range(0)));
+  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
+  const long steps = state.range(1);
+  for (auto _ : state)
+    for (long k = 0; k < steps; ++k) {
+      apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
+      s.step();
+    }
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(s.particles.size()) * static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["spheres"] = static_cast<double>(s.particles.size());
+  state.counters["bytes_per_sphere"] = static_cast<double>(s.memory_bytes()) / static_cast<double>(s.particles.size());
+}
+BENCHMARK(BM_Growth)
+    ->Args({1, 1000})
+    ->Args({2, 200})
+    ->Args({4, 20})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
 void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
 void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }
 void BM_RateProcessPaper(benchmark::State& state) {

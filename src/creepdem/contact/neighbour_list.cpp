@@ -6,6 +6,17 @@
 
 namespace creepdem {
 
+namespace {
+template <typename T>
+std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+}  // namespace
+
+std::size_t NeighbourList::memory_bytes() const {
+  return bytes(row_start_) + bytes(partner_) + bytes(state_) + bytes(column_start_) + bytes(column_pair_) +
+         bytes(reference_position_) + bytes(reference_radius_) + bytes(cell_start_) + bytes(cell_members_) +
+         bytes(cell_of_) + bytes(new_row_start_) + bytes(new_partner_) + bytes(new_state_);
+}
+
 bool NeighbourList::needs_rebuild(const Particles& particles) const {
   const std::size_t n = particles.size();
   if (reference_position_.size() != n) return true;

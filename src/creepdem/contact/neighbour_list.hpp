@@ -31,6 +31,7 @@ class NeighbourList {
   }
 
   std::size_t pair_count() const { return partner_.size(); }
+  std::size_t memory_bytes() const;
   long build_count() const { return build_count_; }
 
   // Row i holds the partners j > i of sphere i, sorted, at [row_start[i], row_start[i+1]).

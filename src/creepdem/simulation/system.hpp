@@ -29,6 +29,9 @@ struct System {
 
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;
+
+  // Bytes held by the per-sphere and per-pair arrays (capacities), for memory per sphere.
+  std::size_t memory_bytes() const;
 };
 
 }  // namespace creepdem
