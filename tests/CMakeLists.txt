@@ -14,6 +14,7 @@ add_executable(creepdem_tests
   test_rate_process_stages.cpp
   test_protocols.cpp
   test_threads.cpp
+  test_creep_rate.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE
