@@ -1,8 +1,9 @@
-#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/contact/forces.hpp"
 
 #include <array>
 #include <cmath>
+
+#include "creepdem/simulation/parallel.hpp"
 
 namespace creepdem {
 namespace {

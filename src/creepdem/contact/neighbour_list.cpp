@@ -1,20 +1,17 @@
-#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/contact/neighbour_list.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "creepdem/simulation/memory.hpp"
+#include "creepdem/simulation/parallel.hpp"
+
 namespace creepdem {
 
-namespace {
-template <typename T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-}  // namespace
-
 std::size_t NeighbourList::memory_bytes() const {
-  return bytes(row_start_) + bytes(partner_) + bytes(state_) + bytes(column_start_) + bytes(column_pair_) +
-         bytes(reference_position_) + bytes(reference_radius_) + bytes(cell_start_) + bytes(cell_members_) +
-         bytes(cell_of_) + bytes(new_row_start_) + bytes(new_partner_) + bytes(new_state_);
+  return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(state_) + capacity_bytes(column_start_) + capacity_bytes(column_pair_) +
+         capacity_bytes(reference_position_) + capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
+         capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) + capacity_bytes(new_state_);
 }
 
 bool NeighbourList::needs_rebuild(const Particles& particles) const {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "creepdem/simulation/parallel.hpp"
 #include "creepdem/particles/particles.hpp"
+#include "creepdem/simulation/parallel.hpp"
 
 namespace creepdem {
 

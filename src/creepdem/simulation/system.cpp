@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "creepdem/integrate/integrator.hpp"
+#include "creepdem/simulation/memory.hpp"
 
 namespace creepdem {
 
@@ -24,18 +25,13 @@ void System::step() {
   ++step_count;
 }
 
-namespace {
-template <typename T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-}  // namespace
-
 std::size_t System::memory_bytes() const {
   const Particles& p = particles;
   const PairContributions& c = pair_scratch;
-  return bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) + bytes(p.torque) +
-         bytes(p.radius) + bytes(p.mass) + bytes(p.inverse_mass) + bytes(p.inverse_inertia) + bytes(wall_states) +
-         bytes(c.force_on_second) + bytes(c.normal_cross_shear) + bytes(c.lever_first) + bytes(c.lever_second) +
-         bytes(c.wall_chunk_loads) + neighbours.memory_bytes();
+  return capacity_bytes(p.position) + capacity_bytes(p.velocity) + capacity_bytes(p.angular_velocity) + capacity_bytes(p.force) + capacity_bytes(p.torque) +
+         capacity_bytes(p.radius) + capacity_bytes(p.mass) + capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
+         capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) + capacity_bytes(c.lever_second) +
+         capacity_bytes(c.wall_chunk_loads) + neighbours.memory_bytes();
 }
 
 double System::max_stiffness() const {
