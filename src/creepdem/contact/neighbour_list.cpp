@@ -9,9 +9,11 @@
 namespace creepdem {
 
 std::size_t NeighbourList::memory_bytes() const {
-  return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(state_) + capacity_bytes(column_start_) + capacity_bytes(column_pair_) +
-         capacity_bytes(reference_position_) + capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
-         capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) + capacity_bytes(new_state_);
+  return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(state_) +
+         capacity_bytes(column_start_) + capacity_bytes(column_pair_) + capacity_bytes(reference_position_) +
+         capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
+         capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) +
+         capacity_bytes(new_state_);
 }
 
 bool NeighbourList::needs_rebuild(const Particles& particles) const {

@@ -28,10 +28,11 @@ void System::step() {
 std::size_t System::memory_bytes() const {
   const Particles& p = particles;
   const PairContributions& c = pair_scratch;
-  return capacity_bytes(p.position) + capacity_bytes(p.velocity) + capacity_bytes(p.angular_velocity) + capacity_bytes(p.force) + capacity_bytes(p.torque) +
-         capacity_bytes(p.radius) + capacity_bytes(p.mass) + capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
-         capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) + capacity_bytes(c.lever_second) +
-         capacity_bytes(c.wall_chunk_loads) + neighbours.memory_bytes();
+  return capacity_bytes(p.position) + capacity_bytes(p.velocity) + capacity_bytes(p.angular_velocity) +
+         capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
+         capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
+         capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) +
+         capacity_bytes(c.lever_second) + capacity_bytes(c.wall_chunk_loads) + neighbours.memory_bytes();
 }
 
 double System::max_stiffness() const {
