@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "creepdem/simulation/parallel.hpp"
 
@@ -44,6 +45,9 @@ struct ContactBatch {
 // contact's result (each is solved on its own values), so neither do threads.
 template <typename FrictionLaw>
 inline constexpr int contact_batch = 1;
+// Only the paper's mode reads the tangential speed; the others skip its square root.
+template <typename FrictionLaw>
+inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
 template <>
 inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
 
@@ -109,7 +113,7 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
         batch.pair[c] = k;
         batch.unit_normal[c] = unit_normal;
         batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
-        batch.tangential_speed[c] = norm(tangential_velocity);
+        batch.tangential_speed[c] = uses_tangential_speed<FrictionLaw> ? norm(tangential_velocity) : 0.0;
         if (batch.count == size) resolve_batch();
       }
     }
