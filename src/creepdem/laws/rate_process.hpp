@@ -65,52 +65,72 @@ struct SliderSolution {
   int iterations;      // Newton steps taken
 };
 
+// Newton's error after a step of size s is at most |h''/(2h')| s^2 <= s^2/2 (sinh < cosh),
+// so a step below 1e-7 leaves an error below 5e-15 in u: converged.
+inline constexpr double slider_converged_step = 1e-7;
+
+// The one-step solution of slow creep, where most contacts are: from u0 = T/(B Fn),
+// h(u0) = -ks A dt sinh(u0) and 1/(ks A dt cosh + B Fn) = (1 - x + ...)/(B Fn) with
+// x = ks A dt cosh / (B Fn) <= 1e-7, so the x^2 term left out is below 1e-14 of a step that is
+// itself < 1e-7. Then |Fs| = T + B Fn s and sinh(u0 + s) = sinh + s cosh + O(s^2 sinh).
+// Branch-free (selects, bitwise &), so a loop of these vectorises. `solved` is false where
+// Newton must go on (or T = 0); force_scale and slip_rate are then 1 and -1.
+struct SlowCreepStep {
+  bool solved;
+  double force_scale, slip_rate;
+};
+
+inline SlowCreepStep slow_creep_step(double trial, double normal_force, double spring, const RateProcess& rate) {
+  const double b_fn = rate.friction_scale * normal_force;
+  // One division gives both 1/T and 1/(B Fn).
+  const double inverse_product = 1.0 / (trial * b_fn);
+  const double inverse_trial = b_fn * inverse_product, inverse_b_fn = trial * inverse_product;
+  // Beyond 700 sinh would overflow; such a contact is no slow creeper anyway.
+  const double u0 = trial * inverse_b_fn;
+  const double u = u0 < 700.0 ? u0 : 700.0;
+  // exp(u) and exp(-u) are independent, so they overlap; sinh and cosh need no division.
+  const double e_plus = inline_exp(u), e_minus = inline_exp(-u);
+  const double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
+  const double relative_spring = spring * cosh_u * inverse_b_fn;
+  const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
+  const bool solved = (trial > 0.0) & (relative_spring <= slider_converged_step) &
+                      (std::abs(step) <= slider_converged_step);
+  return {solved, solved ? 1.0 + b_fn * step * inverse_trial : 1.0,
+          solved ? rate.rate_prefactor * (sinh_u + step * cosh_u) : -1.0};
+}
+
 inline SliderSolution solve_slider_slip(double trial, double normal_force, double tangential_stiffness,
                                         double time_step, const RateProcess& rate) {
   const double a = rate.rate_prefactor;
   const double b_fn = rate.friction_scale * normal_force;
   const double spring = tangential_stiffness * a * time_step;  // ks A dt, N
-  // One division gives both 1/T and 1/(B Fn).
+  const SlowCreepStep quick = slow_creep_step(trial, normal_force, spring, rate);
+  if (quick.solved) return {quick.force_scale, quick.slip_rate, 1};
+
   const double inverse_product = 1.0 / (trial * b_fn);
-  const double inverse_trial = b_fn * inverse_product, inverse_b_fn = trial * inverse_product;
-  double u = trial * inverse_b_fn;
-  // exp(u) and exp(-u) are independent, so they overlap; sinh and cosh need no division.
-  // Beyond 700, sinh would overflow: the clipped value still shows the second bound is lower.
-  double e_plus = inline_exp(std::min(u, 700.0)), e_minus = inline_exp(-std::min(u, 700.0));
-  double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
-  // Newton's error after a step of size s is at most |h''/(2h')| s^2 <= s^2/2 (sinh < cosh),
-  // so a step below 1e-7 leaves an error below 5e-15 in u: converged.
-  constexpr double converged_step = 1e-7;
-  const double relative_spring = spring * cosh_u * inverse_b_fn;
-  if (relative_spring <= converged_step) {
-    // Slow creep: h(u0) = -spring sinh(u0), and 1/(spring cosh + B Fn) = (1 - x + ...)/(B Fn)
-    // with x <= 1e-7, so the x^2 term left out is below 1e-14 of a step that is itself < 1e-7.
-    const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
-    if (std::abs(step) <= converged_step) {
-      // |Fs| = B Fn (u0 + s) = T + B Fn s; sinh(u0 + s) = sinh + s cosh + O(s^2 sinh).
-      return {1.0 + b_fn * step * inverse_trial, a * (sinh_u + step * cosh_u), 1};
-    }
-  }
-  if (spring * sinh_u > trial) {  // past asinh(T/spring): start there instead
-    u = std::asinh(trial / spring);
-    e_plus = inline_exp(u);
-    e_minus = inline_exp(-u);
+  const double inverse_trial = b_fn * inverse_product;
+  double u = trial * (trial * inverse_product);  // T/(B Fn), rounded as in slow_creep_step
+  double sinh_u = 0.0, cosh_u = 0.0;
+  const auto hyperbolic_at = [&](double value) {
+    const double e_plus = inline_exp(value), e_minus = inline_exp(-value);
     sinh_u = 0.5 * (e_plus - e_minus);
     cosh_u = 0.5 * (e_plus + e_minus);
+  };
+  hyperbolic_at(std::min(u, 700.0));  // the clipped value still shows when the second bound is lower
+  if (spring * sinh_u > trial) {      // past asinh(T/spring): start there instead
+    u = std::asinh(trial / spring);
+    hyperbolic_at(u);
   }
   for (int iterations = 1;; ++iterations) {
     const double h = trial - spring * sinh_u - b_fn * u;
     const double step = h / (spring * cosh_u + b_fn);  // <= 0 right of the root
-    if (std::abs(step) <= converged_step || iterations == 100) {
+    if (std::abs(step) <= slider_converged_step || iterations == 100) {
       u = std::max(u + step, 0.0);
       const double slip_rate = std::max(a * (sinh_u + step * cosh_u), 0.0);
       return {b_fn * u * inverse_trial, slip_rate, iterations};
     }
     u += step;
-    e_plus = inline_exp(u);
-    e_minus = inline_exp(-u);
-    sinh_u = 0.5 * (e_plus - e_minus);
-    cosh_u = 0.5 * (e_plus + e_minus);
+    hyperbolic_at(u);
   }
 }
 
@@ -133,24 +153,13 @@ inline constexpr int slider_batch = 32;
 inline void apply_friction_batch(const EyringSlider& law, ContactState* const* states, const double* normal_force,
                                  const double* /*tangential_speed*/, int count, double tangential_stiffness,
                                  double time_step) {
-  const double a = law.rate.rate_prefactor, b = law.rate.friction_scale;
-  const double spring = tangential_stiffness * a * time_step;
+  const double spring = tangential_stiffness * law.rate.rate_prefactor * time_step;
   double trial[slider_batch], force_scale[slider_batch], slip_rate[slider_batch];
   for (int c = 0; c < count; ++c) trial[c] = norm(states[c]->shear_force);
-  constexpr double converged_step = 1e-7;  // as in solve_slider_slip
   for (int c = 0; c < count; ++c) {
-    const double t = trial[c], b_fn = b * normal_force[c];
-    const double inverse_product = 1.0 / (t * b_fn);
-    const double inverse_trial = b_fn * inverse_product, inverse_b_fn = t * inverse_product;
-    const double u = std::min(t * inverse_b_fn, 700.0);
-    const double e_plus = inline_exp(u), e_minus = inline_exp(-u);
-    const double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
-    const double relative_spring = spring * cosh_u * inverse_b_fn;
-    const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
-    // Bitwise &: no short-circuit branches, so the loop stays vectorisable.
-    const bool one_step = (t > 0.0) & (relative_spring <= converged_step) & (std::abs(step) <= converged_step);
-    force_scale[c] = one_step ? 1.0 + b_fn * step * inverse_trial : 1.0;
-    slip_rate[c] = one_step ? a * (sinh_u + step * cosh_u) : -1.0;  // -1: not solved yet
+    const SlowCreepStep quick = slow_creep_step(trial[c], normal_force[c], spring, law.rate);
+    force_scale[c] = quick.force_scale;
+    slip_rate[c] = quick.slip_rate;  // -1: not solved yet
   }
   for (int c = 0; c < count; ++c) {
     if (slip_rate[c] >= 0.0) continue;
