@@ -16,15 +16,14 @@ inline Vec3 relative_contact_velocity(const Vec3& v_first, const Vec3& w_first, 
   return v_second - v_first - cross(lever_first * w_first + lever_second * w_second, unit_normal);
 }
 
-// The shear force of one contact this step: history rotated, elastic increment, friction cap.
-template <typename FrictionLaw>
-inline void update_shear(ContactState& state, const laws::LinearTangential& tangential, const FrictionLaw& friction,
-                         const Vec3& unit_normal, const Vec3& relative_velocity, double normal_force,
-                         double time_step) {
+// The elastic trial of one contact this step: history turned into the tangent plane, then the
+// spring loaded by the tangential displacement. Returns the tangential relative velocity.
+inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tangential, const Vec3& unit_normal,
+                          const Vec3& relative_velocity, double time_step) {
   const Vec3 tangential_velocity = relative_velocity - dot(relative_velocity, unit_normal) * unit_normal;
   laws::rotate_into_tangent_plane(state.shear_force, unit_normal);
   laws::add_elastic_increment(tangential, state.shear_force, tangential_velocity * time_step);
-  apply_friction(friction, state, {normal_force, tangential.stiffness, time_step, norm(tangential_velocity)});
+  return tangential_velocity;
 }
 
 // Contacts between their kinematics and their forces, as arrays for the friction law.
@@ -105,9 +104,8 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
         lever_second[k] = radius[j] - 0.5 * normal_overlap;
         const Vec3 relative_velocity = relative_contact_velocity(velocity[i], spin[i], lever_first[k], velocity[j],
                                                                  spin[j], lever_second[k], unit_normal);
-        const Vec3 tangential_velocity = relative_velocity - dot(relative_velocity, unit_normal) * unit_normal;
-        laws::rotate_into_tangent_plane(state[k].shear_force, unit_normal);
-        laws::add_elastic_increment(model.tangential, state[k].shear_force, tangential_velocity * time_step);
+        const Vec3 tangential_velocity =
+            elastic_trial(state[k], model.tangential, unit_normal, relative_velocity, time_step);
         const int c = batch.count++;
         batch.state[c] = &state[k];
         batch.pair[c] = k;
@@ -166,16 +164,14 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
       for (int axis = 0; axis < 3; ++axis) {
         for (int side = 0; side < 2; ++side) {
           const int w = wall_index(axis, side);
-          const double gap = side == 0 ? x[axis] - box.lower[axis] : box.upper[axis] - x[axis];
           ContactState& state = wall_states[6 * i + static_cast<std::size_t>(w)];
-          const double normal_overlap = r - gap;
-          if (normal_overlap <= 0.0) {
+          const WallContact contact = wall_contact(box, x, r, axis, side);
+          if (contact.normal_overlap <= 0.0) {
             state = ContactState{};
             continue;
           }
-          // Unit normal from the sphere towards the wall; the wall pushes back along -normal.
-          Vec3 unit_normal{};
-          unit_normal[axis] = side == 0 ? -1.0 : 1.0;
+          const double normal_overlap = contact.normal_overlap;
+          const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
           const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
           Vec3 force_on_sphere = -normal_force * unit_normal;
           if (frictional) {
@@ -185,8 +181,10 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
             wall_velocity[axis] = walls.velocity[w];
             const Vec3 relative_velocity = relative_contact_velocity(
                 particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
-            update_shear(state, model.tangential, model.wall_friction, unit_normal, relative_velocity, normal_force,
-                         time_step);
+            const Vec3 tangential_velocity =
+                elastic_trial(state, model.tangential, unit_normal, relative_velocity, time_step);
+            apply_friction(model.wall_friction, state,
+                           {normal_force, model.tangential.stiffness, time_step, norm(tangential_velocity)});
             // state.shear_force acts on the wall; the sphere feels the opposite.
             force_on_sphere -= state.shear_force;
             particles.torque[i] -= lever * cross(unit_normal, state.shear_force);

@@ -55,11 +55,10 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (int axis = 0; axis < 3; ++axis) {
       for (int side = 0; side < 2; ++side) {
-        const double gap = side == 0 ? p.position[i][axis] - box.lower[axis] : box.upper[axis] - p.position[i][axis];
-        const double normal_overlap = p.radius[i] - gap;
-        if (normal_overlap <= 0.0) continue;
-        Vec3 unit_normal{};  // sphere towards wall
-        unit_normal[axis] = side == 0 ? -1.0 : 1.0;
+        const WallContact contact = wall_contact(box, p.position[i], p.radius[i], axis, side);
+        if (contact.normal_overlap <= 0.0) continue;
+        const double gap = contact.gap, normal_overlap = contact.normal_overlap;
+        const Vec3& unit_normal = contact.unit_normal;
         const Vec3& shear = s.wall_states[6 * i + static_cast<std::size_t>(wall_index(axis, side))].shear_force;
         const double normal_force = laws::normal_force(s.model.wall_normal, normal_overlap);
         // The wall is the "second body": branch from the centre to the contact point on the wall plane.

@@ -18,6 +18,20 @@ struct WallLoads {
   void clear() { *this = WallLoads{}; }
 };
 
+// A sphere against one wall: where the wall is, whether they touch, and which way.
+struct WallContact {
+  double gap;             // m, from the centre to the wall plane (the lever to the contact point)
+  double normal_overlap;  // m, radius - gap; in contact when > 0
+  Vec3 unit_normal;       // from the sphere towards the wall
+};
+
+inline WallContact wall_contact(const Box& box, const Vec3& centre, double radius, int axis, int side) {
+  WallContact c{side == 0 ? centre[axis] - box.lower[axis] : box.upper[axis] - centre[axis], 0.0, {}};
+  c.normal_overlap = radius - c.gap;
+  c.unit_normal[axis] = side == 0 ? -1.0 : 1.0;
+  return c;
+}
+
 struct Walls {
   Box box;
   std::array<double, wall_count> velocity{};  // m/s along the wall's axis, in coordinates (not inward)
@@ -35,7 +49,6 @@ struct Walls {
     velocity[wall_index(axis, 0)] = inward_speed;
     velocity[wall_index(axis, 1)] = -inward_speed;
   }
-  double inward_speed(int axis) const { return velocity[wall_index(axis, 0)]; }
 
   void move(double time_step) {
     for (int axis = 0; axis < 3; ++axis) {
