@@ -1,10 +1,15 @@
 #include "creepdem/contact/forces.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <type_traits>
 
 #include "creepdem/simulation/parallel.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace creepdem {
 namespace {
@@ -31,10 +36,11 @@ template <int N>
 struct ContactBatch {
   int count = 0;
   std::array<ContactState*, N> state;
-  std::array<std::uint32_t, N> pair;
+  std::array<std::uint32_t, N> pair, first, second;
   std::array<Vec3, N> unit_normal;
   std::array<double, N> normal_force;      // N
   std::array<double, N> tangential_speed;  // m/s
+  std::array<double, N> lever_first, lever_second;  // m
 };
 
 // Contacts are handled in batches: kinematics and elastic trial, then the friction law over
@@ -50,10 +56,16 @@ inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::
 template <>
 inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
 
-// Phase 1: every listed pair's force and moment, into `out`, rows shared among threads.
-template <typename FrictionLaw>
-void pair_contributions(const Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                        const FrictionLaw& friction, double time_step, PairContributions& out) {
+// Where a pair's force goes. `per_pair`: into the pair's slots of PairContributions, rows
+// shared among threads, summed per sphere afterwards (gather_pair_forces). `direct`: straight
+// onto both spheres, one thread. Both sum each sphere's pairs in the same order (ascending
+// pair index: as second sphere first, then as first), so they give the same bits.
+enum class PairSink { per_pair, direct };
+
+// Every listed pair's force and moment, sent to `Sink`.
+template <PairSink Sink, typename FrictionLaw>
+void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+                 const FrictionLaw& friction, double time_step, PairContributions& out) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* partner = neighbours.partner().data();
   ContactState* state = neighbours.state().data();
@@ -61,13 +73,15 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
   const Vec3* velocity = particles.velocity.data();
   const Vec3* spin = particles.angular_velocity.data();
   const double* radius = particles.radius.data();
+  Vec3* force = particles.force.data();
+  Vec3* torque = particles.torque.data();
   Vec3* force_on_second = out.force_on_second.data();
   Vec3* normal_cross_shear = out.normal_cross_shear.data();
   double* lever_first = out.lever_first.data();
   double* lever_second = out.lever_second.data();
   const auto n = static_cast<std::int64_t>(particles.size());
 
-#pragma omp parallel if (n >= min_parallel_spheres)
+#pragma omp parallel if (Sink == PairSink::per_pair && n >= min_parallel_spheres)
   {
     constexpr int size = contact_batch<FrictionLaw>;
     ContactBatch<size> batch{};
@@ -76,8 +90,19 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
                            batch.count, model.tangential.stiffness, time_step);
       for (int c = 0; c < batch.count; ++c) {
         const Vec3 shear = batch.state[c]->shear_force;
-        force_on_second[batch.pair[c]] = batch.normal_force[c] * batch.unit_normal[c] + shear;
-        normal_cross_shear[batch.pair[c]] = cross(batch.unit_normal[c], shear);
+        const Vec3 on_second = batch.normal_force[c] * batch.unit_normal[c] + shear;
+        const Vec3 moment_arm_free = cross(batch.unit_normal[c], shear);
+        if constexpr (Sink == PairSink::per_pair) {
+          force_on_second[batch.pair[c]] = on_second;
+          normal_cross_shear[batch.pair[c]] = moment_arm_free;
+          lever_first[batch.pair[c]] = batch.lever_first[c];
+          lever_second[batch.pair[c]] = batch.lever_second[c];
+        } else {
+          force[batch.first[c]] -= on_second;
+          torque[batch.first[c]] -= batch.lever_first[c] * moment_arm_free;
+          force[batch.second[c]] += on_second;
+          torque[batch.second[c]] -= batch.lever_second[c] * moment_arm_free;
+        }
       }
       batch.count = 0;
     };
@@ -93,22 +118,25 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
         const double touch = ri + radius[j];
         if (distance_squared >= touch * touch) {
           state[k] = ContactState{};  // separated: the contact and its history end
-          force_on_second[k] = normal_cross_shear[k] = Vec3{};
+          if constexpr (Sink == PairSink::per_pair) force_on_second[k] = normal_cross_shear[k] = Vec3{};
           continue;
         }
         const double distance = std::sqrt(distance_squared);
         const Vec3 unit_normal = branch * (1.0 / distance);
         const double normal_overlap = touch - distance;
+        const int c = batch.count++;
         // Both lever arms end at the same contact point, mid-way through the overlap.
-        lever_first[k] = ri - 0.5 * normal_overlap;
-        lever_second[k] = radius[j] - 0.5 * normal_overlap;
-        const Vec3 relative_velocity = relative_contact_velocity(velocity[i], spin[i], lever_first[k], velocity[j],
-                                                                 spin[j], lever_second[k], unit_normal);
+        batch.lever_first[c] = ri - 0.5 * normal_overlap;
+        batch.lever_second[c] = radius[j] - 0.5 * normal_overlap;
+        const Vec3 relative_velocity = relative_contact_velocity(velocity[i], spin[i], batch.lever_first[c],
+                                                                 velocity[j], spin[j], batch.lever_second[c],
+                                                                 unit_normal);
         const Vec3 tangential_velocity =
             elastic_trial(state[k], model.tangential, unit_normal, relative_velocity, time_step);
-        const int c = batch.count++;
         batch.state[c] = &state[k];
         batch.pair[c] = k;
+        batch.first[c] = i;
+        batch.second[c] = j;
         batch.unit_normal[c] = unit_normal;
         batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
         batch.tangential_speed[c] = uses_tangential_speed<FrictionLaw> ? norm(tangential_velocity) : 0.0;
@@ -119,7 +147,8 @@ void pair_contributions(const Particles& particles, NeighbourList& neighbours, c
   }
 }
 
-// Phase 2: each sphere sums what its pairs give it, rows then columns, in pair order.
+// Phase 2 of PairSink::per_pair: each sphere sums what its pairs give it, in ascending pair
+// index (its column, then its row), as PairSink::direct does.
 void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, const PairContributions& in) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* column_start = neighbours.column_start().data();
@@ -129,14 +158,14 @@ void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, c
   for (std::int64_t s = 0; s < n; ++s) {
     const auto i = static_cast<std::size_t>(s);
     Vec3 force{}, torque{};
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      force -= in.force_on_second[k];
-      torque -= in.lever_first[k] * in.normal_cross_shear[k];
-    }
-    for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {
+    for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {  // pairs k below row i's
       const std::uint32_t k = column_pair[c];
       force += in.force_on_second[k];
       torque -= in.lever_second[k] * in.normal_cross_shear[k];
+    }
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      force -= in.force_on_second[k];
+      torque -= in.lever_first[k] * in.normal_cross_shear[k];
     }
     particles.force[i] = force;
     particles.torque[i] = torque;
@@ -206,30 +235,52 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
     }
 }
 
+// One thread, or too few spheres to share: the direct sink, which skips the per-pair arrays.
+bool forces_go_direct(std::int64_t spheres) {
+#ifdef _OPENMP
+  return omp_get_max_threads() == 1 || spheres < min_parallel_spheres;
+#else
+  (void)spheres;
+  return true;
+#endif
+}
+
+template <PairSink Sink>
+void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+                     double time_step, PairContributions& scratch) {
+  switch (model.friction) {
+    case laws::FrictionLawKind::coulomb:
+      pair_forces<Sink>(particles, neighbours, model, model.coulomb, time_step, scratch);
+      break;
+    case laws::FrictionLawKind::rate_process:
+      pair_forces<Sink>(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
+      break;
+    case laws::FrictionLawKind::rate_process_paper:
+      pair_forces<Sink>(particles, neighbours, model,
+                        laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
+                        scratch);
+      break;
+  }
+}
+
 }  // namespace
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
                             PairContributions& scratch) {
-  const std::size_t pairs = neighbours.pair_count();
-  scratch.force_on_second.resize(pairs);
-  scratch.normal_cross_shear.resize(pairs);
-  scratch.lever_first.resize(pairs);
-  scratch.lever_second.resize(pairs);
-  switch (model.friction) {
-    case laws::FrictionLawKind::coulomb:
-      pair_contributions(particles, neighbours, model, model.coulomb, time_step, scratch);
-      break;
-    case laws::FrictionLawKind::rate_process:
-      pair_contributions(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
-      break;
-    case laws::FrictionLawKind::rate_process_paper:
-      pair_contributions(particles, neighbours, model,
-                         laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
-                         scratch);
-      break;
+  if (forces_go_direct(static_cast<std::int64_t>(particles.size()))) {
+    std::fill(particles.force.begin(), particles.force.end(), Vec3{});
+    std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
+    all_pair_forces<PairSink::direct>(particles, neighbours, model, time_step, scratch);
+  } else {
+    const std::size_t pairs = neighbours.pair_count();
+    scratch.force_on_second.resize(pairs);
+    scratch.normal_cross_shear.resize(pairs);
+    scratch.lever_first.resize(pairs);
+    scratch.lever_second.resize(pairs);
+    all_pair_forces<PairSink::per_pair>(particles, neighbours, model, time_step, scratch);
+    gather_pair_forces(particles, neighbours, scratch);
   }
-  gather_pair_forces(particles, neighbours, scratch);
   walls.loads.clear();
   if (walls.enabled) {
     wall_states.resize(6 * particles.size());
