@@ -186,6 +186,21 @@ TEST(InlineExp, WithinTwoUlpOfLibm) {
   EXPECT_EQ(inline_exp(0.0), 1.0);
 }
 
+TEST(InlineExponential, PairMatchesLibmBothWays) {
+  // The slider's sinh and cosh come from e^u and e^-u of one series: each as good as libm's,
+  // 2 ulp = 4.4e-16 relative, over |u| <= 700.
+  double worst_plus = 0.0, worst_minus = 0.0;
+  for (double x = -700.0; x <= 700.0; x += 0.0137) {
+    const ExponentialPair e = inline_exp_pair(x);
+    worst_plus = std::max(worst_plus, std::abs(e.plus - std::exp(x)) / std::exp(x));
+    worst_minus = std::max(worst_minus, std::abs(e.minus - std::exp(-x)) / std::exp(-x));
+  }
+  EXPECT_LT(worst_plus, 4.5e-16);
+  EXPECT_LT(worst_minus, 4.5e-16);
+  EXPECT_EQ(inline_exp_pair(0.0).plus, 1.0);
+  EXPECT_EQ(inline_exp_pair(0.0).minus, 1.0);
+}
+
 TEST(EyringSlider, BatchEqualsOneContactAtATime) {
   // The vectorised batch and the scalar solve implement one equation: they agree to round-off
   // on slow creep, fast sliding and unloaded contacts alike.

@@ -62,6 +62,28 @@ inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
 // pair index: as second sphere first, then as first), so they give the same bits.
 enum class PairSink { per_pair, direct };
 
+// The first sphere's sums over its row, kept in registers while the row lasts: the same
+// additions in the same order as through memory, without a store and reload per pair. Its
+// pairs' second spheres all have higher indices, so nothing else writes it meanwhile.
+struct RowSum {
+  static constexpr std::uint32_t none = ~std::uint32_t{0};
+  std::uint32_t sphere = none;
+  Vec3 force, torque;
+
+  void store(Vec3* forces, Vec3* torques) const {
+    if (sphere == none) return;
+    forces[sphere] = force;
+    torques[sphere] = torque;
+  }
+  void load(std::uint32_t first, Vec3* forces, Vec3* torques) {
+    if (first == sphere) return;
+    store(forces, torques);
+    sphere = first;
+    force = forces[first];
+    torque = torques[first];
+  }
+};
+
 // Every listed pair's force and moment, sent to `Sink`.
 template <PairSink Sink, typename FrictionLaw>
 void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
@@ -85,6 +107,7 @@ void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::Co
   {
     constexpr int size = contact_batch<FrictionLaw>;
     ContactBatch<size> batch{};
+    RowSum row_sum;
     const auto resolve_batch = [&] {
       apply_friction_batch(friction, batch.state.data(), batch.normal_force.data(), batch.tangential_speed.data(),
                            batch.count, model.tangential.stiffness, time_step);
@@ -98,8 +121,9 @@ void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::Co
           lever_first[batch.pair[c]] = batch.lever_first[c];
           lever_second[batch.pair[c]] = batch.lever_second[c];
         } else {
-          force[batch.first[c]] -= on_second;
-          torque[batch.first[c]] -= batch.lever_first[c] * moment_arm_free;
+          row_sum.load(batch.first[c], force, torque);
+          row_sum.force -= on_second;
+          row_sum.torque -= batch.lever_first[c] * moment_arm_free;
           force[batch.second[c]] += on_second;
           torque[batch.second[c]] -= batch.lever_second[c] * moment_arm_free;
         }
@@ -144,6 +168,7 @@ void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::Co
       }
     }
     resolve_batch();
+    if constexpr (Sink == PairSink::direct) row_sum.store(force, torque);
   }
 }
 

@@ -88,9 +88,9 @@ inline SlowCreepStep slow_creep_step(double trial, double normal_force, double s
   // Beyond 700 sinh would overflow; such a contact is no slow creeper anyway.
   const double u0 = trial * inverse_b_fn;
   const double u = u0 < 700.0 ? u0 : 700.0;
-  // exp(u) and exp(-u) are independent, so they overlap; sinh and cosh need no division.
-  const double e_plus = inline_exp(u), e_minus = inline_exp(-u);
-  const double sinh_u = 0.5 * (e_plus - e_minus), cosh_u = 0.5 * (e_plus + e_minus);
+  // exp(u) and exp(-u) from one series; sinh and cosh need no division.
+  const ExponentialPair e = inline_exp_pair(u);
+  const double sinh_u = 0.5 * (e.plus - e.minus), cosh_u = 0.5 * (e.plus + e.minus);
   const double relative_spring = spring * cosh_u * inverse_b_fn;
   const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
   const bool solved = (trial > 0.0) & (relative_spring <= slider_converged_step) &
@@ -112,9 +112,9 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   double u = trial * (trial * inverse_product);  // T/(B Fn), rounded as in slow_creep_step
   double sinh_u = 0.0, cosh_u = 0.0;
   const auto hyperbolic_at = [&](double value) {
-    const double e_plus = inline_exp(value), e_minus = inline_exp(-value);
-    sinh_u = 0.5 * (e_plus - e_minus);
-    cosh_u = 0.5 * (e_plus + e_minus);
+    const ExponentialPair e = inline_exp_pair(value);
+    sinh_u = 0.5 * (e.plus - e.minus);
+    cosh_u = 0.5 * (e.plus + e.minus);
   };
   hyperbolic_at(std::min(u, 700.0));  // the clipped value still shows when the second bound is lower
   if (spring * sinh_u > trial) {      // past asinh(T/spring): start there instead
