@@ -221,7 +221,9 @@ void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& w
           ContactState& state = wall_states[6 * i + static_cast<std::size_t>(w)];
           const WallContact contact = wall_contact(box, x, r, axis, side);
           if (contact.normal_overlap <= 0.0) {
-            state = ContactState{};
+            // Apart: the history ends. Frictionless walls never write one, and most spheres
+            // touch no wall, so the 48-byte store is skipped where there is nothing to clear.
+            if (frictional && state != ContactState{}) state = ContactState{};
             continue;
           }
           const double normal_overlap = contact.normal_overlap;

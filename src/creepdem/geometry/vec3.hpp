@@ -7,6 +7,8 @@ namespace creepdem {
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
 
+  constexpr bool operator==(const Vec3&) const = default;
+
   constexpr double& operator[](int axis) { return axis == 0 ? x : (axis == 1 ? y : z); }
   constexpr double operator[](int axis) const { return axis == 0 ? x : (axis == 1 ? y : z); }
 

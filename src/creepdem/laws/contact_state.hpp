@@ -9,6 +9,8 @@ struct ContactState {
   double accumulated_slip = 0;  // m, total frictional slip since the contact formed
   double sliding_speed = 0;     // m/s, frictional slip rate over the last step
   double tangential_speed = 0;  // m/s, relative tangential speed of the contact point last step
+
+  bool operator==(const ContactState&) const = default;
 };
 
 }  // namespace creepdem
