@@ -98,8 +98,10 @@ void BM_Growth(benchmark::State& state) {
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
   const long steps = state.range(1);
+  const long builds_before = s.neighbours.build_count();
+  long steps_run = 0;
   for (auto _ : state)
-    for (long k = 0; k < steps; ++k) {
+    for (long k = 0; k < steps; ++k, ++steps_run) {
       apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
       s.step();
     }
@@ -107,6 +109,9 @@ void BM_Growth(benchmark::State& state) {
       static_cast<double>(s.particles.size()) * static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(s.particles.size());
   state.counters["bytes_per_sphere"] = static_cast<double>(s.memory_bytes()) / static_cast<double>(s.particles.size());
+  // List rebuilds per 1000 steps: the tiles' seams are not in equilibrium at first.
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(s.neighbours.build_count() - builds_before) / static_cast<double>(steps_run);
 }
 BENCHMARK(BM_Growth)
     ->Args({1, 1000})
