@@ -1,6 +1,7 @@
 add_library(creepdem
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
+  creepdem/laws/rate_process_batch.cpp
   creepdem/walls/servo.cpp
   creepdem/simulation/system.cpp
   creepdem/measure/measurements.cpp
@@ -23,4 +24,6 @@ target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}"
 # them sqrt inlines, dead math vanishes, and branch-free selects can vectorise (the slider's
 # batch loop). No value changes: these flags permit no reassociation or other value-changing
 # rewrite (unlike -ffast-math).
-target_compile_options(creepdem PRIVATE -fno-math-errno -fno-trapping-math)
+# -ffp-contract=off: no fused multiply-add unless written, so the vector clones of the slider
+# batch (AVX-512 brings FMA) round exactly as the baseline build does (g++ contracts by default).
+target_compile_options(creepdem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

@@ -174,18 +174,6 @@ TEST(PaperMode, StickUntilInitialFrictionThenRateDependentCap) {
 namespace creepdem::laws {
 namespace {
 
-TEST(InlineExp, WithinTwoUlpOfLibm) {
-  // The slider's exponential must be as good as libm's over the range the slider uses
-  // (|u| <= 700): 2 ulp = 4.4e-16 relative.
-  double worst = 0.0;
-  for (double x = -700.0; x <= 700.0; x += 0.0137) {
-    const double expected = std::exp(x);
-    worst = std::max(worst, std::abs(inline_exp(x) - expected) / expected);
-  }
-  EXPECT_LT(worst, 4.5e-16);
-  EXPECT_EQ(inline_exp(0.0), 1.0);
-}
-
 TEST(InlineExponential, PairMatchesLibmBothWays) {
   // The slider's sinh and cosh come from e^u and e^-u of one series: each as good as libm's,
   // 2 ulp = 4.4e-16 relative, over |u| <= 700.
@@ -201,27 +189,27 @@ TEST(InlineExponential, PairMatchesLibmBothWays) {
   EXPECT_EQ(inline_exp_pair(0.0).minus, 1.0);
 }
 
-TEST(EyringSlider, BatchEqualsOneContactAtATime) {
-  // The vectorised batch and the scalar solve implement one equation: they agree to round-off
-  // on slow creep, fast sliding and unloaded contacts alike.
+TEST(EyringSlider, BatchClonesGiveTheScalarBits) {
+  // The batch runs as the widest vector clone this CPU has (AVX-512, AVX2 or SSE2); the
+  // one-contact path below is compiled for the x86-64 baseline only. The same IEEE operations
+  // in a different width must give the same bits, or results would depend on the machine.
   const EyringSlider law{RateProcess::from(RateProcessInputs{})};
-  constexpr int count = 24;
+  constexpr int count = slider_batch;
   ContactState one[count], many[count];
   ContactState* pointers[count];
   double normal[count], speed[count];
   for (int c = 0; c < count; ++c) {
-    normal[c] = 0.2 + 0.15 * c;
+    normal[c] = 0.1 + 0.37 * c;
     speed[c] = 0.0;
-    const double mu = c == 0 ? 0.0 : 0.05 * c;  // up to 1.15: from creep to fast sliding
-    one[c].shear_force = many[c].shear_force = {mu * normal[c], -0.3 * mu * normal[c], 0};
+    const double mu = 0.035 * c;  // 0 to 1.09: unloaded, slow creep, Newton's fast sliding
+    one[c].shear_force = many[c].shear_force = {0.8 * mu * normal[c], -0.6 * mu * normal[c], 1e-3 * mu};
     pointers[c] = &many[c];
   }
   const double ks = 1e6, dt = 4.33e-7;
   apply_friction_batch(law, pointers, normal, speed, count, ks, dt);
   for (int c = 0; c < count; ++c) {
     apply_friction(law, one[c], {normal[c], ks, dt, 0.0});
-    EXPECT_NEAR(norm(many[c].shear_force), norm(one[c].shear_force), 1e-15 * normal[c]) << c;
-    EXPECT_NEAR(many[c].sliding_speed, one[c].sliding_speed, 1e-13 * std::max(one[c].sliding_speed, 1e-300)) << c;
+    EXPECT_EQ(many[c], one[c]) << c;
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// e^x written out, so that it inlines into the contact loop. A call to libm's exp is opaque to
-// the compiler, and the x86-64 calling convention makes every vector register caller-saved:
-// each call would push the pair loop's positions and force accumulators to the stack.
+// e^x and e^-x written out, so that they inline into the contact loop. A call to libm's exp
+// is opaque to the compiler, and the x86-64 calling convention makes every vector register
+// caller-saved: each call would push the pair loop's positions and force accumulators to the
+// stack.
 // Accuracy: within 2 ulp of the correctly rounded value for |x| <= 708 (tested against std::exp).
 // Beyond that range the result is wrong: callers clip x.
 #include <bit>
@@ -41,30 +42,9 @@ inline double inverse_power_of_two(double shifted) {
 
 }  // namespace detail
 
-inline double inline_exp(double x) {
-  const detail::ReducedArgument a = detail::reduce(x);
-  const double r = a.r;
-  // Taylor series of e^r to r^13: the first term left out, r^14/14!, is below 5e-18.
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
-  return p * detail::power_of_two(a.shifted);
-}
-
 // e^x and e^-x for the price of one: the same series split into even and odd parts,
 // e^r = E(r^2) + r O(r^2) and e^-r = E - r O, each part half as long. e^-r >= 0.7, so the
-// difference loses nothing. Same accuracy as inline_exp, for |x| <= 708.
+// difference loses nothing.
 struct ExponentialPair {
   double plus, minus;  // e^x, e^-x
 };

@@ -147,37 +147,12 @@ inline bool apply_friction(const EyringSlider& law, ContactState& state, const F
 
 // The slider over a batch of contacts. Most contacts creep slowly and take the one-step
 // solution; that part is a loop of plain arithmetic (inline exp, selects), which the compiler
-// vectorises. Contacts outside it are solved one by one by solve_slider_slip.
+// vectorises. Contacts outside it are solved one by one by solve_slider_slip. Defined in
+// rate_process_batch.cpp, compiled for several vector widths and picked at run time.
 inline constexpr int slider_batch = 32;
 
-inline void apply_friction_batch(const EyringSlider& law, ContactState* const* states, const double* normal_force,
-                                 const double* /*tangential_speed*/, int count, double tangential_stiffness,
-                                 double time_step) {
-  const double spring = tangential_stiffness * law.rate.rate_prefactor * time_step;
-  double trial[slider_batch], force_scale[slider_batch], slip_rate[slider_batch];
-  for (int c = 0; c < count; ++c) trial[c] = norm(states[c]->shear_force);
-  for (int c = 0; c < count; ++c) {
-    const SlowCreepStep quick = slow_creep_step(trial[c], normal_force[c], spring, law.rate);
-    force_scale[c] = quick.force_scale;
-    slip_rate[c] = quick.slip_rate;  // -1: not solved yet
-  }
-  for (int c = 0; c < count; ++c) {
-    if (slip_rate[c] >= 0.0) continue;
-    if (trial[c] == 0.0 || time_step <= 0.0) {  // nothing to relax, or no time to do it in
-      slip_rate[c] = 0.0;
-      continue;
-    }
-    const SliderSolution s = solve_slider_slip(trial[c], normal_force[c], tangential_stiffness, time_step, law.rate);
-    force_scale[c] = s.force_scale;
-    slip_rate[c] = s.slip_rate;
-  }
-  for (int c = 0; c < count; ++c) {
-    ContactState& state = *states[c];
-    state.shear_force *= force_scale[c];
-    state.accumulated_slip += slip_rate[c] * time_step;
-    state.sliding_speed = slip_rate[c];
-  }
-}
+void apply_friction_batch(const EyringSlider& law, ContactState* const* states, const double* normal_force,
+                          const double* tangential_speed, int count, double tangential_stiffness, double time_step);
 
 // ---- Paper mode: Coulomb cap with mu(sdot), sdot the contact's tangential speed last step. ----
 struct RateProcessPaper {
