@@ -15,6 +15,12 @@ fig8: log axial strain against log time since the start of triaxial compression.
 
 peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
 peak_deviator_stress), the axial strain there, and the largest dilatancy rate -dev/de1.
+
+  /usr/bin/python3 python/plot_kwok2010.py creep RUN [RUN ...] [--stage creep]
+
+creep: per stage named creep (or --stage), the axial strains, the first and last windowed strain rates and the
+log-log slope m of rate against time since the stage start (over all windows and over the
+last decade of time).
 """
 import argparse
 import sys
@@ -127,15 +133,49 @@ def peak(runs):
               f"at e1 = {100 * e1[k]:.3g} %; largest -dev/de1 = {rate.max() if rate.size else float('nan'):.3g}")
 
 
+def creep_slope(time, rate):
+    """Least-squares slope m of log(rate) against log(time): rate ~ t^m (the paper's Fig. 7)."""
+    keep = (time > 0) & (rate > 0)
+    if np.count_nonzero(keep) < 2:
+        return float("nan")
+    return float(np.polyfit(np.log10(time[keep]), np.log10(rate[keep]), 1)[0])
+
+
+def creep(runs, stage_name):
+    """Per creep stage: strains, first and last windowed rates, and the slope m of log rate vs log time."""
+    for run in runs:
+        for row in run.stages:
+            if row["name"] != stage_name:
+                continue
+            index = int(row["stage"])
+            windows = run.rates["stage"] == index
+            t = run.rates["time_in_stage_s"][windows]
+            rate = run.rates["axial_strain_rate_per_s"][windows]
+            rows = run.rows(index)
+            e1 = run.series["axial_strain"][rows]
+            if t.size == 0 or e1.size == 0:
+                print(f"{run.name}: stage {index} '{row['name']}': no creep-rate windows")
+                continue
+            last_decade = t >= t[-1] / 10
+            print(f"{run.name}: stage {index} '{row['name']}': {float(row['duration_s']):.4g} s, e1 {100 * e1[0]:.4g} % to "
+                  f"{100 * e1[-1]:.4g} %; rate {rate[0]:.3g} /s at {t[0]:.3g} s, {rate[-1]:.3g} /s at {t[-1]:.3g} s; "
+                  f"m = {creep_slope(t, rate):.3f} over all windows, {creep_slope(t[last_decade], rate[last_decade]):.3f} "
+                  f"over the last decade")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("figure", choices=sorted(FIGURES) + ["peak"])
+    parser.add_argument("figure", choices=sorted(FIGURES) + ["peak", "creep"])
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
     parser.add_argument("--out", help="PNG file to write (figures)")
     parser.add_argument("--qmax", type=float, default=None, help="fig6: peak deviator stress qmax, Pa")
+    parser.add_argument("--stage", default="creep", help="creep: name of the creep stages (default: creep)")
     args = parser.parse_args(argv)
     if args.figure == "peak":
         peak([Run(folder) for folder in args.runs])
+        return
+    if args.figure == "creep":
+        creep([Run(folder) for folder in args.runs], args.stage)
         return
     if not args.out:
         parser.error(f"{args.figure} needs --out FILE.png")

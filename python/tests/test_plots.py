@@ -4,6 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -46,3 +47,17 @@ def test_peak_reports_qmax(small_run, capsys):
     plot_kwok2010.main(["peak", str(small_run)])
     out = capsys.readouterr().out
     assert "qmax = " in out and "largest -dev/de1" in out
+
+
+def test_creep_slope_recovers_a_power_law():
+    # rate = 3e-3 t^-0.8 exactly: the log-log fit returns m = -0.8 to round-off.
+    t = np.logspace(-4, 0, 30)
+    assert plot_kwok2010.creep_slope(t, 3e-3 * t ** -0.8) == pytest.approx(-0.8, abs=1e-12)
+
+
+def test_creep_reports_a_decelerating_slope(small_run, capsys):
+    plot_kwok2010.main(["creep", str(small_run)])
+    out = capsys.readouterr().out
+    assert "stage 2 'creep'" in out
+    m = float(out.split("m = ")[1].split()[0])
+    assert m < -0.3  # primary creep decelerates (the paper: -0.8 to -1)
