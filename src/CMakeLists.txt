@@ -1,6 +1,7 @@
 add_library(creepdem
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
+  creepdem/contact/wall_neighbours.cpp
   creepdem/laws/rate_process_batch.cpp
   creepdem/walls/servo.cpp
   creepdem/simulation/system.cpp

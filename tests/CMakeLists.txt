@@ -6,6 +6,7 @@ add_executable(creepdem_tests
   test_tangential.cpp
   test_conservation.cpp
   test_neighbour_list.cpp
+  test_wall_neighbours.cpp
   test_stress.cpp
   test_scenario.cpp
   test_sphere_file.cpp

@@ -198,68 +198,64 @@ void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, c
 }
 
 // Wall loads are summed per block of this many spheres, then over blocks in order: a fixed
-// order whatever the thread count.
+// grouping, kept from when this loop ran in parallel over blocks, so results stay as they were.
 constexpr std::size_t wall_block = 512;
 
-void sphere_wall_forces(Particles& particles, Walls& walls, WallContactStates& wall_states,
-                        const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+// Sphere-wall contacts of the spheres near each wall, wall by wall: each sphere still takes its
+// walls in ascending order, after its pairs. A few hundred contacts: one thread does them.
+void sphere_wall_forces(Particles& particles, Walls& walls, const WallNeighbours& near_walls,
+                        WallContactStates& wall_states, const laws::ContactModel& model, double time_step) {
   const bool frictional = model.wall_friction.friction_coefficient > 0.0;
-  const std::size_t n = particles.size();
   const Box box = walls.box;
-  const auto blocks = static_cast<std::int64_t>((n + wall_block - 1) / wall_block);
-  scratch.wall_chunk_loads.assign(static_cast<std::size_t>(blocks), WallLoads{});
-#pragma omp parallel for schedule(static, 1) if (static_cast<std::int64_t>(n) >= min_parallel_spheres)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    WallLoads loads;  // local, stored once: neighbouring blocks share cache lines
-    const std::size_t end = std::min(n, static_cast<std::size_t>(b + 1) * wall_block);
-    for (std::size_t i = static_cast<std::size_t>(b) * wall_block; i < end; ++i) {
-      const Vec3& x = particles.position[i];
-      const double r = particles.radius[i];
-      for (int axis = 0; axis < 3; ++axis) {
-        for (int side = 0; side < 2; ++side) {
-          const int w = wall_index(axis, side);
-          ContactState& state = wall_states[6 * i + static_cast<std::size_t>(w)];
-          const WallContact contact = wall_contact(box, x, r, axis, side);
-          if (contact.normal_overlap <= 0.0) {
-            // Apart: the history ends. Frictionless walls never write one, and most spheres
-            // touch no wall, so the 48-byte store is skipped where there is nothing to clear.
-            if (frictional && state != ContactState{}) state = ContactState{};
-            continue;
-          }
-          const double normal_overlap = contact.normal_overlap;
-          const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
-          const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
-          Vec3 force_on_sphere = -normal_force * unit_normal;
-          if (frictional) {
-            // Lever to the contact point on the wall plane; the wall moves only along its normal.
-            const double lever = r - normal_overlap;
-            Vec3 wall_velocity{};
-            wall_velocity[axis] = walls.velocity[w];
-            const Vec3 relative_velocity = relative_contact_velocity(
-                particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
-            const Vec3 tangential_velocity =
-                elastic_trial(state, model.tangential, unit_normal, relative_velocity, time_step);
-            apply_friction(model.wall_friction, state,
-                           {normal_force, model.tangential.stiffness, time_step, norm(tangential_velocity)});
-            // state.shear_force acts on the wall; the sphere feels the opposite.
-            force_on_sphere -= state.shear_force;
-            particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
-          }
-          particles.force[i] += force_on_sphere;
-          loads.normal_force[w] += normal_force;
-          loads.stiffness[w] += model.wall_normal.stiffness;
-          ++loads.contact_count[w];
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      const int w = wall_index(axis, side);
+      const auto wall = static_cast<std::size_t>(w);
+      double block_force = 0.0, block_stiffness = 0.0;
+      std::size_t block = 0;
+      const auto close_block = [&] {
+        walls.loads.normal_force[wall] += block_force;
+        walls.loads.stiffness[wall] += block_stiffness;
+        block_force = block_stiffness = 0.0;
+      };
+      for (const std::uint32_t i : near_walls.spheres_near(w)) {
+        ContactState& state = wall_states[6 * i + wall];
+        const WallContact contact = wall_contact(box, particles.position[i], particles.radius[i], axis, side);
+        if (contact.normal_overlap <= 0.0) {
+          state = ContactState{};  // apart: the history ends
+          continue;
         }
+        if (i / wall_block != block) {
+          close_block();
+          block = i / wall_block;
+        }
+        const double normal_overlap = contact.normal_overlap;
+        const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
+        const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
+        Vec3 force_on_sphere = -normal_force * unit_normal;
+        if (frictional) {
+          // Lever to the contact point on the wall plane; the wall moves only along its normal.
+          const double lever = particles.radius[i] - normal_overlap;
+          Vec3 wall_velocity{};
+          wall_velocity[axis] = walls.velocity[wall];
+          const Vec3 relative_velocity = relative_contact_velocity(
+              particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
+          const Vec3 tangential_velocity =
+              elastic_trial(state, model.tangential, unit_normal, relative_velocity, time_step);
+          apply_friction(model.wall_friction, state,
+                         {normal_force, model.tangential.stiffness, time_step, norm(tangential_velocity)});
+          // state.shear_force acts on the wall; the sphere feels the opposite.
+          force_on_sphere -= state.shear_force;
+          particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
+        }
+        particles.force[i] += force_on_sphere;
+        block_force += normal_force;
+        block_stiffness += model.wall_normal.stiffness;
+        ++walls.loads.contact_count[wall];
       }
+      close_block();
     }
-    scratch.wall_chunk_loads[static_cast<std::size_t>(b)] = loads;
   }
-  for (const WallLoads& block : scratch.wall_chunk_loads)
-    for (int w = 0; w < wall_count; ++w) {
-      walls.loads.normal_force[w] += block.normal_force[w];
-      walls.loads.stiffness[w] += block.stiffness[w];
-      walls.loads.contact_count[w] += block.contact_count[w];
-    }
 }
 
 // One thread, or too few spheres to share: the direct sink, which skips the per-pair arrays.
@@ -293,8 +289,8 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
 }  // namespace
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch) {
+                            const WallNeighbours& near_walls, WallContactStates& wall_states,
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
   if (forces_go_direct(static_cast<std::int64_t>(particles.size()))) {
     std::fill(particles.force.begin(), particles.force.end(), Vec3{});
     std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
@@ -311,7 +307,7 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
   walls.loads.clear();
   if (walls.enabled) {
     wall_states.resize(6 * particles.size());
-    sphere_wall_forces(particles, walls, wall_states, model, time_step, scratch);
+    sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step);
   }
 }
 

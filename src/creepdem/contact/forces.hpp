@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "creepdem/contact/neighbour_list.hpp"
+#include "creepdem/contact/wall_neighbours.hpp"
 #include "creepdem/laws/registry.hpp"
 #include "creepdem/particles/particles.hpp"
 #include "creepdem/walls/walls.hpp"
@@ -20,14 +21,14 @@ struct PairContributions {
   std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
   std::vector<Vec3> normal_cross_shear;  // N, n x Fs; moment on a sphere = -lever * this
   std::vector<double> lever_first, lever_second;  // m
-  std::vector<WallLoads> wall_chunk_loads;        // wall loads per fixed block of spheres
 };
 
-// Refills particles.force, particles.torque and walls.loads for the current positions;
+// Refills particles.force, particles.torque and walls.loads for the current positions (sphere-
+// wall contacts only for the spheres `near_walls` lists);
 // tangential increments use the current (mid-step) velocities over `time_step`. Runs on the
 // OpenMP threads available; results do not depend on their number.
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch);
+                            const WallNeighbours& near_walls, WallContactStates& wall_states,
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch);
 
 }  // namespace creepdem

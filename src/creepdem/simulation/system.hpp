@@ -2,6 +2,7 @@
 // The DEM system: spheres, walls, contacts and the clock, advanced one step at a time.
 #include "creepdem/contact/forces.hpp"
 #include "creepdem/contact/neighbour_list.hpp"
+#include "creepdem/contact/wall_neighbours.hpp"
 #include "creepdem/laws/registry.hpp"
 #include "creepdem/particles/particles.hpp"
 #include "creepdem/walls/walls.hpp"
@@ -13,6 +14,7 @@ struct System {
   Walls walls;
   laws::ContactModel model;
   NeighbourList neighbours;
+  WallNeighbours near_walls;  // per wall, the spheres within a skin of it
   WallContactStates wall_states;
   PairContributions pair_scratch;  // per-pair force workspace, reused every step
   double time_step = 0.0;  // s
@@ -26,6 +28,10 @@ struct System {
 
   // Advances one time step. Wall velocities must already be set for this step.
   void step();
+
+  // Rebuilds the neighbour list and the spheres near walls when motion since their last
+  // build requires it.
+  void update_neighbours();
 
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;
