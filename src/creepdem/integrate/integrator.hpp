@@ -10,8 +10,9 @@
 namespace creepdem {
 
 // One component of the damped force: the damping opposes the motion, never reverses the load.
+// The sign as arithmetic, not branches: velocity signs are random, so branches mispredict.
 inline double damped(double load, double speed, double damping) {
-  const double sign = speed > 0.0 ? 1.0 : (speed < 0.0 ? -1.0 : 0.0);
+  const double sign = static_cast<double>(speed > 0.0) - static_cast<double>(speed < 0.0);
   return load - damping * std::abs(load) * sign;
 }
 
@@ -26,10 +27,12 @@ inline void kick(Particles& particles, double half_step, double damping) {
     Vec3& w = particles.angular_velocity[i];
     const Vec3& f = particles.force[i];
     const Vec3& t = particles.torque[i];
-    for (int c = 0; c < 3; ++c) {
-      v[c] += a * damped(f[c], v[c], damping);
-      w[c] += b * damped(t[c], w[c], damping);
-    }
+    v.x += a * damped(f.x, v.x, damping);
+    v.y += a * damped(f.y, v.y, damping);
+    v.z += a * damped(f.z, v.z, damping);
+    w.x += b * damped(t.x, w.x, damping);
+    w.y += b * damped(t.y, w.y, damping);
+    w.z += b * damped(t.z, w.z, damping);
   }
 }
 
