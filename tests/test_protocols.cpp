@@ -116,6 +116,28 @@ TEST(Protocols, CreepAtLowStressRatioDecelerates) {
   fs::remove_all(run.folder);
 }
 
+TEST(Protocols, HigherActivationEnergyCreepsLess) {
+  // Fig. 12: the same sample and test with dF raised from 105 to 140 kJ/mol. Each contact then
+  // needs B * 35000/(R T) = 0.41 more friction for the same slip rate, so at the same q fewer
+  // contacts are near sliding and the assembly creeps less. Seeds 7, 8, 9 gave creep-strain
+  // ratios 0.43, 0.19 and 0.25; 0.6 leaves room for round-off to move the small sample.
+  const SmallRun low = run_small("fig12_creep_dF105");
+  const SmallRun high = run_small("fig12_creep_dF140");
+  const auto creep_strain = [](const SmallRun& run) {
+    EXPECT_EQ(run.stages[2].outcome.end, StageEnd::duration_elapsed);
+    return run.stages[2].outcome.last.axial_strain - run.stages[2].outcome.first.axial_strain;
+  };
+  EXPECT_GT(creep_strain(high), 0.0);
+  EXPECT_LT(creep_strain(high), 0.6 * creep_strain(low));
+  // Both decelerate: primary creep, whatever the activation energy.
+  for (const SmallRun* run : {&low, &high}) {
+    const auto& rates = run->stages[2].outcome.rates;
+    ASSERT_GT(rates.size(), 10u);
+    EXPECT_LT(rates.back().rate, 0.2 * rates.front().rate);
+    fs::remove_all(run->folder);
+  }
+}
+
 TEST(Protocols, RateIndependentStrengthRisesWithFrictionAndDenseSamplesDilate) {
   double peak[3];
   const char* names[3] = {"triaxial_coulomb_mu0", "triaxial_coulomb_mu05", "triaxial_coulomb_mu09"};
