@@ -55,6 +55,10 @@ template <typename FrictionLaw>
 inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
 template <>
 inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
+// Paper mode calls libm's asinh per sliding contact: batched, the calls happen in a loop of
+// their own and do not force the pair loop's registers to the stack (same results).
+template <>
+inline constexpr int contact_batch<laws::RateProcessPaper> = 32;
 
 // Where a pair's force goes. `per_pair`: into the pair's slots of PairContributions, rows
 // shared among threads, summed per sphere afterwards (gather_pair_forces). `direct`: straight
