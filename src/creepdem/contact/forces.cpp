@@ -118,18 +118,18 @@ void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::Co
       for (int c = 0; c < batch.count; ++c) {
         const Vec3 shear = batch.state[c]->shear_force;
         const Vec3 on_second = batch.normal_force[c] * batch.unit_normal[c] + shear;
-        const Vec3 moment_arm_free = cross(batch.unit_normal[c], shear);
+        const Vec3 moment_per_lever = cross(batch.unit_normal[c], shear);  // n x Fs: moment = -lever * this
         if constexpr (Sink == PairSink::per_pair) {
           force_on_second[batch.pair[c]] = on_second;
-          normal_cross_shear[batch.pair[c]] = moment_arm_free;
+          normal_cross_shear[batch.pair[c]] = moment_per_lever;
           lever_first[batch.pair[c]] = batch.lever_first[c];
           lever_second[batch.pair[c]] = batch.lever_second[c];
         } else {
           row_sum.load(batch.first[c], force, torque);
           row_sum.force -= on_second;
-          row_sum.torque -= batch.lever_first[c] * moment_arm_free;
+          row_sum.torque -= batch.lever_first[c] * moment_per_lever;
           force[batch.second[c]] += on_second;
-          torque[batch.second[c]] -= batch.lever_second[c] * moment_arm_free;
+          torque[batch.second[c]] -= batch.lever_second[c] * moment_per_lever;
         }
       }
       batch.count = 0;
