@@ -4,6 +4,7 @@ add_library(creepdem
   creepdem/contact/wall_neighbours.cpp
   creepdem/laws/rate_process_batch.cpp
   creepdem/walls/servo.cpp
+  creepdem/integrate/integrator.cpp
   creepdem/simulation/system.cpp
   creepdem/measure/measurements.cpp
   creepdem/protocol/sample_generation.cpp

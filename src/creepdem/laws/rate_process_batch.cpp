@@ -1,16 +1,8 @@
-// The Eyring slider over a batch of contacts, compiled three times: for AVX-512, AVX2 and
-// the x86-64 baseline (SSE2), the one used chosen at load time by what the CPU has. The three
-// run the same IEEE operations, only more lanes at once: no FMA (not enabled by these
-// targets, and -ffp-contract=off under -std=c++20), no reassociation, so the bits are the same
-// whichever runs (the build machine does not matter; tests/test_rate_process.cpp checks the
-// batch against the scalar path bit for bit).
+// The Eyring slider over a batch of contacts, compiled as vector clones
+// (simulation/vector_clones.hpp): the same bits on every CPU, more lanes where it has them.
+// tests/test_rate_process.cpp checks the batch against the scalar path bit for bit.
 #include "creepdem/laws/rate_process.hpp"
-
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CREEPDEM_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CREEPDEM_VECTOR_CLONES
-#endif
+#include "creepdem/simulation/vector_clones.hpp"
 
 namespace creepdem::laws {
 
