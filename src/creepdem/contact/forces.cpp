@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "creepdem/simulation/parallel.hpp"
+#include "creepdem/simulation/vector_clones.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -90,7 +91,7 @@ struct RowSum {
 
 // Every listed pair's force and moment, sent to `Sink`.
 template <PairSink Sink, typename FrictionLaw>
-void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                  const FrictionLaw& friction, double time_step, PairContributions& out) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* partner = neighbours.partner().data();
