@@ -163,9 +163,12 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
         const Vec3 tangential_velocity =
             elastic_trial(state[k], model.tangential, unit_normal, relative_velocity, time_step);
         batch.state[c] = &state[k];
-        batch.pair[c] = k;
-        batch.first[c] = i;
-        batch.second[c] = j;
+        if constexpr (Sink == PairSink::per_pair) {  // each sink stores only what it reads back
+          batch.pair[c] = k;
+        } else {
+          batch.first[c] = i;
+          batch.second[c] = j;
+        }
         batch.unit_normal[c] = unit_normal;
         batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
         batch.tangential_speed[c] = uses_tangential_speed<FrictionLaw> ? norm(tangential_velocity) : 0.0;
