@@ -122,37 +122,40 @@ BENCHMARK(BM_Growth)
     ->ReportAggregatesOnly(true);
 
 // The slider's friction step alone, over the contacts of the platen-compression packing
-// (their normal forces and mobilised friction after 200 steps), in batches of slider_batch as
-// the force loop calls it. Reports nanoseconds per contact.
+// (their normal forces and mobilised friction after 200 steps), in lanes of
+// laws::contact_lanes as the force loop calls it. Reports nanoseconds per contact.
 void BM_SliderBatch(benchmark::State& state) {
   System s = dense_packing();
   s.model.friction = laws::FrictionLawKind::rate_process;
   for (int k = 0; k < 200; ++k) s.step();
-  std::vector<ContactState> contacts;
-  std::vector<double> normal_force, unused_speed;
+  std::vector<laws::FrictionLanes> batches;
+  std::size_t contacts = 0;
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     for (std::uint32_t k = s.neighbours.row_start()[i]; k < s.neighbours.row_start()[i + 1]; ++k) {
       const std::uint32_t j = s.neighbours.partner()[k];
       const double overlap = s.particles.radius[i] + s.particles.radius[j] - norm(s.particles.position[j] - s.particles.position[i]);
       if (overlap <= 0.0) continue;
-      contacts.push_back(s.neighbours.state()[k]);
-      normal_force.push_back(laws::normal_force(s.model.normal, overlap));
-      unused_speed.push_back(0.0);
+      if (batches.empty() || batches.back().count == laws::contact_lanes) batches.emplace_back().count = 0;
+      laws::FrictionLanes& lanes = batches.back();
+      lanes.load(lanes.count, s.neighbours.state()[k]);
+      lanes.normal_force[lanes.count] = laws::normal_force(s.model.normal, overlap);
+      ++lanes.count;
+      ++contacts;
     }
-  const laws::EyringSlider slider{s.model.rate_process()};
-  std::vector<ContactState*> pointers(contacts.size());
-  for (std::size_t c = 0; c < contacts.size(); ++c) pointers[c] = &contacts[c];
-  for (auto _ : state) {  // the contacts creep on from iteration to iteration, as in a run
-    for (std::size_t c = 0; c + laws::slider_batch <= contacts.size(); c += laws::slider_batch)
-      laws::apply_friction_batch(slider, pointers.data() + c, normal_force.data() + c, unused_speed.data() + c,
-                                 laws::slider_batch, s.model.tangential.stiffness, s.time_step);
-    benchmark::DoNotOptimize(contacts.data());
+  if (!batches.empty() && batches.back().count < laws::contact_lanes) {  // full lanes only, as in a run
+    contacts -= static_cast<std::size_t>(batches.back().count);
+    batches.pop_back();
   }
-  const auto batched = static_cast<double>(contacts.size() / laws::slider_batch * laws::slider_batch);
+  const laws::EyringSlider slider{s.model.rate_process()};
+  for (auto _ : state) {  // the contacts creep on from iteration to iteration, as in a run
+    for (laws::FrictionLanes& lanes : batches)
+      laws::apply_friction_lanes(slider, lanes, s.model.tangential.stiffness, s.time_step);
+    benchmark::DoNotOptimize(batches.data());
+  }
   // An inverted rate of 1e-9 x contacts per second reads as nanoseconds per contact.
   state.counters["ns_per_contact"] = benchmark::Counter(
-      batched * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["contacts"] = static_cast<double>(contacts.size());
+      static_cast<double>(contacts) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["contacts"] = static_cast<double>(contacts);
 }
 BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
 

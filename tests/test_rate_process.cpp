@@ -190,26 +190,26 @@ TEST(InlineExponential, PairMatchesLibmBothWays) {
 }
 
 TEST(EyringSlider, BatchClonesGiveTheScalarBits) {
-  // The batch runs as the widest vector clone this CPU has (AVX-512, AVX2 or SSE2); the
+  // The lanes run as the widest vector clone this CPU has (AVX-512, AVX2 or SSE2); the
   // one-contact path below is compiled for the x86-64 baseline only. The same IEEE operations
   // in a different width must give the same bits, or results would depend on the machine.
   const EyringSlider law{RateProcess::from(RateProcessInputs{})};
-  constexpr int count = slider_batch;
-  ContactState one[count], many[count];
-  ContactState* pointers[count];
-  double normal[count], speed[count];
+  constexpr int count = contact_lanes;
+  ContactState one[count];
+  FrictionLanes lanes;
+  lanes.count = count;
   for (int c = 0; c < count; ++c) {
-    normal[c] = 0.1 + 0.37 * c;
-    speed[c] = 0.0;
-    const double mu = 0.035 * c;  // 0 to 1.09: unloaded, slow creep, Newton's fast sliding
-    one[c].shear_force = many[c].shear_force = {0.8 * mu * normal[c], -0.6 * mu * normal[c], 1e-3 * mu};
-    pointers[c] = &many[c];
+    lanes.normal_force[c] = 0.1 + 0.37 * c;
+    const double mu = 0.0175 * c;  // 0 to 1.1: unloaded, slow creep, Newton's fast sliding
+    one[c].shear_force = {0.8 * mu * lanes.normal_force[c], -0.6 * mu * lanes.normal_force[c], 1e-3 * mu};
+    one[c].accumulated_slip = 1e-9 * c;
+    lanes.load(c, one[c]);
   }
   const double ks = 1e6, dt = 4.33e-7;
-  apply_friction_batch(law, pointers, normal, speed, count, ks, dt);
+  apply_friction_lanes(law, lanes, ks, dt);
   for (int c = 0; c < count; ++c) {
-    apply_friction(law, one[c], {normal[c], ks, dt, 0.0});
-    EXPECT_EQ(many[c], one[c]) << c;
+    apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, 0.0});
+    EXPECT_EQ(lanes.state(c), one[c]) << c;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/simulation/parallel.hpp"
 #include "creepdem/simulation/vector_clones.hpp"
 
@@ -32,40 +33,15 @@ inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tan
   return tangential_velocity;
 }
 
-// Contacts between their kinematics and their forces, as arrays for the friction law.
-template <int N>
-struct ContactBatch {
-  int count = 0;
-  std::array<ContactState*, N> state;
-  std::array<std::uint32_t, N> pair, first, second;
-  std::array<Vec3, N> unit_normal;
-  std::array<double, N> normal_force;      // N
-  std::array<double, N> tangential_speed;  // m/s
-  std::array<double, N> lever_first, lever_second;  // m
-};
-
-// Contacts are handled in batches: kinematics and elastic trial, then the friction law over
-// the batch, then the pair's contributions. A law that costs an exponential runs over the
-// batch in a loop of its own, which the compiler vectorises, instead of interleaved with the
-// pair loop; cheap laws take batches of one, the plain fused loop. Batches never change a
-// contact's result (each is solved on its own values), so neither do threads.
-template <typename FrictionLaw>
-inline constexpr int contact_batch = 1;
-// Only the paper's mode reads the tangential speed; the others skip its square root.
-template <typename FrictionLaw>
-inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
-template <>
-inline constexpr int contact_batch<laws::EyringSlider> = laws::slider_batch;
-// Paper mode calls libm's asinh per sliding contact: batched, the calls happen in a loop of
-// their own and do not force the pair loop's registers to the stack (same results).
-template <>
-inline constexpr int contact_batch<laws::RateProcessPaper> = 32;
-
 // Where a pair's force goes. `per_pair`: into the pair's slots of PairContributions, rows
 // shared among threads, summed per sphere afterwards (gather_pair_forces). `direct`: straight
 // onto both spheres, one thread. Both sum each sphere's pairs in the same order (ascending
 // pair index: as second sphere first, then as first), so they give the same bits.
 enum class PairSink { per_pair, direct };
+
+// Only the paper's mode reads the tangential speed; the others skip its square root.
+template <typename FrictionLaw>
+inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
 
 // The first sphere's sums over its row, kept in registers while the row lasts: the same
 // additions in the same order as through memory, without a store and reload per pair. Its
@@ -89,7 +65,11 @@ struct RowSum {
   }
 };
 
-// Every listed pair's force and moment, sent to `Sink`.
+// Every listed pair's force and moment, sent to `Sink`. Listed pairs are taken in order and
+// those in contact gathered into lanes (without a branch on contact: each is written to the
+// next lane, which only a contact keeps), the separated ones into a list whose history is
+// cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
+// then scattered in pair order.
 template <PairSink Sink, typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                  const FrictionLaw& friction, double time_step, PairContributions& out) {
@@ -110,72 +90,82 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
 
 #pragma omp parallel if (Sink == PairSink::per_pair && n >= min_parallel_spheres)
   {
-    constexpr int size = contact_batch<FrictionLaw>;
-    ContactBatch<size> batch{};
+    PairLanes lanes;
+    laws::FrictionLanes& f = lanes.friction;
+    f.count = 0;
+    std::uint32_t separated[PairLanes::size];
+    int separated_count = 0;
     RowSum row_sum;
-    const auto resolve_batch = [&] {
-      apply_friction_batch(friction, batch.state.data(), batch.normal_force.data(), batch.tangential_speed.data(),
-                           batch.count, model.tangential.stiffness, time_step);
-      for (int c = 0; c < batch.count; ++c) {
-        const Vec3 shear = batch.state[c]->shear_force;
-        const Vec3 on_second = batch.normal_force[c] * batch.unit_normal[c] + shear;
-        const Vec3 moment_per_lever = cross(batch.unit_normal[c], shear);  // n x Fs: moment = -lever * this
+    const auto end_separated = [&] {
+      for (int s = 0; s < separated_count; ++s) {
+        state[separated[s]] = ContactState{};  // apart: the contact and its history end
+        if constexpr (Sink == PairSink::per_pair) force_on_second[separated[s]] = normal_cross_shear[separated[s]] = Vec3{};
+      }
+      separated_count = 0;
+    };
+    const auto resolve_lanes = [&] {
+      contact_kinematics(lanes, model, time_step, uses_tangential_speed<FrictionLaw>);
+      apply_friction_lanes(friction, f, model.tangential.stiffness, time_step);
+      contact_loads(lanes);
+      for (int c = 0; c < f.count; ++c) {
+        state[lanes.pair[c]] = f.state(c);
+        const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
+        const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
         if constexpr (Sink == PairSink::per_pair) {
-          force_on_second[batch.pair[c]] = on_second;
-          normal_cross_shear[batch.pair[c]] = moment_per_lever;
-          lever_first[batch.pair[c]] = batch.lever_first[c];
-          lever_second[batch.pair[c]] = batch.lever_second[c];
+          const std::uint32_t k = lanes.pair[c];
+          force_on_second[k] = on_second;
+          normal_cross_shear[k] = moment_per_lever;
+          lever_first[k] = lanes.lever_first[c];
+          lever_second[k] = lanes.lever_second[c];
         } else {
-          row_sum.load(batch.first[c], force, torque);
+          row_sum.load(lanes.first[c], force, torque);
           row_sum.force -= on_second;
-          row_sum.torque -= batch.lever_first[c] * moment_per_lever;
-          force[batch.second[c]] += on_second;
-          torque[batch.second[c]] -= batch.lever_second[c] * moment_per_lever;
+          row_sum.torque -= lanes.lever_first[c] * moment_per_lever;
+          force[lanes.second[c]] += on_second;
+          torque[lanes.second[c]] -= lanes.lever_second[c] * moment_per_lever;
         }
       }
-      batch.count = 0;
+      f.count = 0;
     };
 #pragma omp for schedule(static, 64)
     for (std::int64_t row = 0; row < n; ++row) {
       const auto i = static_cast<std::uint32_t>(row);
-      const Vec3 xi = position[i];
+      const Vec3 xi = position[i], vi = velocity[i], wi = spin[i];
       const double ri = radius[i];
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
         const Vec3 branch = position[j] - xi;
-        const double distance_squared = norm_squared(branch);
         const double touch = ri + radius[j];
-        if (distance_squared >= touch * touch) {
-          state[k] = ContactState{};  // separated: the contact and its history end
-          if constexpr (Sink == PairSink::per_pair) force_on_second[k] = normal_cross_shear[k] = Vec3{};
-          continue;
-        }
-        const double distance = std::sqrt(distance_squared);
-        const Vec3 unit_normal = branch * (1.0 / distance);
-        const double normal_overlap = touch - distance;
-        const int c = batch.count++;
-        // Both lever arms end at the same contact point, mid-way through the overlap.
-        batch.lever_first[c] = ri - 0.5 * normal_overlap;
-        batch.lever_second[c] = radius[j] - 0.5 * normal_overlap;
-        const Vec3 relative_velocity = relative_contact_velocity(velocity[i], spin[i], batch.lever_first[c],
-                                                                 velocity[j], spin[j], batch.lever_second[c],
-                                                                 unit_normal);
-        const Vec3 tangential_velocity =
-            elastic_trial(state[k], model.tangential, unit_normal, relative_velocity, time_step);
-        batch.state[c] = &state[k];
-        if constexpr (Sink == PairSink::per_pair) {  // each sink stores only what it reads back
-          batch.pair[c] = k;
-        } else {
-          batch.first[c] = i;
-          batch.second[c] = j;
-        }
-        batch.unit_normal[c] = unit_normal;
-        batch.normal_force[c] = laws::normal_force(model.normal, normal_overlap);
-        batch.tangential_speed[c] = uses_tangential_speed<FrictionLaw> ? norm(tangential_velocity) : 0.0;
-        if (batch.count == size) resolve_batch();
+        const bool in_contact = !(norm_squared(branch) >= touch * touch);
+        const int c = f.count;
+        lanes.pair[c] = k;
+        lanes.first[c] = i;
+        lanes.second[c] = j;
+        lanes.branch_x[c] = branch.x;
+        lanes.branch_y[c] = branch.y;
+        lanes.branch_z[c] = branch.z;
+        lanes.radius_first[c] = ri;
+        lanes.radius_second[c] = radius[j];
+        const Vec3 relative_velocity = velocity[j] - vi;
+        lanes.velocity_x[c] = relative_velocity.x;
+        lanes.velocity_y[c] = relative_velocity.y;
+        lanes.velocity_z[c] = relative_velocity.z;
+        lanes.spin_first_x[c] = wi.x;
+        lanes.spin_first_y[c] = wi.y;
+        lanes.spin_first_z[c] = wi.z;
+        lanes.spin_second_x[c] = spin[j].x;
+        lanes.spin_second_y[c] = spin[j].y;
+        lanes.spin_second_z[c] = spin[j].z;
+        f.load(c, state[k]);
+        f.count += in_contact;
+        separated[separated_count] = k;
+        separated_count += !in_contact;
+        if (f.count == PairLanes::size) resolve_lanes();
+        if (separated_count == PairLanes::size) end_separated();
       }
     }
-    resolve_batch();
+    resolve_lanes();
+    end_separated();
     if constexpr (Sink == PairSink::direct) row_sum.store(force, torque);
   }
 }

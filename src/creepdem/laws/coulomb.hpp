@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "creepdem/laws/contact_state.hpp"
+#include "creepdem/laws/friction_lanes.hpp"
 
 namespace creepdem::laws {
 
@@ -17,15 +18,6 @@ struct FrictionInput {
   double time_step;             // s
   double tangential_speed = 0;  // m/s, relative tangential speed of the contact point this step
 };
-
-// The friction step over a batch of contacts; a law may specialise it to vectorise.
-template <typename Law>
-inline void apply_friction_batch(const Law& law, ContactState* const* states, const double* normal_force,
-                                 const double* tangential_speed, int count, double tangential_stiffness,
-                                 double time_step) {
-  for (int c = 0; c < count; ++c)
-    apply_friction(law, *states[c], {normal_force[c], tangential_stiffness, time_step, tangential_speed[c]});
-}
 
 // Caps the elastic trial shear force in `state` at mu Fn. The excess is frictional slip:
 // slip = (|Fs_trial| - mu Fn) / ks, recorded with its rate. Returns true while sliding.
@@ -42,6 +34,34 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
   state.accumulated_slip += slip;
   state.sliding_speed = in.time_step > 0.0 ? slip / in.time_step : 0.0;
   return true;
+}
+
+// Coulomb's cap over lanes, mu of contact c from `friction_of(c)`: apply_friction's operations
+// with its branch as selects (multiplying by 1 and keeping the old slip are exact), so a loop
+// the compiler vectorises and the same bits as the one-contact form.
+template <typename FrictionOf>
+inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double tangential_stiffness,
+                              double time_step) {
+  for (int c = 0; c < lanes.count; ++c) {
+    const double limit = friction_of(c) * lanes.normal_force[c];
+    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
+    const double trial_squared = x * x + y * y + z * z;
+    const bool sliding = !(trial_squared <= limit * limit);
+    const double trial = std::sqrt(trial_squared);
+    const double slip = (trial - limit) / tangential_stiffness;
+    const double scale = sliding ? limit / trial : 1.0;
+    lanes.shear_x[c] = x * scale;
+    lanes.shear_y[c] = y * scale;
+    lanes.shear_z[c] = z * scale;
+    const double slip_before = lanes.accumulated_slip[c];
+    lanes.accumulated_slip[c] = sliding ? slip_before + slip : slip_before;
+    lanes.sliding_speed[c] = sliding ? (time_step > 0.0 ? slip / time_step : 0.0) : 0.0;
+  }
+}
+
+inline void apply_friction_lanes(const Coulomb& law, FrictionLanes& lanes, double tangential_stiffness,
+                                 double time_step) {
+  coulomb_cap_lanes(lanes, [mu = law.friction_coefficient](int) { return mu; }, tangential_stiffness, time_step);
 }
 
 }  // namespace creepdem::laws

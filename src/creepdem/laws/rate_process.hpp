@@ -145,14 +145,12 @@ inline bool apply_friction(const EyringSlider& law, ContactState& state, const F
   return s.slip_rate > 0.0;
 }
 
-// The slider over a batch of contacts. Most contacts creep slowly and take the one-step
-// solution; that part is a loop of plain arithmetic (inline exp, selects), which the compiler
-// vectorises. Contacts outside it are solved one by one by solve_slider_slip. Defined in
-// rate_process_batch.cpp, compiled for several vector widths and picked at run time.
-inline constexpr int slider_batch = 32;
-
-void apply_friction_batch(const EyringSlider& law, ContactState* const* states, const double* normal_force,
-                          const double* tangential_speed, int count, double tangential_stiffness, double time_step);
+// The slider over lanes. Most contacts creep slowly and take the one-step solution; that part
+// is a loop of plain arithmetic (inline exp, selects), which the compiler vectorises. Contacts
+// outside it are solved one by one by solve_slider_slip. Defined in rate_process_batch.cpp,
+// compiled for several vector widths and picked at run time.
+void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double tangential_stiffness,
+                          double time_step);
 
 // ---- Paper mode: Coulomb cap with mu(sdot), sdot the contact's tangential speed last step. ----
 struct RateProcessPaper {
@@ -165,6 +163,18 @@ inline bool apply_friction(const RateProcessPaper& law, ContactState& state, con
                                                  : law.initial_friction_coefficient;
   state.tangential_speed = in.tangential_speed;
   return apply_friction(Coulomb{mu}, state, in);
+}
+
+// Paper mode over lanes: mu from last step's speed (libm's asinh, in a loop of its own), then
+// Coulomb's cap.
+inline void apply_friction_lanes(const RateProcessPaper& law, FrictionLanes& lanes, double tangential_stiffness,
+                                 double time_step) {
+  double friction[contact_lanes];
+  for (int c = 0; c < lanes.count; ++c)
+    friction[c] = lanes.accumulated_slip[c] > 0.0 ? mobilised_friction(law.rate, lanes.tangential_speed[c])
+                                                  : law.initial_friction_coefficient;
+  for (int c = 0; c < lanes.count; ++c) lanes.tangential_speed[c] = lanes.current_tangential_speed[c];
+  coulomb_cap_lanes(lanes, [&friction](int c) { return friction[c]; }, tangential_stiffness, time_step);
 }
 
 }  // namespace creepdem::laws

@@ -1,0 +1,110 @@
+#pragma once
+// Sphere pairs in contact, side by side: one array per quantity, so that the kinematics and
+// the elastic trial of many contacts are one loop the compiler vectorises, as the friction
+// laws' lanes are. The pair loop gathers each contact's inputs into a lane, runs
+// `contact_kinematics`, a friction law and `contact_loads` over the lanes, then scatters.
+//
+// Each lane does exactly the IEEE operations, in the order, of the one-pair formulas (the
+// Vec3 expressions in the comments), with branches as selects that pick an unchanged value,
+// so the results are the same bits as the one-pair form's (and as before these lanes existed).
+#include <cmath>
+#include <cstdint>
+
+#include "creepdem/geometry/vec3.hpp"
+#include "creepdem/laws/friction_lanes.hpp"
+#include "creepdem/laws/registry.hpp"
+
+namespace creepdem {
+
+struct PairLanes {
+  static constexpr int size = laws::contact_lanes;
+  // Which pair: its slot in the neighbour list, its first (lower) and second sphere.
+  std::uint32_t pair[size], first[size], second[size];
+  // In: branch vector from the first centre to the second (m), radii (m), the second centre's
+  // velocity relative to the first's (m/s), both spins (rad/s).
+  double branch_x[size], branch_y[size], branch_z[size];
+  double radius_first[size], radius_second[size];
+  double velocity_x[size], velocity_y[size], velocity_z[size];
+  double spin_first_x[size], spin_first_y[size], spin_first_z[size];
+  double spin_second_x[size], spin_second_y[size], spin_second_z[size];
+  // Out of the kinematics: unit normal, first to second, and both lever arms (m).
+  double normal_x[size], normal_y[size], normal_z[size];
+  double lever_first[size], lever_second[size];
+  // Out of the loads: force on the second sphere (N; the first feels the opposite) and n x Fs
+  // (N; the moment on a sphere is -lever * this).
+  double force_x[size], force_y[size], force_z[size];
+  double moment_x[size], moment_y[size], moment_z[size];
+  // Normal force, shear history and the friction law's results.
+  laws::FrictionLanes friction;
+
+  int count() const { return friction.count; }
+};
+
+// Contact geometry, relative velocity at the contact point, the shear history turned into the
+// new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
+// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed.
+inline void contact_kinematics(PairLanes& p, const laws::ContactModel& model, double time_step,
+                               bool tangential_speed_needed) {
+  laws::FrictionLanes& f = p.friction;
+  const double normal_stiffness = model.normal.stiffness, tangential_stiffness = model.tangential.stiffness;
+  for (int c = 0; c < f.count; ++c) {
+    // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
+    const double bx = p.branch_x[c], by = p.branch_y[c], bz = p.branch_z[c];
+    const double distance = std::sqrt(bx * bx + by * by + bz * bz);
+    const double inverse_distance = 1.0 / distance;
+    const double nx = bx * inverse_distance, ny = by * inverse_distance, nz = bz * inverse_distance;
+    const double normal_overlap = (p.radius_first[c] + p.radius_second[c]) - distance;
+    // Both lever arms end at the same contact point, mid-way through the overlap.
+    const double lever_first = p.radius_first[c] - 0.5 * normal_overlap;
+    const double lever_second = p.radius_second[c] - 0.5 * normal_overlap;
+    // relative = (v2 - v1) - (l1 w1 + l2 w2) x n
+    const double ax = p.spin_first_x[c] * lever_first + p.spin_second_x[c] * lever_second;
+    const double ay = p.spin_first_y[c] * lever_first + p.spin_second_y[c] * lever_second;
+    const double az = p.spin_first_z[c] * lever_first + p.spin_second_z[c] * lever_second;
+    const double rx = p.velocity_x[c] - (ay * nz - az * ny);
+    const double ry = p.velocity_y[c] - (az * nx - ax * nz);
+    const double rz = p.velocity_z[c] - (ax * ny - ay * nx);
+    // tangential = relative - (relative . n) n
+    const double along_normal = rx * nx + ry * ny + rz * nz;
+    const double tx = rx - nx * along_normal, ty = ry - ny * along_normal, tz = rz - nz * along_normal;
+    // laws::rotate_into_tangent_plane: Fs - (Fs . n) n, rescaled to |Fs| (unchanged if Fs = 0).
+    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
+    const double before = sx * sx + sy * sy + sz * sz;
+    const double shear_along_normal = sx * nx + sy * ny + sz * nz;
+    const double px = sx - nx * shear_along_normal, py = sy - ny * shear_along_normal,
+                 pz = sz - nz * shear_along_normal;
+    const double after = px * px + py * py + pz * pz;
+    const double rescale = after > 0.0 ? std::sqrt(before / after) : 1.0;
+    const bool unloaded = before == 0.0;
+    // laws::add_elastic_increment: Fs -= ks (v_t dt)
+    f.shear_x[c] = (unloaded ? sx : px * rescale) - (tx * time_step) * tangential_stiffness;
+    f.shear_y[c] = (unloaded ? sy : py * rescale) - (ty * time_step) * tangential_stiffness;
+    f.shear_z[c] = (unloaded ? sz : pz * rescale) - (tz * time_step) * tangential_stiffness;
+    f.normal_force[c] = normal_stiffness * normal_overlap;
+    f.current_tangential_speed[c] = tangential_speed_needed ? std::sqrt(tx * tx + ty * ty + tz * tz) : 0.0;
+    p.normal_x[c] = nx;
+    p.normal_y[c] = ny;
+    p.normal_z[c] = nz;
+    p.lever_first[c] = lever_first;
+    p.lever_second[c] = lever_second;
+  }
+}
+
+// What each contact gives its spheres, after the friction law: Fn n + Fs on the second, and
+// n x Fs for the moments.
+inline void contact_loads(PairLanes& p) {
+  const laws::FrictionLanes& f = p.friction;
+  for (int c = 0; c < f.count; ++c) {
+    const double nx = p.normal_x[c], ny = p.normal_y[c], nz = p.normal_z[c];
+    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
+    const double fn = f.normal_force[c];
+    p.force_x[c] = nx * fn + sx;
+    p.force_y[c] = ny * fn + sy;
+    p.force_z[c] = nz * fn + sz;
+    p.moment_x[c] = ny * sz - nz * sy;
+    p.moment_y[c] = nz * sx - nx * sz;
+    p.moment_z[c] = nx * sy - ny * sx;
+  }
+}
+
+}  // namespace creepdem
