@@ -65,10 +65,47 @@ struct RowSum {
   }
 };
 
+// The contacts noted in `lanes`: their inputs gathered (a loop without a chain through the
+// lane count), then kinematics, friction and loads over the lanes. A function of its own, not
+// a lambda, so that it is compiled as vector clones too.
+template <typename FrictionLaw>
+CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particles& particles,
+                                                const ContactState* state, const laws::ContactModel& model,
+                                                const FrictionLaw& friction, double time_step) {
+  const Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* spin = particles.angular_velocity.data();
+  const double* radius = particles.radius.data();
+  laws::FrictionLanes& f = lanes.friction;
+  for (int c = 0; c < f.count; ++c) {
+    const std::uint32_t i = lanes.first[c], j = lanes.second[c];
+    const Vec3 branch = position[j] - position[i];
+    lanes.branch_x[c] = branch.x;
+    lanes.branch_y[c] = branch.y;
+    lanes.branch_z[c] = branch.z;
+    lanes.radius_first[c] = radius[i];
+    lanes.radius_second[c] = radius[j];
+    const Vec3 relative_velocity = velocity[j] - velocity[i];
+    lanes.velocity_x[c] = relative_velocity.x;
+    lanes.velocity_y[c] = relative_velocity.y;
+    lanes.velocity_z[c] = relative_velocity.z;
+    lanes.spin_first_x[c] = spin[i].x;
+    lanes.spin_first_y[c] = spin[i].y;
+    lanes.spin_first_z[c] = spin[i].z;
+    lanes.spin_second_x[c] = spin[j].x;
+    lanes.spin_second_y[c] = spin[j].y;
+    lanes.spin_second_z[c] = spin[j].z;
+    f.load(c, state[lanes.pair[c]]);
+  }
+  contact_kinematics(lanes, model, time_step, uses_tangential_speed<FrictionLaw>);
+  apply_friction_lanes(friction, f, model.tangential.stiffness, time_step);
+  contact_loads(lanes);
+}
+
 // Every listed pair's force and moment, sent to `Sink`. Listed pairs are taken in order and
-// those in contact gathered into lanes (without a branch on contact: each is written to the
-// next lane, which only a contact keeps), the separated ones into a list whose history is
-// cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
+// those in contact noted in lanes (without a branch on contact: each is written to the next
+// lane, which only a contact keeps), the separated ones in a list whose history is cleared.
+// Then the contacts' inputs are gathered into the lanes. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
 // then scattered in pair order.
 template <PairSink Sink, typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
@@ -77,8 +114,6 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   const std::uint32_t* partner = neighbours.partner().data();
   ContactState* state = neighbours.state().data();
   const Vec3* position = particles.position.data();
-  const Vec3* velocity = particles.velocity.data();
-  const Vec3* spin = particles.angular_velocity.data();
   const double* radius = particles.radius.data();
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
@@ -104,9 +139,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       separated_count = 0;
     };
     const auto resolve_lanes = [&] {
-      contact_kinematics(lanes, model, time_step, uses_tangential_speed<FrictionLaw>);
-      apply_friction_lanes(friction, f, model.tangential.stiffness, time_step);
-      contact_loads(lanes);
+      solve_contact_lanes(lanes, particles, state, model, friction, time_step);
       for (int c = 0; c < f.count; ++c) {
         state[lanes.pair[c]] = f.state(c);
         const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
@@ -130,7 +163,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
 #pragma omp for schedule(static, 64)
     for (std::int64_t row = 0; row < n; ++row) {
       const auto i = static_cast<std::uint32_t>(row);
-      const Vec3 xi = position[i], vi = velocity[i], wi = spin[i];
+      const Vec3 xi = position[i];
       const double ri = radius[i];
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
@@ -141,22 +174,6 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
         lanes.pair[c] = k;
         lanes.first[c] = i;
         lanes.second[c] = j;
-        lanes.branch_x[c] = branch.x;
-        lanes.branch_y[c] = branch.y;
-        lanes.branch_z[c] = branch.z;
-        lanes.radius_first[c] = ri;
-        lanes.radius_second[c] = radius[j];
-        const Vec3 relative_velocity = velocity[j] - vi;
-        lanes.velocity_x[c] = relative_velocity.x;
-        lanes.velocity_y[c] = relative_velocity.y;
-        lanes.velocity_z[c] = relative_velocity.z;
-        lanes.spin_first_x[c] = wi.x;
-        lanes.spin_first_y[c] = wi.y;
-        lanes.spin_first_z[c] = wi.z;
-        lanes.spin_second_x[c] = spin[j].x;
-        lanes.spin_second_y[c] = spin[j].y;
-        lanes.spin_second_z[c] = spin[j].z;
-        f.load(c, state[k]);
         f.count += in_contact;
         separated[separated_count] = k;
         separated_count += !in_contact;
