@@ -1,4 +1,5 @@
 add_library(creepdem
+  creepdem/particles/spatial_order.cpp
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
   creepdem/contact/wall_neighbours.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/random.hpp"
 
 namespace creepdem {
@@ -70,9 +71,13 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
           "(now {}) or sample.porosity is too low for this box",
           n + 1, count, s.initial_radius_ratio));
   }
+  // Numbered along a Morton curve of cells one largest diameter wide, so that each sphere's
+  // neighbours lie near it in memory (placement order is random in space).
+  const std::vector<std::uint32_t> order = morton_order(particles, s.box, s.diameter_max);
+  renumber(particles, order);
   system.walls.box = s.box;
   system.walls.velocity = {};
-  return full_radii;
+  return permuted(full_radii, order);
 }
 
 void grow_to_full_size(System& system, const GenerationSettings& s, const std::vector<double>& full_radii) {
