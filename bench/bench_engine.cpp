@@ -68,6 +68,8 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
       benchmark::Counter(particle_steps, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(s.particles.size());
   state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
+  // Spheres reached from another thread's block of rows, summed after the pair loop.
+  state.counters["deferred_spheres"] = static_cast<double>(s.pair_scratch.deferred_spheres.size());
 }
 
 // The packing tiled n x n x n inside one box of walls: the same local structure at 8 and 64

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
+#include <numeric>
+#include <random>
 
 #include "creepdem/integrate/integrator.hpp"
+#include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/walls/servo.hpp"
 
@@ -28,12 +32,12 @@ System dense_sample(laws::FrictionLawKind friction) {
 }
 
 // 2,000 steps of platen compression with servo lateral walls.
-System compress(System s, int threads) {
+System compress(System s, int threads, int steps = 2000) {
   omp_set_num_threads(threads);
   const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < steps; ++k) {
     apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
     s.step();
   }
@@ -57,6 +61,27 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
   for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
   // The run did something: the platens moved and contacts slid.
+  EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
+}
+
+// Threads split the rows into blocks; spheres reached from another block sum their pairs
+// afterwards. With the spheres numbered at random nearly every sphere is such a one, and with
+// three threads on two cores the blocks are more than the cores: still the same bits.
+TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
+  System start = dense_sample(laws::FrictionLawKind::coulomb);
+  std::vector<std::uint32_t> order(start.particles.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(5));
+  renumber(start.particles, order);
+  start.wall_states.clear();  // per-sphere wall histories would need the same renumbering
+  start.prepare();
+  const System one = compress(start, 1, 300);
+  const System two = compress(start, 2, 300);
+  const System three = compress(start, 3, 300);
+  ASSERT_GT(two.pair_scratch.deferred_spheres.size(), start.particles.size() / 4);  // the hard case
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.position, three.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, three.particles.angular_velocity));
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
 }
 

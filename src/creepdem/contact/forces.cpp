@@ -33,12 +33,6 @@ inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tan
   return tangential_velocity;
 }
 
-// Where a pair's force goes. `per_pair`: into the pair's slots of PairContributions, rows
-// shared among threads, summed per sphere afterwards (gather_pair_forces). `direct`: straight
-// onto both spheres, one thread. Both sum each sphere's pairs in the same order (ascending
-// pair index: as second sphere first, then as first), so they give the same bits.
-enum class PairSink { per_pair, direct };
-
 // Only the paper's mode reads the tangential speed; the others skip its square root.
 template <typename FrictionLaw>
 inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
@@ -102,14 +96,20 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
   contact_loads(lanes);
 }
 
-// Every listed pair's force and moment, sent to `Sink`. Listed pairs are taken in order and
-// those in contact noted in lanes (without a branch on contact: each is written to the next
-// lane, which only a contact keeps), the separated ones in a list whose history is cleared.
-// Then the contacts' inputs are gathered into the lanes. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
+// Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
+// order and those in contact noted in lanes (without a branch on contact: each is written to
+// the next lane, which only a contact keeps), the separated ones in a list whose history is
+// cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
 // then scattered in pair order.
-template <PairSink Sink, typename FrictionLaw>
+//
+// Threads share the rows in blocks (`partition`). A sphere that only its own block's pairs
+// reach is summed directly by that block's thread, pairs in ascending index as on one thread;
+// a deferred sphere, reached from an earlier block, gets its pairs' shares through
+// PairContributions and sums them afterwards in the same order (gather_deferred_spheres).
+// Hence the same bits for any number of threads.
+template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                 const FrictionLaw& friction, double time_step, PairContributions& out) {
+                                        const FrictionLaw& friction, double time_step, PairContributions& out) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* partner = neighbours.partner().data();
   ContactState* state = neighbours.state().data();
@@ -121,9 +121,11 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   Vec3* normal_cross_shear = out.normal_cross_shear.data();
   double* lever_first = out.lever_first.data();
   double* lever_second = out.lever_second.data();
-  const auto n = static_cast<std::int64_t>(particles.size());
+  const std::uint8_t* deferred = out.deferred.data();
+  const std::uint32_t* block_start = out.block_start.data();
+  const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
 
-#pragma omp parallel if (Sink == PairSink::per_pair && n >= min_parallel_spheres)
+#pragma omp parallel if (blocks > 1)
   {
     PairLanes lanes;
     laws::FrictionLanes& f = lanes.friction;
@@ -132,71 +134,77 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     int separated_count = 0;
     RowSum row_sum;
     const auto end_separated = [&] {
-      for (int s = 0; s < separated_count; ++s) {
-        state[separated[s]] = ContactState{};  // apart: the contact and its history end
-        if constexpr (Sink == PairSink::per_pair) force_on_second[separated[s]] = normal_cross_shear[separated[s]] = Vec3{};
-      }
+      for (int s = 0; s < separated_count; ++s) state[separated[s]] = ContactState{};  // the history ends
       separated_count = 0;
     };
     const auto resolve_lanes = [&] {
       solve_contact_lanes(lanes, particles, state, model, friction, time_step);
       for (int c = 0; c < f.count; ++c) {
-        state[lanes.pair[c]] = f.state(c);
+        const std::uint32_t k = lanes.pair[c], i = lanes.first[c], j = lanes.second[c];
+        state[k] = f.state(c);
         const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
         const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
-        if constexpr (Sink == PairSink::per_pair) {
-          const std::uint32_t k = lanes.pair[c];
+        if (deferred[i] | deferred[j]) {
           force_on_second[k] = on_second;
           normal_cross_shear[k] = moment_per_lever;
           lever_first[k] = lanes.lever_first[c];
           lever_second[k] = lanes.lever_second[c];
-        } else {
-          row_sum.load(lanes.first[c], force, torque);
+        }
+        if (!deferred[i]) {
+          row_sum.load(i, force, torque);
           row_sum.force -= on_second;
           row_sum.torque -= lanes.lever_first[c] * moment_per_lever;
-          force[lanes.second[c]] += on_second;
-          torque[lanes.second[c]] -= lanes.lever_second[c] * moment_per_lever;
+        }
+        if (!deferred[j]) {
+          force[j] += on_second;
+          torque[j] -= lanes.lever_second[c] * moment_per_lever;
         }
       }
       f.count = 0;
     };
-#pragma omp for schedule(static, 64)
-    for (std::int64_t row = 0; row < n; ++row) {
-      const auto i = static_cast<std::uint32_t>(row);
-      const Vec3 xi = position[i];
-      const double ri = radius[i];
-      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-        const std::uint32_t j = partner[k];
-        const Vec3 branch = position[j] - xi;
-        const double touch = ri + radius[j];
-        const bool in_contact = !(norm_squared(branch) >= touch * touch);
-        const int c = f.count;
-        lanes.pair[c] = k;
-        lanes.first[c] = i;
-        lanes.second[c] = j;
-        f.count += in_contact;
-        separated[separated_count] = k;
-        separated_count += !in_contact;
-        if (f.count == PairLanes::size) resolve_lanes();
-        if (separated_count == PairLanes::size) end_separated();
+#pragma omp for schedule(static, 1)
+    for (std::int64_t block = 0; block < blocks; ++block) {
+      // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
+      // its thread clears them, in cache for the sums that follow.
+      std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
+      std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
+      for (std::uint32_t i = block_start[block]; i < block_start[block + 1]; ++i) {
+        const Vec3 xi = position[i];
+        const double ri = radius[i];
+        for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+          const std::uint32_t j = partner[k];
+          const Vec3 branch = position[j] - xi;
+          const double touch = ri + radius[j];
+          const bool in_contact = !(norm_squared(branch) >= touch * touch);
+          const int c = f.count;
+          lanes.pair[c] = k;
+          lanes.first[c] = i;
+          lanes.second[c] = j;
+          f.count += in_contact;
+          separated[separated_count] = k;
+          separated_count += !in_contact;
+          if (f.count == PairLanes::size) resolve_lanes();
+          if (separated_count == PairLanes::size) end_separated();
+        }
       }
+      resolve_lanes();  // a block's sums are complete before its thread moves on
+      end_separated();
+      row_sum.store(force, torque);
+      row_sum = RowSum{};
     }
-    resolve_lanes();
-    end_separated();
-    if constexpr (Sink == PairSink::direct) row_sum.store(force, torque);
   }
 }
 
-// Phase 2 of PairSink::per_pair: each sphere sums what its pairs give it, in ascending pair
-// index (its column, then its row), as PairSink::direct does.
-void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, const PairContributions& in) {
+// The deferred spheres' sums: each sphere's pairs in ascending index (its column, then its
+// row), the order of the direct sums.
+void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbours, const PairContributions& in) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* column_start = neighbours.column_start().data();
   const std::uint32_t* column_pair = neighbours.column_pair().data();
-  const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static, 256) if (n >= min_parallel_spheres)
-  for (std::int64_t s = 0; s < n; ++s) {
-    const auto i = static_cast<std::size_t>(s);
+  const auto count = static_cast<std::int64_t>(in.deferred_spheres.size());
+#pragma omp parallel for schedule(static, 64) if (count >= 256)
+  for (std::int64_t d = 0; d < count; ++d) {
+    const std::uint32_t i = in.deferred_spheres[static_cast<std::size_t>(d)];
     Vec3 force{}, torque{};
     for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {  // pairs k below row i's
       const std::uint32_t k = column_pair[c];
@@ -210,6 +218,41 @@ void gather_pair_forces(Particles& particles, const NeighbourList& neighbours, c
     particles.force[i] = force;
     particles.torque[i] = torque;
   }
+}
+
+// Rows in `blocks` contiguous blocks of about equal pair counts; a sphere is deferred when a
+// pair of an earlier block reaches it. Spheres numbered in space (generated samples are)
+// keep the deferred ones to the blocks' boundaries: a few percent.
+void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int blocks, PairContributions& out) {
+  const std::vector<std::uint32_t>& row_start = neighbours.row_start();
+  const std::uint32_t* partner = neighbours.partner().data();
+  const std::size_t pairs = neighbours.pair_count();
+  out.block_start.assign(1, 0);
+  for (int b = 1; b < blocks; ++b) {
+    const auto target = static_cast<std::uint32_t>(pairs * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks));
+    const auto row = std::lower_bound(row_start.begin(), row_start.begin() + static_cast<std::ptrdiff_t>(spheres), target);
+    out.block_start.push_back(std::max(out.block_start.back(), static_cast<std::uint32_t>(row - row_start.begin())));
+  }
+  out.block_start.push_back(static_cast<std::uint32_t>(spheres));
+  out.deferred.assign(spheres, 0);
+  for (std::size_t b = 0; b + 1 < out.block_start.size(); ++b)
+    for (std::uint32_t k = row_start[out.block_start[b]]; k < row_start[out.block_start[b + 1]]; ++k)
+      if (partner[k] >= out.block_start[b + 1]) out.deferred[partner[k]] = 1;
+  out.deferred_spheres.clear();
+  for (std::uint32_t i = 0; i < spheres; ++i)
+    if (out.deferred[i]) out.deferred_spheres.push_back(i);
+  out.deferred_pairs.clear();
+  for (std::uint32_t i = 0; i < spheres; ++i)
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+      if (out.deferred[i] | out.deferred[partner[k]]) out.deferred_pairs.push_back(k);
+  const std::size_t slots = out.deferred_pairs.empty() ? 0 : pairs;  // per-pair shares only where read
+  out.force_on_second.assign(slots, Vec3{});
+  out.normal_cross_shear.assign(slots, Vec3{});
+  out.lever_first.assign(slots, 0.0);
+  out.lever_second.assign(slots, 0.0);
+  out.partitioned_list = neighbours.build_count();
+  out.partitioned_spheres = spheres;
+  out.partitioned_pairs = pairs;
 }
 
 // Wall loads are summed per block of this many spheres, then over blocks in order: a fixed
@@ -273,30 +316,29 @@ void sphere_wall_forces(Particles& particles, Walls& walls, const WallNeighbours
   }
 }
 
-// One thread, or too few spheres to share: the direct sink, which skips the per-pair arrays.
-bool forces_go_direct(std::int64_t spheres) {
+// One block per thread, or one block below min_parallel_spheres.
+int force_blocks(std::int64_t spheres) {
 #ifdef _OPENMP
-  return omp_get_max_threads() == 1 || spheres < min_parallel_spheres;
+  return spheres < min_parallel_spheres ? 1 : omp_get_max_threads();
 #else
   (void)spheres;
-  return true;
+  return 1;
 #endif
 }
 
-template <PairSink Sink>
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                      double time_step, PairContributions& scratch) {
   switch (model.friction) {
     case laws::FrictionLawKind::coulomb:
-      pair_forces<Sink>(particles, neighbours, model, model.coulomb, time_step, scratch);
+      pair_forces(particles, neighbours, model, model.coulomb, time_step, scratch);
       break;
     case laws::FrictionLawKind::rate_process:
-      pair_forces<Sink>(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
+      pair_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
       break;
     case laws::FrictionLawKind::rate_process_paper:
-      pair_forces<Sink>(particles, neighbours, model,
-                        laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
-                        scratch);
+      pair_forces(particles, neighbours, model,
+                  laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
+                  scratch);
       break;
   }
 }
@@ -306,19 +348,16 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch) {
-  if (forces_go_direct(static_cast<std::int64_t>(particles.size()))) {
-    std::fill(particles.force.begin(), particles.force.end(), Vec3{});
-    std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
-    all_pair_forces<PairSink::direct>(particles, neighbours, model, time_step, scratch);
-  } else {
-    const std::size_t pairs = neighbours.pair_count();
-    scratch.force_on_second.resize(pairs);
-    scratch.normal_cross_shear.resize(pairs);
-    scratch.lever_first.resize(pairs);
-    scratch.lever_second.resize(pairs);
-    all_pair_forces<PairSink::per_pair>(particles, neighbours, model, time_step, scratch);
-    gather_pair_forces(particles, neighbours, scratch);
-  }
+  const std::size_t spheres = particles.size();
+  const int blocks = force_blocks(static_cast<std::int64_t>(spheres));
+  if (scratch.partitioned_list != neighbours.build_count() || scratch.partitioned_spheres != spheres ||
+      scratch.partitioned_pairs != neighbours.pair_count() ||
+      scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
+    partition_rows(neighbours, spheres, blocks, scratch);
+  for (const std::uint32_t k : scratch.deferred_pairs)  // a separated pair gives nothing
+    scratch.force_on_second[k] = scratch.normal_cross_shear[k] = Vec3{};
+  all_pair_forces(particles, neighbours, model, time_step, scratch);
+  gather_deferred_spheres(particles, neighbours, scratch);
   walls.loads.clear();
   if (walls.enabled) {
     wall_states.resize(6 * particles.size());

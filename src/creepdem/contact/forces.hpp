@@ -14,10 +14,18 @@ namespace creepdem {
 // Per sphere, one state per wall (index 6*i + w): the shear history of sphere-wall contacts.
 using WallContactStates = std::vector<ContactState>;
 
-// What each listed pair contributes this step (zero when apart), kept per pair so that each
-// sphere can sum its own contributions in a fixed order: the result is the same, bit for
-// bit, whatever the number of threads.
+// How the pair loop's rows are shared among threads, and what crosses between them. Each
+// thread takes a contiguous block of rows; a sphere reached by a pair of an earlier block is
+// "deferred": the pairs touching it leave their shares here, kept per pair, and it sums them
+// afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
+// bit, whatever the number of threads. Rebuilt with the neighbour list.
 struct PairContributions {
+  std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
+  std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
+  std::vector<std::uint32_t> deferred_spheres, deferred_pairs;  // ascending
+  long partitioned_list = -1;               // the neighbour list build it was made for
+  std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
+  // Per pair (allocated only when some sphere is deferred): what pair k gives its spheres.
   std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
   std::vector<Vec3> normal_cross_shear;  // N, n x Fs; moment on a sphere = -lever * this
   std::vector<double> lever_first, lever_second;  // m

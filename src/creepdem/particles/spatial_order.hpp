@@ -13,7 +13,8 @@ namespace creepdem {
 // spheres within a cell by their present index: order[new_index] = old_index. Deterministic.
 std::vector<std::uint32_t> morton_order(const Particles& particles, const Box& box, double cell);
 
-// Renumbers every per-sphere array: sphere order[n] becomes sphere n.
+// Renumbers every per-sphere array: sphere order[n] becomes sphere n. Contact histories are
+// keyed by sphere index, so renumber before contacts exist (or start them afresh).
 void renumber(Particles& particles, const std::vector<std::uint32_t>& order);
 
 // The same permutation applied to one more per-sphere array.
