@@ -213,5 +213,37 @@ TEST(EyringSlider, BatchClonesGiveTheScalarBits) {
   }
 }
 
+// Coulomb's and paper mode's lanes against their one-contact forms, == on every field: some
+// contacts stick, some slide, some carry no shear force, some have slid before (paper mode
+// then takes mu from last step's speed, including speed 0).
+template <typename Law>
+void expect_lanes_match_one_contact_form(const Law& law) {
+  constexpr int count = contact_lanes;
+  ContactState one[count];
+  FrictionLanes lanes;
+  lanes.count = count;
+  for (int c = 0; c < count; ++c) {
+    lanes.normal_force[c] = 0.05 + 0.29 * c;
+    const double mobilised = 0.03 * c;  // 0 to 1.9 of Fn
+    one[c].shear_force = {0.6 * mobilised * lanes.normal_force[c], 0.8 * mobilised * lanes.normal_force[c], 0.0};
+    one[c].accumulated_slip = c % 3 == 0 ? 0.0 : 1e-9 * c;
+    one[c].tangential_speed = c % 5 == 0 ? 0.0 : 1e-7 * c;
+    lanes.load(c, one[c]);
+    lanes.current_tangential_speed[c] = 2e-7 * c;
+  }
+  const double ks = 1e6, dt = 4.33e-7;
+  apply_friction_lanes(law, lanes, ks, dt);
+  for (int c = 0; c < count; ++c) {
+    apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, 2e-7 * c});
+    EXPECT_EQ(lanes.state(c), one[c]) << c;
+  }
+}
+
+TEST(FrictionLanes, CoulombMatchesItsOneContactForm) { expect_lanes_match_one_contact_form(Coulomb{0.5}); }
+
+TEST(FrictionLanes, PaperModeMatchesItsOneContactForm) {
+  expect_lanes_match_one_contact_form(RateProcessPaper{RateProcess::from(RateProcessInputs{}), 0.5});
+}
+
 }  // namespace
 }  // namespace creepdem::laws
