@@ -189,60 +189,62 @@ TEST(InlineExponential, PairMatchesLibmBothWays) {
   EXPECT_EQ(inline_exp_pair(0.0).minus, 1.0);
 }
 
+// A law's lanes against its one-contact form, == on every field, over contact_lanes contacts
+// that `setup(c, state, normal_force, tangential_speed)` describes (this step's tangential
+// speed is read by paper mode only).
+template <typename Law, typename Setup>
+void expect_lanes_match_one_contact_form(const Law& law, Setup setup) {
+  constexpr int count = contact_lanes;
+  ContactState one[count];
+  double speed[count];
+  FrictionLanes lanes;
+  lanes.count = count;
+  for (int c = 0; c < count; ++c) {
+    setup(c, one[c], lanes.normal_force[c], speed[c]);
+    lanes.load(c, one[c]);
+    lanes.current_tangential_speed[c] = speed[c];
+  }
+  const double ks = 1e6, dt = 4.33e-7;
+  apply_friction_lanes(law, lanes, ks, dt);
+  for (int c = 0; c < count; ++c) {
+    apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, speed[c]});
+    EXPECT_EQ(lanes.state(c), one[c]) << c;
+  }
+}
+
 TEST(EyringSlider, BatchClonesGiveTheScalarBits) {
   // The lanes run as the widest vector clone this CPU has (AVX-512, AVX2 or SSE2); the
-  // one-contact path below is compiled for the x86-64 baseline only. The same IEEE operations
+  // one-contact path is compiled for the x86-64 baseline only. The same IEEE operations
   // in a different width must give the same bits, or results would depend on the machine.
-  const EyringSlider law{RateProcess::from(RateProcessInputs{})};
-  constexpr int count = contact_lanes;
-  ContactState one[count];
-  FrictionLanes lanes;
-  lanes.count = count;
-  for (int c = 0; c < count; ++c) {
-    lanes.normal_force[c] = 0.1 + 0.37 * c;
-    const double mu = 0.0175 * c;  // 0 to 1.1: unloaded, slow creep, Newton's fast sliding
-    one[c].shear_force = {0.8 * mu * lanes.normal_force[c], -0.6 * mu * lanes.normal_force[c], 1e-3 * mu};
-    one[c].accumulated_slip = 1e-9 * c;
-    lanes.load(c, one[c]);
-  }
-  const double ks = 1e6, dt = 4.33e-7;
-  apply_friction_lanes(law, lanes, ks, dt);
-  for (int c = 0; c < count; ++c) {
-    apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, 0.0});
-    EXPECT_EQ(lanes.state(c), one[c]) << c;
-  }
+  expect_lanes_match_one_contact_form(
+      EyringSlider{RateProcess::from(RateProcessInputs{})},
+      [](int c, ContactState& state, double& normal, double& speed) {
+        normal = 0.1 + 0.37 * c;
+        const double mu = 0.0175 * c;  // 0 to 1.1: unloaded, slow creep, Newton's fast sliding
+        state.shear_force = {0.8 * mu * normal, -0.6 * mu * normal, 1e-3 * mu};
+        state.accumulated_slip = 1e-9 * c;
+        speed = 0.0;
+      });
 }
 
-// Coulomb's and paper mode's lanes against their one-contact forms, == on every field: some
-// contacts stick, some slide, some carry no shear force, some have slid before (paper mode
-// then takes mu from last step's speed, including speed 0).
-template <typename Law>
-void expect_lanes_match_one_contact_form(const Law& law) {
-  constexpr int count = contact_lanes;
-  ContactState one[count];
-  FrictionLanes lanes;
-  lanes.count = count;
-  for (int c = 0; c < count; ++c) {
-    lanes.normal_force[c] = 0.05 + 0.29 * c;
-    const double mobilised = 0.03 * c;  // 0 to 1.9 of Fn
-    one[c].shear_force = {0.6 * mobilised * lanes.normal_force[c], 0.8 * mobilised * lanes.normal_force[c], 0.0};
-    one[c].accumulated_slip = c % 3 == 0 ? 0.0 : 1e-9 * c;
-    one[c].tangential_speed = c % 5 == 0 ? 0.0 : 1e-7 * c;
-    lanes.load(c, one[c]);
-    lanes.current_tangential_speed[c] = 2e-7 * c;
-  }
-  const double ks = 1e6, dt = 4.33e-7;
-  apply_friction_lanes(law, lanes, ks, dt);
-  for (int c = 0; c < count; ++c) {
-    apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, 2e-7 * c});
-    EXPECT_EQ(lanes.state(c), one[c]) << c;
-  }
+// Coulomb's and paper mode's lanes: some contacts stick, some slide, some carry no shear
+// force, some have slid before (paper mode then takes mu from last step's speed, including 0).
+void sticking_and_sliding(int c, ContactState& state, double& normal, double& speed) {
+  normal = 0.05 + 0.29 * c;
+  const double mobilised = 0.03 * c;  // 0 to 1.9 of Fn
+  state.shear_force = {0.6 * mobilised * normal, 0.8 * mobilised * normal, 0.0};
+  state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-9 * c;
+  state.tangential_speed = c % 5 == 0 ? 0.0 : 1e-7 * c;
+  speed = 2e-7 * c;
 }
 
-TEST(FrictionLanes, CoulombMatchesItsOneContactForm) { expect_lanes_match_one_contact_form(Coulomb{0.5}); }
+TEST(FrictionLanes, CoulombMatchesItsOneContactForm) {
+  expect_lanes_match_one_contact_form(Coulomb{0.5}, sticking_and_sliding);
+}
 
 TEST(FrictionLanes, PaperModeMatchesItsOneContactForm) {
-  expect_lanes_match_one_contact_form(RateProcessPaper{RateProcess::from(RateProcessInputs{}), 0.5});
+  expect_lanes_match_one_contact_form(RateProcessPaper{RateProcess::from(RateProcessInputs{}), 0.5},
+                                      sticking_and_sliding);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "creepdem/contact/forces.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <type_traits>
 

@@ -36,8 +36,6 @@ struct PairLanes {
   double moment_x[size], moment_y[size], moment_z[size];
   // Normal force, shear history and the friction law's results.
   laws::FrictionLanes friction;
-
-  int count() const { return friction.count; }
 };
 
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
