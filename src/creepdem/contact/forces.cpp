@@ -8,10 +8,6 @@
 #include "creepdem/simulation/parallel.hpp"
 #include "creepdem/simulation/vector_clones.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace creepdem {
 namespace {
 
@@ -101,7 +97,8 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
 // cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
 // then scattered in pair order.
 //
-// Threads share the rows in blocks (`partition`). A sphere that only its own block's pairs
+// Threads share the rows in blocks (`partition`), one block per `omp for` iteration: every
+// thread of the team calls this. A sphere that only its own block's pairs
 // reach is summed directly by that block's thread, pairs in ascending index as on one thread;
 // a deferred sphere, reached from an earlier block, gets its pairs' shares through
 // PairContributions and sums them afterwards in the same order (gather_deferred_spheres).
@@ -124,8 +121,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
 
-#pragma omp parallel if (blocks > 1)
-  {
+  {  // called by each thread of the team: lanes of its own
     PairLanes lanes;
     laws::FrictionLanes& f = lanes.friction;
     f.count = 0;
@@ -201,7 +197,7 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
   const std::uint32_t* column_start = neighbours.column_start().data();
   const std::uint32_t* column_pair = neighbours.column_pair().data();
   const auto count = static_cast<std::int64_t>(in.deferred_spheres.size());
-#pragma omp parallel for schedule(static, 64) if (count >= 256)
+#pragma omp for schedule(static, 64)
   for (std::int64_t d = 0; d < count; ++d) {
     const std::uint32_t i = in.deferred_spheres[static_cast<std::size_t>(d)];
     Vec3 force{}, torque{};
@@ -315,16 +311,6 @@ void sphere_wall_forces(Particles& particles, Walls& walls, const WallNeighbours
   }
 }
 
-// One block per thread, or one block below min_parallel_spheres.
-int force_blocks(std::int64_t spheres) {
-#ifdef _OPENMP
-  return spheres < min_parallel_spheres ? 1 : omp_get_max_threads();
-#else
-  (void)spheres;
-  return 1;
-#endif
-}
-
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                      double time_step, PairContributions& scratch) {
   switch (model.friction) {
@@ -344,24 +330,38 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
 
 }  // namespace
 
-void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
+                          WallContactStates& wall_states, int blocks, PairContributions& scratch) {
   const std::size_t spheres = particles.size();
-  const int blocks = force_blocks(static_cast<std::int64_t>(spheres));
   if (scratch.partitioned_list != neighbours.build_count() || scratch.partitioned_spheres != spheres ||
       scratch.partitioned_pairs != neighbours.pair_count() ||
       scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
     partition_rows(neighbours, spheres, blocks, scratch);
   for (const std::uint32_t k : scratch.deferred_pairs)  // a separated pair gives nothing
     scratch.force_on_second[k] = scratch.normal_cross_shear[k] = Vec3{};
-  all_pair_forces(particles, neighbours, model, time_step, scratch);
-  gather_deferred_spheres(particles, neighbours, scratch);
   walls.loads.clear();
+  if (walls.enabled) wall_states.resize(6 * particles.size());
+}
+
+void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
+                            const WallNeighbours& near_walls, WallContactStates& wall_states,
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+  all_pair_forces(particles, neighbours, model, time_step, scratch);  // ends in a barrier
+  gather_deferred_spheres(particles, neighbours, scratch);           // and so does this
+  // Walls after every pair: a sphere takes its walls after its pairs.
   if (walls.enabled) {
-    wall_states.resize(6 * particles.size());
+#pragma omp single
     sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step);
   }
+}
+
+void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
+                            const WallNeighbours& near_walls, WallContactStates& wall_states,
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+  const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
+  begin_contact_forces(particles, neighbours, walls, wall_states, team, scratch);
+#pragma omp parallel num_threads(team) if (team > 1)
+  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch);
 }
 
 }  // namespace creepdem

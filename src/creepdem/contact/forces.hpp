@@ -39,4 +39,15 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch);
 
+// compute_contact_forces in two parts, for a step that runs in one parallel region. First, on
+// one thread: the rows shared in `blocks` (when the list has changed) and the loads cleared.
+void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
+                          WallContactStates& wall_states, int blocks, PairContributions& scratch);
+
+// Then the forces, called by every thread of the team (or by one thread outside a parallel
+// region); the team is in step again when it returns.
+void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
+                            const WallNeighbours& near_walls, WallContactStates& wall_states,
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch);
+
 }  // namespace creepdem

@@ -18,16 +18,13 @@ std::size_t NeighbourList::memory_bytes() const {
 
 bool NeighbourList::needs_rebuild(const Particles& particles) const {
   const std::size_t n = particles.size();
-  if (reference_position_.size() != n) return true;
-  // Two spheres can close their gap by at most the sum of their moves and growths.
-  const double half_skin = 0.5 * skin_;
+  if (!has_reference(n)) return true;
+  const ListReference rule = reference();
   int exceeded = 0;  // a logical OR: the same answer in any order
 #pragma omp parallel for schedule(static) reduction(| : exceeded) if (n >= min_parallel_spheres)
   for (std::int64_t s = 0; s < static_cast<std::int64_t>(n); ++s) {
     const auto i = static_cast<std::size_t>(s);
-    const double moved = norm(particles.position[i] - reference_position_[i]);
-    const double grown = particles.radius[i] - reference_radius_[i];
-    exceeded |= moved + std::max(grown, 0.0) > half_skin ? 1 : 0;
+    exceeded |= rule.broken_by(i, particles.position[i], particles.radius[i]) ? 1 : 0;
   }
   return exceeded != 0;
 }

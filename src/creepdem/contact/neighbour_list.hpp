@@ -1,6 +1,7 @@
 #pragma once
 // Verlet neighbour list (half list, i < j) built from a cell grid, with the per-pair
 // contact history stored contiguously beside it. History survives rebuilds.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -8,6 +9,21 @@
 #include "creepdem/particles/particles.hpp"
 
 namespace creepdem {
+
+// Where a list was built, for its rebuild rule: a sphere that has moved, or grown, by more
+// than half the skin since then may meet a sphere the list does not pair it with.
+struct ListReference {
+  const Vec3* position;  // m, per sphere
+  const double* radius;  // m, per sphere
+  double half_skin;      // m
+
+  // Two spheres can close their gap by at most the sum of their moves and growths.
+  bool broken_by(std::size_t i, const Vec3& position_now, double radius_now) const {
+    const double moved = norm(position_now - position[i]);
+    const double grown = radius_now - radius[i];
+    return moved + std::max(grown, 0.0) > half_skin;
+  }
+};
 
 class NeighbourList {
  public:
@@ -19,6 +35,11 @@ class NeighbourList {
   // True once some sphere has moved, or grown, by more than half the skin since the last
   // build: only then can a pair outside the list have come into contact.
   bool needs_rebuild(const Particles& particles) const;
+
+  // The positions and radii of the last build, for `sphere_count` spheres: false before the
+  // first build and after a change of skin or of the number of spheres.
+  bool has_reference(std::size_t sphere_count) const { return reference_position_.size() == sphere_count; }
+  ListReference reference() const { return {reference_position_.data(), reference_radius_.data(), 0.5 * skin_}; }
 
   // Rebuilds the list from a cell grid in O(N) and carries each surviving pair's history over.
   void build(const Particles& particles);

@@ -4,24 +4,31 @@
 
 namespace creepdem {
 
-// v += dt_half * F_damped / m for translations and rotations.
 CREEPDEM_VECTOR_CLONES
 void kick(Particles& particles, double half_step, double damping) {
   const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_spheres)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double a = half_step * particles.inverse_mass[i];
-    const double b = half_step * particles.inverse_inertia[i];
-    Vec3& v = particles.velocity[i];
-    Vec3& w = particles.angular_velocity[i];
-    const Vec3& f = particles.force[i];
-    const Vec3& t = particles.torque[i];
-    v.x += a * damped(f.x, v.x, damping);
-    v.y += a * damped(f.y, v.y, damping);
-    v.z += a * damped(f.z, v.z, damping);
-    w.x += b * damped(t.x, w.x, damping);
-    w.y += b * damped(t.y, w.y, damping);
-    w.z += b * damped(t.z, w.z, damping);
+#pragma omp for schedule(static) nowait  // each thread's spheres are its own in the next loop too
+  for (std::int64_t i = 0; i < n; ++i) kick_sphere(particles, static_cast<std::size_t>(i), half_step, damping);
+}
+
+CREEPDEM_VECTOR_CLONES
+void kick_and_drift(Particles& particles, double half_step, double damping, double time_step,
+                    const ListReference& reference, int& moved_too_far) {
+  // Two loops: the kick's stores are long retired when the drift reads the velocities back (a
+  // fused loop stalled on store forwarding and ran three times slower).
+  kick(particles, half_step, damping);
+  const auto n = static_cast<std::int64_t>(particles.size());
+  int exceeded = 0;  // a logical OR: the same answer in any order
+#pragma omp for schedule(static) nowait
+  for (std::int64_t s = 0; s < n; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    const Vec3 position = particles.position[i] + time_step * particles.velocity[i];
+    particles.position[i] = position;
+    exceeded |= reference.broken_by(i, position, particles.radius[i]) ? 1 : 0;
+  }
+  if (exceeded != 0) {
+#pragma omp atomic write
+    moved_too_far = 1;
   }
 }
 

@@ -1,11 +1,15 @@
 #pragma once
 // Explicit central-difference time stepping (velocity Verlet: half kick, drift, forces,
 // half kick) with local non-viscous damping F_d = -alpha |F| sign(v) per component.
+//
+// The loops share their spheres among the threads of an enclosing OpenMP team (each thread
+// calls them; `omp for`, static schedule) or run whole on one thread outside any parallel
+// region. Every sphere's update is its own, so the result does not depend on the team size.
 #include <cmath>
 #include <cstdint>
 
+#include "creepdem/contact/neighbour_list.hpp"
 #include "creepdem/particles/particles.hpp"
-#include "creepdem/simulation/parallel.hpp"
 
 namespace creepdem {
 
@@ -16,15 +20,33 @@ inline double damped(double load, double speed, double damping) {
   return load - damping * std::abs(load) * sign;
 }
 
-// v += dt_half * F_damped / m for translations and rotations. Defined in integrator.cpp,
-// compiled for several vector widths (same bits on each).
+// v += dt_half * F_damped / m for translations and rotations.
+inline void kick_sphere(Particles& particles, std::size_t i, double half_step, double damping) {
+  const double a = half_step * particles.inverse_mass[i];
+  const double b = half_step * particles.inverse_inertia[i];
+  Vec3& v = particles.velocity[i];
+  Vec3& w = particles.angular_velocity[i];
+  const Vec3& f = particles.force[i];
+  const Vec3& t = particles.torque[i];
+  v.x += a * damped(f.x, v.x, damping);
+  v.y += a * damped(f.y, v.y, damping);
+  v.z += a * damped(f.z, v.z, damping);
+  w.x += b * damped(t.x, w.x, damping);
+  w.y += b * damped(t.y, w.y, damping);
+  w.z += b * damped(t.z, w.z, damping);
+}
+
+// The half kick, for all spheres. Defined in integrator.cpp, compiled for several vector
+// widths (same bits on each). No barrier at its end: a thread's spheres are the same in every
+// `omp for schedule(static)` over all spheres, so only a loop over other data must wait.
 void kick(Particles& particles, double half_step, double damping);
 
-inline void drift(Particles& particles, double time_step) {
-  const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static) if (n >= min_parallel_spheres)
-  for (std::int64_t i = 0; i < n; ++i) particles.position[i] += time_step * particles.velocity[i];
-}
+// The step's opening for all spheres, in one pass: half kick with the last forces, drift over
+// the full step, and the list's rebuild rule. Sets `moved_too_far` (shared by the team) to 1
+// if some sphere broke the rule, and leaves it alone otherwise; a barrier must follow before
+// it is read.
+void kick_and_drift(Particles& particles, double half_step, double damping, double time_step,
+                    const ListReference& reference, int& moved_too_far);
 
 // The critical time step estimate sqrt(m_min / k_max) (s); multiply by a safety factor.
 inline double critical_time_step(const Particles& particles, double max_stiffness) {

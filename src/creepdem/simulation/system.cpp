@@ -4,6 +4,7 @@
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/simulation/memory.hpp"
+#include "creepdem/simulation/parallel.hpp"
 
 namespace creepdem {
 
@@ -17,19 +18,39 @@ void System::prepare() {
 void System::update_neighbours() {
   // Both lists rest on the same rule (nothing moved more than half the skin since they were
   // built), so they are rebuilt together: when a sphere moved or, rarely, a wall did.
-  const bool walls_moved = near_walls.walls_moved(walls.box);
-  if (walls_moved) neighbours.build(particles);
-  if (walls_moved || neighbours.update(particles)) near_walls.build(particles, walls.box, neighbours.skin());
+  rebuild_lists(neighbours.needs_rebuild(particles));
 }
 
+void System::rebuild_lists(bool spheres_moved_too_far) {
+  const bool walls_moved = near_walls.walls_moved(walls.box);
+  if (walls_moved || spheres_moved_too_far) {
+    neighbours.build(particles);
+    near_walls.build(particles, walls.box, neighbours.skin());
+  }
+}
+
+// One parallel region a step (waking threads costs microseconds each time, barriers less):
+// the team opens the step, one thread moves the walls, rebuilds the lists if needed and
+// prepares the forces, the team computes them and closes the step.
 void System::step() {
   const double half_step = 0.5 * time_step;
-  kick(particles, half_step, damping);
-  drift(particles, time_step);
-  walls.move(time_step);
-  update_neighbours();
-  compute_contact_forces(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch);
-  kick(particles, half_step, damping);
+  const std::size_t n = particles.size();
+  if (!neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
+  const int team = thread_team_size(static_cast<std::int64_t>(n));
+  int moved_too_far = 0;
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), moved_too_far);
+#pragma omp barrier
+#pragma omp single
+    {
+      walls.move(time_step);
+      rebuild_lists(moved_too_far != 0);
+      begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+    }
+    contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch);
+    kick(particles, half_step, damping);
+  }
   time += time_step;
   ++step_count;
 }

@@ -33,6 +33,9 @@ struct System {
   // build requires it.
   void update_neighbours();
 
+  // Rebuilds both lists if `spheres_moved_too_far` or a wall has moved past their rule.
+  void rebuild_lists(bool spheres_moved_too_far);
+
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;
 
