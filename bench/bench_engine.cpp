@@ -3,7 +3,13 @@
 // Reports particle-steps per second (spheres x steps / wall seconds).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <numbers>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
@@ -160,6 +166,43 @@ void BM_SliderBatch(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(contacts);
 }
 BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Two threads against one on the Coulomb platen compression, in one process: the thread
+// count alternates every `burst` steps, so the VM's drift (20-30% from minute to minute here)
+// falls on both alike. Reports the median over rounds of (one-thread time / two-thread time).
+void BM_TwoThreadsOverOne(benchmark::State& state) {
+#ifdef _OPENMP
+  System s = dense_packing();
+  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
+  const long burst = state.range(0);
+  const int threads_before = omp_get_max_threads();
+  std::vector<double> ratios;
+  const auto timed_burst = [&](int threads) {
+    omp_set_num_threads(threads);
+    apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
+    s.step();  // untimed: the rows are shared anew for this thread count
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < burst; ++k) {
+      apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
+      s.step();
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  for (auto _ : state) {
+    const double one = timed_burst(1);
+    const double two = timed_burst(2);
+    ratios.push_back(one / two);
+  }
+  omp_set_num_threads(threads_before);
+  std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
+  state.counters["two_over_one"] = ratios[ratios.size() / 2];
+#else
+  state.SkipWithError("built without OpenMP");
+#endif
+}
+BENCHMARK(BM_TwoThreadsOverOne)->Arg(100)->Iterations(200)->Unit(benchmark::kMillisecond);
 
 void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
 void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }

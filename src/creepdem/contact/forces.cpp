@@ -125,11 +125,16 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     PairLanes lanes;
     laws::FrictionLanes& f = lanes.friction;
     f.count = 0;
-    std::uint32_t separated[PairLanes::size];
+    std::uint32_t separated[PairLanes::size], partner_first[PairLanes::size];
     int separated_count = 0;
     RowSum row_sum;
     const auto end_separated = [&] {
-      for (int s = 0; s < separated_count; ++s) state[separated[s]] = ContactState{};  // the history ends
+      for (int s = 0; s < separated_count; ++s) {
+        const std::uint32_t k = separated[s];
+        state[k] = ContactState{};  // the history ends
+        if (deferred[partner_first[s]] | deferred[partner[k]])  // and the pair gives nothing
+          force_on_second[k] = normal_cross_shear[k] = Vec3{};
+      }
       separated_count = 0;
     };
     const auto resolve_lanes = [&] {
@@ -177,6 +182,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
           lanes.second[c] = j;
           f.count += in_contact;
           separated[separated_count] = k;
+          partner_first[separated_count] = i;
           separated_count += !in_contact;
           if (f.count == PairLanes::size) resolve_lanes();
           if (separated_count == PairLanes::size) end_separated();
@@ -236,11 +242,7 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.deferred_spheres.clear();
   for (std::uint32_t i = 0; i < spheres; ++i)
     if (out.deferred[i]) out.deferred_spheres.push_back(i);
-  out.deferred_pairs.clear();
-  for (std::uint32_t i = 0; i < spheres; ++i)
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
-      if (out.deferred[i] | out.deferred[partner[k]]) out.deferred_pairs.push_back(k);
-  const std::size_t slots = out.deferred_pairs.empty() ? 0 : pairs;  // per-pair shares only where read
+  const std::size_t slots = out.deferred_spheres.empty() ? 0 : pairs;  // per-pair shares only where read
   out.force_on_second.assign(slots, Vec3{});
   out.normal_cross_shear.assign(slots, Vec3{});
   out.lever_first.assign(slots, 0.0);
@@ -250,37 +252,44 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.partitioned_pairs = pairs;
 }
 
-// Wall loads are summed per block of this many spheres, then over blocks in order: a fixed
-// grouping, kept from when this loop ran in parallel over blocks, so results stay as they were.
-constexpr std::size_t wall_block = 512;
+// Wall loads are summed per group of this many spheres, then over groups in order: a fixed
+// grouping, so that threads can sum groups of their own and the result is the same for any
+// number of them.
+constexpr std::size_t wall_group = 512;
 
-// Sphere-wall contacts of the spheres near each wall, wall by wall: each sphere still takes its
-// walls in ascending order, after its pairs. A few hundred contacts: one thread does them.
-void sphere_wall_forces(Particles& particles, Walls& walls, const WallNeighbours& near_walls,
-                        WallContactStates& wall_states, const laws::ContactModel& model, double time_step) {
+// The spheres whose wall contacts thread block b takes: its rows' spheres, boundaries moved
+// down to whole groups (every group's sum is one thread's).
+std::uint32_t wall_range_start(const PairContributions& partition, std::size_t b) {
+  const std::uint32_t row = partition.block_start[b];
+  const auto group = static_cast<std::uint32_t>(wall_group);
+  return b + 1 == partition.block_start.size() ? row : row / group * group;
+}
+
+// Sphere-wall contacts of the spheres in [first, last) near each wall, wall by wall: each sphere
+// takes its walls in ascending order, after its pairs. Each group's loads go to its slots.
+void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeighbours& near_walls,
+                        WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
+                        std::uint32_t first, std::uint32_t last, PairContributions& groups) {
   const bool frictional = model.wall_friction.friction_coefficient > 0.0;
   const Box box = walls.box;
+  const std::size_t group_count = groups.wall_group_force.size() / wall_count;
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = 0; side < 2; ++side) {
       const int w = wall_index(axis, side);
       const auto wall = static_cast<std::size_t>(w);
-      double block_force = 0.0, block_stiffness = 0.0;
-      std::size_t block = 0;
-      const auto close_block = [&] {
-        walls.loads.normal_force[wall] += block_force;
-        walls.loads.stiffness[wall] += block_stiffness;
-        block_force = block_stiffness = 0.0;
-      };
-      for (const std::uint32_t i : near_walls.spheres_near(w)) {
+      double* group_force = groups.wall_group_force.data() + wall * group_count;
+      double* group_stiffness = groups.wall_group_stiffness.data() + wall * group_count;
+      int* group_contacts = groups.wall_group_contacts.data() + wall * group_count;
+      for (std::size_t g = first / wall_group; g < (last + wall_group - 1) / wall_group; ++g)
+        group_force[g] = group_stiffness[g] = 0.0, group_contacts[g] = 0;
+      const std::vector<std::uint32_t>& near = near_walls.spheres_near(w);
+      for (auto it = std::lower_bound(near.begin(), near.end(), first); it != near.end() && *it < last; ++it) {
+        const std::uint32_t i = *it;
         ContactState& state = wall_states[6 * i + wall];
         const WallContact contact = wall_contact(box, particles.position[i], particles.radius[i], axis, side);
         if (contact.normal_overlap <= 0.0) {
           state = ContactState{};  // apart: the history ends
           continue;
-        }
-        if (i / wall_block != block) {
-          close_block();
-          block = i / wall_block;
         }
         const double normal_overlap = contact.normal_overlap;
         const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
@@ -302,13 +311,23 @@ void sphere_wall_forces(Particles& particles, Walls& walls, const WallNeighbours
           particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
         }
         particles.force[i] += force_on_sphere;
-        block_force += normal_force;
-        block_stiffness += model.wall_normal.stiffness;
-        ++walls.loads.contact_count[wall];
+        group_force[i / wall_group] += normal_force;
+        group_stiffness[i / wall_group] += model.wall_normal.stiffness;
+        ++group_contacts[i / wall_group];
       }
-      close_block();
     }
   }
+}
+
+// The walls' loads: their groups' sums in order (an empty group adds +0, which changes no sum).
+void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {
+  const std::size_t group_count = groups.wall_group_force.size() / wall_count;
+  for (std::size_t wall = 0; wall < wall_count; ++wall)
+    for (std::size_t g = 0; g < group_count; ++g) {
+      loads.normal_force[wall] += groups.wall_group_force[wall * group_count + g];
+      loads.stiffness[wall] += groups.wall_group_stiffness[wall * group_count + g];
+      loads.contact_count[wall] += groups.wall_group_contacts[wall * group_count + g];
+    }
 }
 
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
@@ -337,10 +356,14 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
       scratch.partitioned_pairs != neighbours.pair_count() ||
       scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
     partition_rows(neighbours, spheres, blocks, scratch);
-  for (const std::uint32_t k : scratch.deferred_pairs)  // a separated pair gives nothing
-    scratch.force_on_second[k] = scratch.normal_cross_shear[k] = Vec3{};
   walls.loads.clear();
-  if (walls.enabled) wall_states.resize(6 * particles.size());
+  if (walls.enabled) {
+    wall_states.resize(6 * spheres);
+    const std::size_t groups = wall_count * ((spheres + wall_group - 1) / wall_group);
+    scratch.wall_group_force.resize(groups);
+    scratch.wall_group_stiffness.resize(groups);
+    scratch.wall_group_contacts.resize(groups);
+  }
 }
 
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
@@ -350,8 +373,15 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
   gather_deferred_spheres(particles, neighbours, scratch);           // and so does this
   // Walls after every pair: a sphere takes its walls after its pairs.
   if (walls.enabled) {
+    const auto blocks = static_cast<std::int64_t>(scratch.block_start.size()) - 1;
+#pragma omp for schedule(static, 1)
+    for (std::int64_t block = 0; block < blocks; ++block) {
+      const auto b = static_cast<std::size_t>(block);
+      sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, wall_range_start(scratch, b),
+                         wall_range_start(scratch, b + 1), scratch);
+    }
 #pragma omp single
-    sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step);
+    sum_wall_groups(scratch, walls.loads);
   }
 }
 

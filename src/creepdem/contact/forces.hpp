@@ -22,13 +22,17 @@ using WallContactStates = std::vector<ContactState>;
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
-  std::vector<std::uint32_t> deferred_spheres, deferred_pairs;  // ascending
+  std::vector<std::uint32_t> deferred_spheres;  // ascending
   long partitioned_list = -1;               // the neighbour list build it was made for
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
   // Per pair (allocated only when some sphere is deferred): what pair k gives its spheres.
   std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
   std::vector<Vec3> normal_cross_shear;  // N, n x Fs; moment on a sphere = -lever * this
   std::vector<double> lever_first, lever_second;  // m
+  // Per wall and group of spheres (index wall * groups + group): the group's share of the
+  // wall's load, summed by the thread whose block holds the group.
+  std::vector<double> wall_group_force, wall_group_stiffness;  // N, N/m
+  std::vector<int> wall_group_contacts;
 };
 
 // Refills particles.force, particles.torque and walls.loads for the current positions (sphere-

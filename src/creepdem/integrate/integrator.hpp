@@ -36,17 +36,25 @@ inline void kick_sphere(Particles& particles, std::size_t i, double half_step, d
   w.z += b * damped(t.z, w.z, damping);
 }
 
-// The half kick, for all spheres. Defined in integrator.cpp, compiled for several vector
-// widths (same bits on each). No barrier at its end: a thread's spheres are the same in every
-// `omp for schedule(static)` over all spheres, so only a loop over other data must wait.
-void kick(Particles& particles, double half_step, double damping);
+// The spheres in contiguous blocks, [start[b], start[b+1]) for b < count, one block per
+// `omp for` iteration: the force loop's blocks, so that each thread kicks the spheres whose
+// forces it has just summed, in its own cache (moving a cache line between cores costs more
+// than the kick of a sphere on this kind of VM).
+struct SphereBlocks {
+  const std::uint32_t* start;
+  std::int64_t count;
+};
 
-// The step's opening for all spheres, in one pass: half kick with the last forces, drift over
-// the full step, and the list's rebuild rule. Sets `moved_too_far` (shared by the team) to 1
-// if some sphere broke the rule, and leaves it alone otherwise; a barrier must follow before
-// it is read.
+// The half kick, for all spheres. Defined in integrator.cpp, compiled for several vector
+// widths (same bits on each). No barrier at its end: a thread's blocks are the same in every
+// such loop over the same blocks, so only a loop over other data must wait.
+void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks);
+
+// The step's opening for all spheres: half kick with the last forces, drift over the full
+// step, and the list's rebuild rule. Sets `moved_too_far` (shared by the team) to 1 if some
+// sphere broke the rule, and leaves it alone otherwise; a barrier must follow before it is read.
 void kick_and_drift(Particles& particles, double half_step, double damping, double time_step,
-                    const ListReference& reference, int& moved_too_far);
+                    const ListReference& reference, const SphereBlocks& blocks, int& moved_too_far);
 
 // The critical time step estimate sqrt(m_min / k_max) (s); multiply by a safety factor.
 inline double critical_time_step(const Particles& particles, double max_stiffness) {

@@ -38,9 +38,16 @@ void System::step() {
   if (!neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
   const int team = thread_team_size(static_cast<std::int64_t>(n));
   int moved_too_far = 0;
+  // The force loop's blocks of the last step; all spheres in one block if they are stale.
+  const std::uint32_t all_spheres[2] = {0, static_cast<std::uint32_t>(n)};
+  const bool blocks_current = pair_scratch.partitioned_spheres == n && !pair_scratch.block_start.empty() &&
+                              pair_scratch.block_start.back() == n;
+  const SphereBlocks opening_blocks = blocks_current
+      ? SphereBlocks{pair_scratch.block_start.data(), static_cast<std::int64_t>(pair_scratch.block_start.size()) - 1}
+      : SphereBlocks{all_spheres, 1};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), moved_too_far);
+    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), opening_blocks, moved_too_far);
 #pragma omp barrier
 #pragma omp single
     {
@@ -49,7 +56,8 @@ void System::step() {
       begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
     }
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch);
-    kick(particles, half_step, damping);
+    kick(particles, half_step, damping,
+         {pair_scratch.block_start.data(), static_cast<std::int64_t>(pair_scratch.block_start.size()) - 1});
   }
   time += time_step;
   ++step_count;
