@@ -8,8 +8,20 @@
 #include "creepdem/simulation/parallel.hpp"
 #include "creepdem/simulation/vector_clones.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace creepdem {
 namespace {
+
+double wall_seconds() {
+#ifdef _OPENMP
+  return omp_get_wtime();
+#else
+  return 0.0;
+#endif
+}
 
 // Velocity of the second body's contact point relative to the first's.
 inline Vec3 relative_contact_velocity(const Vec3& v_first, const Vec3& w_first, double lever_first,
@@ -164,6 +176,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     };
 #pragma omp for schedule(static, 1)
     for (std::int64_t block = 0; block < blocks; ++block) {
+      const double block_began = blocks > 1 ? wall_seconds() : 0.0;
       // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
       // its thread clears them, in cache for the sums that follow.
       std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
@@ -192,6 +205,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       end_separated();
       row_sum.store(force, torque);
       row_sum = RowSum{};
+      if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
     }
   }
 }
@@ -228,9 +242,13 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   const std::vector<std::uint32_t>& row_start = neighbours.row_start();
   const std::uint32_t* partner = neighbours.partner().data();
   const std::size_t pairs = neighbours.pair_count();
+  if (out.pair_share.size() != static_cast<std::size_t>(blocks))
+    out.pair_share.assign(static_cast<std::size_t>(blocks), 1.0 / blocks);
   out.block_start.assign(1, 0);
+  double share_so_far = 0.0;
   for (int b = 1; b < blocks; ++b) {
-    const auto target = static_cast<std::uint32_t>(pairs * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks));
+    share_so_far += out.pair_share[static_cast<std::size_t>(b - 1)];
+    const auto target = static_cast<std::uint32_t>(std::min(share_so_far, 1.0) * static_cast<double>(pairs));
     const auto row = std::lower_bound(row_start.begin(), row_start.begin() + static_cast<std::ptrdiff_t>(spheres), target);
     out.block_start.push_back(std::max(out.block_start.back(), static_cast<std::uint32_t>(row - row_start.begin())));
   }
@@ -247,6 +265,8 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.normal_cross_shear.assign(slots, Vec3{});
   out.lever_first.assign(slots, 0.0);
   out.lever_second.assign(slots, 0.0);
+  out.block_seconds.assign(static_cast<std::size_t>(blocks) > 1 ? static_cast<std::size_t>(blocks) : 0, 0.0);
+  out.steps_timed = 0;
   out.partitioned_list = neighbours.build_count();
   out.partitioned_spheres = spheres;
   out.partitioned_pairs = pairs;
@@ -282,6 +302,19 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeig
       int* group_contacts = groups.wall_group_contacts.data() + wall * group_count;
       for (std::size_t g = first / wall_group; g < (last + wall_group - 1) / wall_group; ++g)
         group_force[g] = group_stiffness[g] = 0.0, group_contacts[g] = 0;
+      // A group's sums in registers, stored when it ends: the slots of neighbouring groups
+      // share cache lines with another thread's, so adding to them in place would make the
+      // line travel between cores at every contact.
+      std::size_t group = first / wall_group;
+      double sum_force = 0.0, sum_stiffness = 0.0;
+      int contacts = 0;
+      const auto close_group = [&] {
+        group_force[group] = sum_force;
+        group_stiffness[group] = sum_stiffness;
+        group_contacts[group] = contacts;
+        sum_force = sum_stiffness = 0.0;
+        contacts = 0;
+      };
       const std::vector<std::uint32_t>& near = near_walls.spheres_near(w);
       for (auto it = std::lower_bound(near.begin(), near.end(), first); it != near.end() && *it < last; ++it) {
         const std::uint32_t i = *it;
@@ -311,10 +344,15 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeig
           particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
         }
         particles.force[i] += force_on_sphere;
-        group_force[i / wall_group] += normal_force;
-        group_stiffness[i / wall_group] += model.wall_normal.stiffness;
-        ++group_contacts[i / wall_group];
+        if (i / wall_group != group) {
+          close_group();
+          group = i / wall_group;
+        }
+        sum_force += normal_force;
+        sum_stiffness += model.wall_normal.stiffness;
+        ++contacts;
       }
+      if (first < last) close_group();
     }
   }
 }
@@ -349,10 +387,34 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
 
 }  // namespace
 
+// Every this many steps on several threads, the blocks' shares of the pairs move towards
+// equal times (half way each time: the VM's cores change speed from moment to moment).
+constexpr int steps_between_balancing = 200;
+
+// New pair shares from the blocks' measured times: a block's time per pair predicts its cost.
+bool rebalance_blocks(const NeighbourList& neighbours, PairContributions& scratch) {
+  const std::size_t blocks = scratch.block_seconds.size();
+  if (blocks < 2 || ++scratch.steps_timed < steps_between_balancing) return false;
+  const std::uint32_t* row_start = neighbours.row_start().data();
+  std::vector<double> speed(blocks);  // pairs per second
+  double total_speed = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const double block_pairs = row_start[scratch.block_start[b + 1]] - row_start[scratch.block_start[b]];
+    speed[b] = scratch.block_seconds[b] > 0.0 ? block_pairs / scratch.block_seconds[b] : 0.0;
+    total_speed += speed[b];
+  }
+  scratch.block_seconds.assign(blocks, 0.0);
+  scratch.steps_timed = 0;
+  if (!(total_speed > 0.0)) return false;
+  for (std::size_t b = 0; b < blocks; ++b)
+    scratch.pair_share[b] = 0.5 * scratch.pair_share[b] + 0.5 * speed[b] / total_speed;
+  return true;
+}
+
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
                           WallContactStates& wall_states, int blocks, PairContributions& scratch) {
   const std::size_t spheres = particles.size();
-  if (scratch.partitioned_list != neighbours.build_count() || scratch.partitioned_spheres != spheres ||
+  if (rebalance_blocks(neighbours, scratch) || scratch.partitioned_list != neighbours.build_count() || scratch.partitioned_spheres != spheres ||
       scratch.partitioned_pairs != neighbours.pair_count() ||
       scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
     partition_rows(neighbours, spheres, blocks, scratch);

@@ -24,6 +24,10 @@ struct PairContributions {
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
   std::vector<std::uint32_t> deferred_spheres;  // ascending
   long partitioned_list = -1;               // the neighbour list build it was made for
+  // Load balance: each block's share of the pairs, and its time in the pair loop (s) over the
+  // last `steps_timed` steps; the shares follow the times (the results do not depend on them).
+  std::vector<double> pair_share, block_seconds;
+  int steps_timed = 0;
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
   // Per pair (allocated only when some sphere is deferred): what pair k gives its spheres.
   std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
