@@ -3,8 +3,8 @@
 // half kick) with local non-viscous damping F_d = -alpha |F| sign(v) per component.
 //
 // The loops share their spheres among the threads of an enclosing OpenMP team (each thread
-// calls them; `omp for`, static schedule) or run whole on one thread outside any parallel
-// region. Every sphere's update is its own, so the result does not depend on the team size.
+// calls them; `omp for` over blocks of spheres) or run whole on one thread outside any
+// parallel region. Every sphere's update is its own, so the result does not depend on the team size.
 #include <cmath>
 #include <cstdint>
 
