@@ -54,21 +54,23 @@ const System& dense_packing() {
   return packed;
 }
 
+// `steps` of platen compression at 1 mm/s, the lateral walls servo-held at 1 MPa.
+void compress_by_platens(System& s, long steps) {
+  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::stress, 1e6, 0, 0},
+                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
+  for (long k = 0; k < steps; ++k) {
+    apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
+    s.step();
+  }
+}
+
 // Runs the timed compression with the given friction law on a copy of the packing.
 void platen_compression(benchmark::State& state, laws::FrictionLawKind friction) {
   System s = dense_packing();
   s.model.friction = friction;
-  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
-  const ServoSettings servo;
   const long steps = state.range(0);
-  for (auto _ : state) {
-    for (long k = 0; k < steps; ++k) {
-      apply_wall_controls(s.walls, controls, servo, s.time_step, s.time);
-      s.step();
-    }
-  }
+  for (auto _ : state) compress_by_platens(s, steps);
   const double particle_steps = static_cast<double>(s.particles.size()) * static_cast<double>(steps);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(particle_steps, benchmark::Counter::kIsIterationInvariantRate);
@@ -102,17 +104,13 @@ System tiled_packing(int tiles) {
 
 void BM_Growth(benchmark::State& state) {
   System s = tiled_packing(static_cast<int>(state.range(0)));
-  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
   const long steps = state.range(1);
   const long builds_before = s.neighbours.build_count();
   long steps_run = 0;
-  for (auto _ : state)
-    for (long k = 0; k < steps; ++k, ++steps_run) {
-      apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
-      s.step();
-    }
+  for (auto _ : state) {
+    compress_by_platens(s, steps);
+    steps_run += steps;
+  }
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(s.particles.size()) * static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(s.particles.size());
@@ -173,21 +171,14 @@ BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   System s = dense_packing();
-  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
   const long burst = state.range(0);
   const int threads_before = omp_get_max_threads();
   std::vector<double> ratios;
   const auto timed_burst = [&](int threads) {
     omp_set_num_threads(threads);
-    apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
-    s.step();  // untimed: the rows are shared anew for this thread count
+    compress_by_platens(s, 1);  // untimed: the rows are shared anew for this thread count
     const auto start = std::chrono::steady_clock::now();
-    for (long k = 0; k < burst; ++k) {
-      apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
-      s.step();
-    }
+    compress_by_platens(s, burst);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   for (auto _ : state) {

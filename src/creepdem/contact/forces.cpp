@@ -130,6 +130,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   double* lever_first = out.lever_first.data();
   double* lever_second = out.lever_second.data();
   const std::uint8_t* deferred = out.deferred.data();
+  const std::uint8_t* pair_deferred = out.pair_deferred.data();
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
 
@@ -137,15 +138,14 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     PairLanes lanes;
     laws::FrictionLanes& f = lanes.friction;
     f.count = 0;
-    std::uint32_t separated[PairLanes::size], partner_first[PairLanes::size];
+    std::uint32_t separated[PairLanes::size];
     int separated_count = 0;
     RowSum row_sum;
     const auto end_separated = [&] {
       for (int s = 0; s < separated_count; ++s) {
         const std::uint32_t k = separated[s];
         state[k] = ContactState{};  // the history ends
-        if (deferred[partner_first[s]] | deferred[partner[k]])  // and the pair gives nothing
-          force_on_second[k] = normal_cross_shear[k] = Vec3{};
+        if (pair_deferred[k]) force_on_second[k] = normal_cross_shear[k] = Vec3{};  // and gives nothing
       }
       separated_count = 0;
     };
@@ -156,7 +156,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
         state[k] = f.state(c);
         const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
         const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
-        if (deferred[i] | deferred[j]) {
+        if (pair_deferred[k]) {
           force_on_second[k] = on_second;
           normal_cross_shear[k] = moment_per_lever;
           lever_first[k] = lanes.lever_first[c];
@@ -195,7 +195,6 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
           lanes.second[c] = j;
           f.count += in_contact;
           separated[separated_count] = k;
-          partner_first[separated_count] = i;
           separated_count += !in_contact;
           if (f.count == PairLanes::size) resolve_lanes();
           if (separated_count == PairLanes::size) end_separated();
@@ -235,8 +234,9 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
   }
 }
 
-// Rows in `blocks` contiguous blocks of about equal pair counts; a sphere is deferred when a
-// pair of an earlier block reaches it. Spheres numbered in space (generated samples are)
+// Rows in `blocks` contiguous blocks, each with its share of the pairs (`pair_share`: equal at
+// first, then following the blocks' times); a sphere is deferred when a pair of an earlier
+// block reaches it, and so is every pair touching a deferred sphere. Spheres numbered in space (generated samples are)
 // keep the deferred ones to the blocks' boundaries: a few percent.
 void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int blocks, PairContributions& out) {
   const std::vector<std::uint32_t>& row_start = neighbours.row_start();
@@ -260,6 +260,10 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.deferred_spheres.clear();
   for (std::uint32_t i = 0; i < spheres; ++i)
     if (out.deferred[i]) out.deferred_spheres.push_back(i);
+  out.pair_deferred.assign(pairs, 0);
+  for (std::uint32_t i = 0; i < spheres; ++i)
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+      out.pair_deferred[k] = out.deferred[i] | out.deferred[partner[k]];
   const std::size_t slots = out.deferred_spheres.empty() ? 0 : pairs;  // per-pair shares only where read
   out.force_on_second.assign(slots, Vec3{});
   out.normal_cross_shear.assign(slots, Vec3{});
@@ -385,8 +389,6 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
   }
 }
 
-}  // namespace
-
 // Every this many steps on several threads, the blocks' shares of the pairs move towards
 // equal times (half way each time: the VM's cores change speed from moment to moment).
 constexpr int steps_between_balancing = 200;
@@ -411,11 +413,13 @@ bool rebalance_blocks(const NeighbourList& neighbours, PairContributions& scratc
   return true;
 }
 
+}  // namespace
+
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
                           WallContactStates& wall_states, int blocks, PairContributions& scratch) {
   const std::size_t spheres = particles.size();
-  if (rebalance_blocks(neighbours, scratch) || scratch.partitioned_list != neighbours.build_count() || scratch.partitioned_spheres != spheres ||
-      scratch.partitioned_pairs != neighbours.pair_count() ||
+  if (rebalance_blocks(neighbours, scratch) || scratch.partitioned_list != neighbours.build_count() ||
+      scratch.partitioned_spheres != spheres || scratch.partitioned_pairs != neighbours.pair_count() ||
       scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
     partition_rows(neighbours, spheres, blocks, scratch);
   walls.loads.clear();

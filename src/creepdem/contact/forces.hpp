@@ -18,11 +18,13 @@ using WallContactStates = std::vector<ContactState>;
 // thread takes a contiguous block of rows; a sphere reached by a pair of an earlier block is
 // "deferred": the pairs touching it leave their shares here, kept per pair, and it sums them
 // afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
-// bit, whatever the number of threads. Rebuilt with the neighbour list.
+// bit, whatever the number of threads. Rebuilt with the neighbour list, and when the blocks'
+// shares change.
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
   std::vector<std::uint32_t> deferred_spheres;  // ascending
+  std::vector<std::uint8_t> pair_deferred;  // per pair: 1 if it touches a deferred sphere
   long partitioned_list = -1;               // the neighbour list build it was made for
   // Load balance: each block's share of the pairs, and its time in the pair loop (s) over the
   // last `steps_timed` steps; the shares follow the times (the results do not depend on them).

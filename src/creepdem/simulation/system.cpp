@@ -7,6 +7,14 @@
 #include "creepdem/simulation/parallel.hpp"
 
 namespace creepdem {
+namespace {
+
+// The force loop's blocks of spheres, for the kicks.
+SphereBlocks force_blocks(const PairContributions& partition) {
+  return {partition.block_start.data(), static_cast<std::int64_t>(partition.block_start.size()) - 1};
+}
+
+}  // namespace
 
 void System::prepare() {
   neighbours.build(particles);
@@ -40,11 +48,8 @@ void System::step() {
   int moved_too_far = 0;
   // The force loop's blocks of the last step; all spheres in one block if they are stale.
   const std::uint32_t all_spheres[2] = {0, static_cast<std::uint32_t>(n)};
-  const bool blocks_current = pair_scratch.partitioned_spheres == n && !pair_scratch.block_start.empty() &&
-                              pair_scratch.block_start.back() == n;
-  const SphereBlocks opening_blocks = blocks_current
-      ? SphereBlocks{pair_scratch.block_start.data(), static_cast<std::int64_t>(pair_scratch.block_start.size()) - 1}
-      : SphereBlocks{all_spheres, 1};
+  const bool blocks_current = !pair_scratch.block_start.empty() && pair_scratch.block_start.back() == n;
+  const SphereBlocks opening_blocks = blocks_current ? force_blocks(pair_scratch) : SphereBlocks{all_spheres, 1};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), opening_blocks, moved_too_far);
@@ -56,8 +61,7 @@ void System::step() {
       begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
     }
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch);
-    kick(particles, half_step, damping,
-         {pair_scratch.block_start.data(), static_cast<std::int64_t>(pair_scratch.block_start.size()) - 1});
+    kick(particles, half_step, damping, force_blocks(pair_scratch));
   }
   time += time_step;
   ++step_count;
@@ -70,7 +74,8 @@ std::size_t System::memory_bytes() const {
          capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
          capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
          capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) +
-         capacity_bytes(c.lever_second) + neighbours.memory_bytes() + near_walls.memory_bytes();
+         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + neighbours.memory_bytes() +
+         near_walls.memory_bytes();
 }
 
 double System::max_stiffness() const {
