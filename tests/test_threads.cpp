@@ -62,6 +62,11 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
   // The run did something: the platens moved and contacts slid.
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
+  // The speed issue's memory target, contacts and threads' workspace included: under 1 KiB a
+  // sphere (capacities of every per-sphere and per-pair array; ~770-810 bytes when written).
+  const double spheres = static_cast<double>(start.particles.size());
+  EXPECT_LT(static_cast<double>(one.memory_bytes()) / spheres, 1024.0);
+  EXPECT_LT(static_cast<double>(two.memory_bytes()) / spheres, 1024.0);
 }
 
 // Threads split the rows into blocks; spheres reached from another block sum their pairs
@@ -79,6 +84,10 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   const System two = compress(start, 2, 300);
   const System three = compress(start, 3, 300);
   ASSERT_GT(two.pair_scratch.deferred_spheres.size(), start.particles.size() / 4);  // the hard case
+  // The deferred pairs' shares have a slot each, and the other pairs none.
+  const auto& flags = two.pair_scratch.pair_deferred;
+  EXPECT_EQ(two.pair_scratch.force_on_second.size(), static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1)));
+  EXPECT_LT(two.pair_scratch.force_on_second.size(), two.neighbours.pair_count());
   EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
   EXPECT_TRUE(same_bits(one.particles.position, three.particles.position));
   EXPECT_TRUE(same_bits(one.particles.angular_velocity, three.particles.angular_velocity));

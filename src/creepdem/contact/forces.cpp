@@ -131,6 +131,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   double* lever_second = out.lever_second.data();
   const std::uint8_t* deferred = out.deferred.data();
   const std::uint8_t* pair_deferred = out.pair_deferred.data();
+  const std::uint32_t* deferred_slot = out.deferred_slot.data();
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
 
@@ -145,7 +146,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       for (int s = 0; s < separated_count; ++s) {
         const std::uint32_t k = separated[s];
         state[k] = ContactState{};  // the history ends
-        if (pair_deferred[k]) force_on_second[k] = normal_cross_shear[k] = Vec3{};  // and gives nothing
+        if (pair_deferred[k]) force_on_second[deferred_slot[k]] = normal_cross_shear[deferred_slot[k]] = Vec3{};  // and gives nothing
       }
       separated_count = 0;
     };
@@ -157,10 +158,11 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
         const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
         const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
         if (pair_deferred[k]) {
-          force_on_second[k] = on_second;
-          normal_cross_shear[k] = moment_per_lever;
-          lever_first[k] = lanes.lever_first[c];
-          lever_second[k] = lanes.lever_second[c];
+          const std::uint32_t slot = deferred_slot[k];
+          force_on_second[slot] = on_second;
+          normal_cross_shear[slot] = moment_per_lever;
+          lever_first[slot] = lanes.lever_first[c];
+          lever_second[slot] = lanes.lever_second[c];
         }
         if (!deferred[i]) {
           row_sum.load(i, force, torque);
@@ -221,13 +223,14 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
     const std::uint32_t i = in.deferred_spheres[static_cast<std::size_t>(d)];
     Vec3 force{}, torque{};
     for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {  // pairs k below row i's
-      const std::uint32_t k = column_pair[c];
-      force += in.force_on_second[k];
-      torque -= in.lever_second[k] * in.normal_cross_shear[k];
+      const std::uint32_t slot = in.deferred_slot[column_pair[c]];
+      force += in.force_on_second[slot];
+      torque -= in.lever_second[slot] * in.normal_cross_shear[slot];
     }
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      force -= in.force_on_second[k];
-      torque -= in.lever_first[k] * in.normal_cross_shear[k];
+      const std::uint32_t slot = in.deferred_slot[k];
+      force -= in.force_on_second[slot];
+      torque -= in.lever_first[slot] * in.normal_cross_shear[slot];
     }
     particles.force[i] = force;
     particles.torque[i] = torque;
@@ -264,7 +267,12 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   for (std::uint32_t i = 0; i < spheres; ++i)
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
       out.pair_deferred[k] = out.deferred[i] | out.deferred[partner[k]];
-  const std::size_t slots = out.deferred_spheres.empty() ? 0 : pairs;  // per-pair shares only where read
+  // Slots for the deferred pairs alone, in pair order; none at all when nothing is deferred.
+  std::uint32_t slots = 0;
+  out.deferred_slot.assign(out.deferred_spheres.empty() ? 0 : pairs, no_deferred_slot);
+  if (!out.deferred_spheres.empty())
+    for (std::uint32_t k = 0; k < pairs; ++k)
+      if (out.pair_deferred[k]) out.deferred_slot[k] = slots++;
   out.force_on_second.assign(slots, Vec3{});
   out.normal_cross_shear.assign(slots, Vec3{});
   out.lever_first.assign(slots, 0.0);

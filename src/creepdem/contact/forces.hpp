@@ -20,6 +20,8 @@ using WallContactStates = std::vector<ContactState>;
 // afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
 // bit, whatever the number of threads. Rebuilt with the neighbour list, and when the blocks'
 // shares change.
+inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
+
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
@@ -31,7 +33,10 @@ struct PairContributions {
   std::vector<double> pair_share, block_seconds;
   int steps_timed = 0;
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
-  // Per pair (allocated only when some sphere is deferred): what pair k gives its spheres.
+  // Per pair, when some sphere is deferred: the slot of a deferred pair, in which it leaves
+  // what it gives its spheres (no_deferred_slot for the others).
+  std::vector<std::uint32_t> deferred_slot;
+  // Per slot: what the deferred pair gives its spheres.
   std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
   std::vector<Vec3> normal_cross_shear;  // N, n x Fs; moment on a sphere = -lever * this
   std::vector<double> lever_first, lever_second;  // m

@@ -134,6 +134,9 @@ void NeighbourList::build(const Particles& particles) {
   row_start_.swap(new_row_start_);
   partner_.swap(new_partner_);
   state_.swap(new_state_);
+  // The old history (48 bytes a pair) is not kept between builds: it would be a fifth of the
+  // memory per sphere. Allocating it at the next build costs little beside the build.
+  std::vector<ContactState>().swap(new_state_);
   build_columns(n);
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;

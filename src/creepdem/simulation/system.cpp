@@ -74,7 +74,7 @@ std::size_t System::memory_bytes() const {
          capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
          capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
          capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) +
-         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + neighbours.memory_bytes() +
+         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + capacity_bytes(c.deferred_slot) + neighbours.memory_bytes() +
          near_walls.memory_bytes();
 }
 
