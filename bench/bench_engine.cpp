@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #ifdef _OPENMP
@@ -54,15 +56,45 @@ const System& dense_packing() {
   return packed;
 }
 
+// With CREEPDEM_PERF_CONTROL naming perf's control fifo (bench/profile), perf records only
+// while the platens compress: the setup (generation, growth, isotropic compression), several
+// times longer than the timed steps, would otherwise dominate the profile.
+class PerfWindow {
+ public:
+  PerfWindow() {
+    if (const char* fifo = std::getenv("CREEPDEM_PERF_CONTROL")) control_ = std::fopen(fifo, "w");
+  }
+  ~PerfWindow() {
+    if (control_ != nullptr) std::fclose(control_);
+  }
+  PerfWindow(const PerfWindow&) = delete;
+  PerfWindow& operator=(const PerfWindow&) = delete;
+  void send(const char* command) {
+    if (control_ == nullptr) return;
+    std::fputs(command, control_);
+    std::fflush(control_);
+  }
+
+ private:
+  std::FILE* control_ = nullptr;
+};
+
+PerfWindow& perf_window() {
+  static PerfWindow window;
+  return window;
+}
+
 // `steps` of platen compression at 1 mm/s, the lateral walls servo-held at 1 MPa.
 void compress_by_platens(System& s, long steps) {
   const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
+  perf_window().send("enable\n");
   for (long k = 0; k < steps; ++k) {
     apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
     s.step();
   }
+  perf_window().send("disable\n");
 }
 
 // Runs the timed compression with the given friction law on a copy of the packing.
