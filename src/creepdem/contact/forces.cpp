@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "creepdem/contact/pair_lanes.hpp"
+#include "creepdem/integrate/integrator.hpp"
 #include "creepdem/simulation/parallel.hpp"
 #include "creepdem/simulation/vector_clones.hpp"
 
@@ -211,16 +212,16 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   }
 }
 
-// The deferred spheres' sums: each sphere's pairs in ascending index (its column, then its
-// row), the order of the direct sums.
-void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbours, const PairContributions& in) {
+// The sums of the deferred spheres in [first, last): each sphere's pairs in ascending index
+// (its column, then its row), the order of the direct sums.
+void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbours, const PairContributions& in,
+                             std::uint32_t first, std::uint32_t last) {
   const std::uint32_t* row_start = neighbours.row_start().data();
   const std::uint32_t* column_start = neighbours.column_start().data();
   const std::uint32_t* column_pair = neighbours.column_pair().data();
-  const auto count = static_cast<std::int64_t>(in.deferred_spheres.size());
-#pragma omp for schedule(static, 64)
-  for (std::int64_t d = 0; d < count; ++d) {
-    const std::uint32_t i = in.deferred_spheres[static_cast<std::size_t>(d)];
+  const auto begin = std::lower_bound(in.deferred_spheres.begin(), in.deferred_spheres.end(), first);
+  for (auto it = begin; it != in.deferred_spheres.end() && *it < last; ++it) {
+    const std::uint32_t i = *it;
     Vec3 force{}, torque{};
     for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {  // pairs k below row i's
       const std::uint32_t slot = in.deferred_slot[column_pair[c]];
@@ -235,6 +236,20 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
     particles.force[i] = force;
     particles.torque[i] = torque;
   }
+}
+
+// Wall loads are summed per group of this many spheres, then over groups in order: a fixed
+// grouping, so that threads can sum groups of their own and the result is the same for any
+// number of them.
+constexpr std::size_t wall_group = 512;
+
+// The spheres that thread block b finishes (deferred sums, walls, closing kick): its rows'
+// spheres, boundaries moved down to whole wall groups (every group's sum is one thread's).
+void set_finishing_blocks(PairContributions& partition) {
+  const auto group = static_cast<std::uint32_t>(wall_group);
+  partition.finish_start = partition.block_start;
+  for (std::size_t b = 1; b + 1 < partition.finish_start.size(); ++b)
+    partition.finish_start[b] = partition.block_start[b] / group * group;
 }
 
 // Rows in `blocks` contiguous blocks, each with its share of the pairs (`pair_share`: equal at
@@ -277,24 +292,12 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.normal_cross_shear.assign(slots, Vec3{});
   out.lever_first.assign(slots, 0.0);
   out.lever_second.assign(slots, 0.0);
+  set_finishing_blocks(out);
   out.block_seconds.assign(static_cast<std::size_t>(blocks) > 1 ? static_cast<std::size_t>(blocks) : 0, 0.0);
   out.steps_timed = 0;
   out.partitioned_list = neighbours.build_count();
   out.partitioned_spheres = spheres;
   out.partitioned_pairs = pairs;
-}
-
-// Wall loads are summed per group of this many spheres, then over groups in order: a fixed
-// grouping, so that threads can sum groups of their own and the result is the same for any
-// number of them.
-constexpr std::size_t wall_group = 512;
-
-// The spheres whose wall contacts thread block b takes: its rows' spheres, boundaries moved
-// down to whole groups (every group's sum is one thread's).
-std::uint32_t wall_range_start(const PairContributions& partition, std::size_t b) {
-  const std::uint32_t row = partition.block_start[b];
-  const auto group = static_cast<std::uint32_t>(wall_group);
-  return b + 1 == partition.block_start.size() ? row : row / group * group;
 }
 
 // Sphere-wall contacts of the spheres in [first, last) near each wall, wall by wall: each sphere
@@ -442,21 +445,29 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch,
+                            const ClosingKick* closing_kick) {
   all_pair_forces(particles, neighbours, model, time_step, scratch);  // ends in a barrier
-  gather_deferred_spheres(particles, neighbours, scratch);           // and so does this
-  // Walls after every pair: a sphere takes its walls after its pairs.
-  if (walls.enabled) {
-    const auto blocks = static_cast<std::int64_t>(scratch.block_start.size()) - 1;
-#pragma omp for schedule(static, 1)
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      const auto b = static_cast<std::size_t>(block);
-      sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, wall_range_start(scratch, b),
-                         wall_range_start(scratch, b + 1), scratch);
-    }
-#pragma omp single
-    sum_wall_groups(scratch, walls.loads);
+  // Then each thread finishes its spheres, with no barrier between: the deferred ones' sums,
+  // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
+  const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
+#pragma omp for schedule(static, 1) nowait
+  for (std::int64_t block = 0; block < blocks; ++block) {
+    const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
+    const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
+    gather_deferred_spheres(particles, neighbours, scratch, first, last);
+    if (walls.enabled)
+      sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
+    if (closing_kick != nullptr) kick_spheres(particles, first, last, closing_kick->half_step, closing_kick->damping);
+    // The balance of the blocks counts this part too: it differs between them (the deferred
+    // spheres are all in later blocks).
+    if (blocks > 1) scratch.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
   }
+}
+
+void finish_wall_loads(const Walls& walls, const PairContributions& scratch, WallLoads& loads) {
+  if (walls.enabled) sum_wall_groups(scratch, loads);
 }
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
@@ -465,7 +476,8 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, wall_states, team, scratch);
 #pragma omp parallel num_threads(team) if (team > 1)
-  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch);
+  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch, nullptr);
+  finish_wall_loads(walls, scratch, walls.loads);
 }
 
 }  // namespace creepdem

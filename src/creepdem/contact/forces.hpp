@@ -24,6 +24,9 @@ inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
 
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
+  // The spheres block b's thread finishes (deferred sums, walls, closing kick): its rows'
+  // spheres with the boundaries moved down to whole groups of the wall loads' sums.
+  std::vector<std::uint32_t> finish_start;
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
   std::vector<std::uint32_t> deferred_spheres;  // ascending
   std::vector<std::uint8_t> pair_deferred;  // per pair: 1 if it touches a deferred sphere
@@ -59,10 +62,20 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
                           WallContactStates& wall_states, int blocks, PairContributions& scratch);
 
+// The step's closing half kick, done by each thread on the spheres it has just finished.
+struct ClosingKick {
+  double half_step, damping;
+};
+
 // Then the forces, called by every thread of the team (or by one thread outside a parallel
-// region); the team is in step again when it returns.
+// region), and the closing kick if one is given. Each thread finishes its own spheres with no
+// barrier at the end: the team must meet (the region's end) before anyone reads the forces.
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch);
+                            const laws::ContactModel& model, double time_step, PairContributions& scratch,
+                            const ClosingKick* closing_kick);
+
+// Last, after the team has met: the walls' loads from their groups' sums.
+void finish_wall_loads(const Walls& walls, const PairContributions& scratch, WallLoads& loads);
 
 }  // namespace creepdem

@@ -45,6 +45,9 @@ struct SphereBlocks {
   std::int64_t count;
 };
 
+// The half kick of spheres [first, last), on the calling thread.
+void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step, double damping);
+
 // The half kick, for all spheres. Defined in integrator.cpp, compiled for several vector
 // widths (same bits on each). No barrier at its end: a thread's blocks are the same in every
 // such loop over the same blocks, so only a loop over other data must wait.

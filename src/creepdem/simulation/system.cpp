@@ -60,9 +60,11 @@ void System::step() {
       rebuild_lists(moved_too_far != 0);
       begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
     }
-    contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch);
-    kick(particles, half_step, damping, force_blocks(pair_scratch));
+    const ClosingKick closing_kick{half_step, damping};
+    contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
+                           &closing_kick);
   }
+  finish_wall_loads(walls, pair_scratch, walls.loads);
   time += time_step;
   ++step_count;
 }
