@@ -104,6 +104,13 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
   contact_loads(lanes);
 }
 
+// A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
+// the pair loop asks for the partner's data of the pair this many listed pairs ahead.
+constexpr std::uint32_t partner_prefetch_distance = 64;
+// Below this many spheres their data stay in cache, and fetching ahead gains nothing (measured
+// side by side: 0.96x at 27,368 spheres, ~4 MB of sphere data; 1.27x at 218,944, ~33 MB).
+constexpr std::size_t prefetch_from_spheres = 65536;
+
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
 // order and those in contact noted in lanes (without a branch on contact: each is written to
 // the next lane, which only a contact keeps), the separated ones in a list whose history is
@@ -135,6 +142,10 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   const std::uint32_t* deferred_slot = out.deferred_slot.data();
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* spin = particles.angular_velocity.data();
+  const std::uint32_t last_pair = neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
+  const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
 
   {  // called by each thread of the team: lanes of its own
     PairLanes lanes;
@@ -177,18 +188,22 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       }
       f.count = 0;
     };
-#pragma omp for schedule(static, 1)
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      const double block_began = blocks > 1 ? wall_seconds() : 0.0;
-      // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
-      // its thread clears them, in cache for the sums that follow.
-      std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
-      std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
-      for (std::uint32_t i = block_start[block]; i < block_start[block + 1]; ++i) {
+    // The rows' pairs tested for contact, contacts noted in the lanes, lanes solved when full.
+    const auto note_contacts_of_rows = [&](std::uint32_t first_row, std::uint32_t end_row, auto fetching) {
+      for (std::uint32_t i = first_row; i < end_row; ++i) {
         const Vec3 xi = position[i];
         const double ri = radius[i];
         for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
           const std::uint32_t j = partner[k];
+          if constexpr (decltype(fetching)::value) {  // a later pair's partner, fetched meanwhile
+            const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
+            __builtin_prefetch(position + ahead);
+            __builtin_prefetch(radius + ahead);
+            __builtin_prefetch(velocity + ahead);
+            __builtin_prefetch(spin + ahead);
+            __builtin_prefetch(force + ahead, 1);
+            __builtin_prefetch(torque + ahead, 1);
+          }
           const Vec3 branch = position[j] - xi;
           const double touch = ri + radius[j];
           const bool in_contact = !(norm_squared(branch) >= touch * touch);
@@ -203,6 +218,18 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
           if (separated_count == PairLanes::size) end_separated();
         }
       }
+    };
+#pragma omp for schedule(static, 1)
+    for (std::int64_t block = 0; block < blocks; ++block) {
+      const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+      // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
+      // its thread clears them, in cache for the sums that follow.
+      std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
+      std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
+      if (fetch_ahead)
+        note_contacts_of_rows(block_start[block], block_start[block + 1], std::true_type{});
+      else
+        note_contacts_of_rows(block_start[block], block_start[block + 1], std::false_type{});
       resolve_lanes();  // a block's sums are complete before its thread moves on
       end_separated();
       row_sum.store(force, torque);
