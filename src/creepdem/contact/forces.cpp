@@ -105,8 +105,9 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
 }
 
 // A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
-// the pair loop asks for the partner's data of the pair this many listed pairs ahead.
-constexpr std::uint32_t partner_prefetch_distance = 64;
+// the pair loop asks for the partner's data of the pair this many listed pairs ahead (at
+// 219k spheres, side by side: 128 ahead 1.13x 64 ahead, 256 ahead 1.02x 128).
+constexpr std::uint32_t partner_prefetch_distance = 128;
 // Below this many spheres their data stay in cache, and fetching ahead gains nothing (measured
 // side by side: 0.96x at 27,368 spheres, ~4 MB of sphere data; 1.27x at 218,944, ~33 MB).
 constexpr std::size_t prefetch_from_spheres = 65536;
