@@ -271,13 +271,27 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
 // number of them.
 constexpr std::size_t wall_group = 512;
 
-// The spheres that thread block b finishes (deferred sums, walls, closing kick): its rows'
-// spheres, boundaries moved down to whole wall groups (every group's sum is one thread's).
-void set_finishing_blocks(PairContributions& partition) {
-  const auto group = static_cast<std::uint32_t>(wall_group);
-  partition.finish_start = partition.block_start;
-  for (std::size_t b = 1; b + 1 < partition.finish_start.size(); ++b)
-    partition.finish_start[b] = partition.block_start[b] / group * group;
+// The spheres that each thread finishes after the pair loop (deferred sums, walls, closing
+// kick): contiguous ranges of whole wall groups (every group's sum is one thread's), sized by
+// `finish_share` (at first, each block's rows' spheres), apart from the rows' blocks: the
+// deferred spheres' sums, all in later blocks, would otherwise leave the earlier threads idle.
+void set_finishing_blocks(PairContributions& partition, std::size_t spheres) {
+  const std::size_t blocks = partition.block_start.size() - 1;
+  if (partition.finish_share.size() != blocks) {
+    partition.finish_share.resize(blocks);
+    for (std::size_t b = 0; b < blocks; ++b)
+      partition.finish_share[b] = static_cast<double>(partition.block_start[b + 1] - partition.block_start[b]) /
+                                  static_cast<double>(std::max<std::size_t>(spheres, 1));
+  }
+  partition.finish_start.assign(1, 0);
+  double share_so_far = 0.0;
+  for (std::size_t b = 1; b < blocks; ++b) {
+    share_so_far += partition.finish_share[b - 1];
+    const double groups = std::round(std::min(share_so_far, 1.0) * static_cast<double>(spheres) / wall_group);
+    const auto boundary = std::min(static_cast<std::size_t>(groups) * wall_group, spheres);
+    partition.finish_start.push_back(std::max(partition.finish_start.back(), static_cast<std::uint32_t>(boundary)));
+  }
+  partition.finish_start.push_back(static_cast<std::uint32_t>(spheres));
 }
 
 // Rows in `blocks` contiguous blocks, each with its share of the pairs (`pair_share`: equal at
@@ -320,8 +334,9 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.normal_cross_shear.assign(slots, Vec3{});
   out.lever_first.assign(slots, 0.0);
   out.lever_second.assign(slots, 0.0);
-  set_finishing_blocks(out);
+  set_finishing_blocks(out, spheres);
   out.block_seconds.assign(static_cast<std::size_t>(blocks) > 1 ? static_cast<std::size_t>(blocks) : 0, 0.0);
+  out.finish_seconds.assign(out.block_seconds.size(), 0.0);
   out.steps_timed = 0;
   out.partitioned_list = neighbours.build_count();
   out.partitioned_spheres = spheres;
@@ -432,23 +447,37 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
 // equal times (half way each time: the VM's cores change speed from moment to moment).
 constexpr int steps_between_balancing = 200;
 
-// New pair shares from the blocks' measured times: a block's time per pair predicts its cost.
+// New shares, half way from the old towards equal times: a block's time per unit of work (a
+// pair; a sphere finished) predicts its cost. Leaves the shares if some block took no time.
+void move_shares_towards_equal_times(const std::vector<double>& work, std::vector<double>& seconds,
+                                     std::vector<double>& share) {
+  std::vector<double> speed(work.size());  // work per second
+  double total_speed = 0.0;
+  bool all_timed = true;
+  for (std::size_t b = 0; b < work.size(); ++b) {
+    all_timed = all_timed && seconds[b] > 0.0 && work[b] > 0.0;
+    speed[b] = seconds[b] > 0.0 ? work[b] / seconds[b] : 0.0;
+    total_speed += speed[b];
+  }
+  seconds.assign(seconds.size(), 0.0);
+  if (!all_timed || !(total_speed > 0.0)) return;
+  for (std::size_t b = 0; b < work.size(); ++b) share[b] = 0.5 * share[b] + 0.5 * speed[b] / total_speed;
+}
+
+// The pair loop's and the finishing's shares, each from its own measured times, every
+// steps_between_balancing steps (the two are separated by a barrier, so each must be even).
 bool rebalance_blocks(const NeighbourList& neighbours, PairContributions& scratch) {
   const std::size_t blocks = scratch.block_seconds.size();
   if (blocks < 2 || ++scratch.steps_timed < steps_between_balancing) return false;
   const std::uint32_t* row_start = neighbours.row_start().data();
-  std::vector<double> speed(blocks);  // pairs per second
-  double total_speed = 0.0;
+  std::vector<double> pairs(blocks), spheres(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
-    const double block_pairs = row_start[scratch.block_start[b + 1]] - row_start[scratch.block_start[b]];
-    speed[b] = scratch.block_seconds[b] > 0.0 ? block_pairs / scratch.block_seconds[b] : 0.0;
-    total_speed += speed[b];
+    pairs[b] = row_start[scratch.block_start[b + 1]] - row_start[scratch.block_start[b]];
+    spheres[b] = scratch.finish_start[b + 1] - scratch.finish_start[b];
   }
-  scratch.block_seconds.assign(blocks, 0.0);
+  move_shares_towards_equal_times(pairs, scratch.block_seconds, scratch.pair_share);
+  move_shares_towards_equal_times(spheres, scratch.finish_seconds, scratch.finish_share);
   scratch.steps_timed = 0;
-  if (!(total_speed > 0.0)) return false;
-  for (std::size_t b = 0; b < blocks; ++b)
-    scratch.pair_share[b] = 0.5 * scratch.pair_share[b] + 0.5 * speed[b] / total_speed;
   return true;
 }
 
@@ -488,9 +517,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
     if (closing_kick != nullptr) kick_spheres(particles, first, last, closing_kick->half_step, closing_kick->damping);
-    // The balance of the blocks counts this part too: it differs between them (the deferred
-    // spheres are all in later blocks).
-    if (blocks > 1) scratch.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
+    if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
   }
 }
 

@@ -24,8 +24,8 @@ inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
 
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
-  // The spheres block b's thread finishes (deferred sums, walls, closing kick): its rows'
-  // spheres with the boundaries moved down to whole groups of the wall loads' sums.
+  // The spheres block b's thread finishes (deferred sums, walls, closing kick), in whole groups
+  // of the wall loads' sums: [finish_start[b], finish_start[b+1]).
   std::vector<std::uint32_t> finish_start;
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
   std::vector<std::uint32_t> deferred_spheres;  // ascending
@@ -34,6 +34,8 @@ struct PairContributions {
   // Load balance: each block's share of the pairs, and its time in the pair loop (s) over the
   // last `steps_timed` steps; the shares follow the times (the results do not depend on them).
   std::vector<double> pair_share, block_seconds;
+  // The same for the finishing: each block's share of the spheres, and its time (s).
+  std::vector<double> finish_share, finish_seconds;
   int steps_timed = 0;
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
   // Per pair, when some sphere is deferred: the slot of a deferred pair, in which it leaves
