@@ -86,7 +86,8 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   ASSERT_GT(two.pair_scratch.deferred_spheres.size(), start.particles.size() / 4);  // the hard case
   // The deferred pairs' shares have a slot each, and the other pairs none.
   const auto& flags = two.pair_scratch.pair_deferred;
-  EXPECT_EQ(two.pair_scratch.force_on_second.size(), static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1)));
+  EXPECT_EQ(two.pair_scratch.force_on_second.size(),
+            static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1)));
   EXPECT_LT(two.pair_scratch.force_on_second.size(), two.neighbours.pair_count());
   EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
   EXPECT_TRUE(same_bits(one.particles.position, three.particles.position));

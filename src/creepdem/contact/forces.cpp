@@ -145,7 +145,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const Vec3* velocity = particles.velocity.data();
   const Vec3* spin = particles.angular_velocity.data();
-  const std::uint32_t last_pair = neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
+  const std::uint32_t last_pair =
+      neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
 
   {  // called by each thread of the team: lanes of its own
@@ -159,7 +160,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       for (int s = 0; s < separated_count; ++s) {
         const std::uint32_t k = separated[s];
         state[k] = ContactState{};  // the history ends
-        if (pair_deferred[k]) force_on_second[deferred_slot[k]] = normal_cross_shear[deferred_slot[k]] = Vec3{};  // and gives nothing
+        if (pair_deferred[k])  // and gives nothing
+          force_on_second[deferred_slot[k]] = normal_cross_shear[deferred_slot[k]] = Vec3{};
       }
       separated_count = 0;
     };

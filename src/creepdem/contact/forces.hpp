@@ -14,14 +14,15 @@ namespace creepdem {
 // Per sphere, one state per wall (index 6*i + w): the shear history of sphere-wall contacts.
 using WallContactStates = std::vector<ContactState>;
 
+// PairContributions::deferred_slot of a pair that leaves no share (it touches no deferred sphere).
+inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
+
 // How the pair loop's rows are shared among threads, and what crosses between them. Each
 // thread takes a contiguous block of rows; a sphere reached by a pair of an earlier block is
 // "deferred": the pairs touching it leave their shares here, kept per pair, and it sums them
 // afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
 // bit, whatever the number of threads. Rebuilt with the neighbour list, and when the blocks'
 // shares change.
-inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
-
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
   // The spheres block b's thread finishes (deferred sums, walls, closing kick), in whole groups

@@ -11,7 +11,8 @@ void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last,
 
 void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks) {
 #pragma omp for schedule(static, 1) nowait  // each thread's blocks are its own in the next loop too
-  for (std::int64_t b = 0; b < blocks.count; ++b) kick_spheres(particles, blocks.start[b], blocks.start[b + 1], half_step, damping);
+  for (std::int64_t b = 0; b < blocks.count; ++b)
+    kick_spheres(particles, blocks.start[b], blocks.start[b + 1], half_step, damping);
 }
 
 CREEPDEM_VECTOR_CLONES

@@ -9,7 +9,8 @@
 namespace creepdem {
 namespace {
 
-// The force loop's blocks of spheres, for the kicks.
+// The force loop's blocks of spheres, for the opening kick and drift (the closing kick goes
+// with the finishing ranges, in contact_forces_in_team).
 SphereBlocks force_blocks(const PairContributions& partition) {
   return {partition.block_start.data(), static_cast<std::int64_t>(partition.block_start.size()) - 1};
 }
@@ -76,8 +77,8 @@ std::size_t System::memory_bytes() const {
          capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
          capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
          capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) +
-         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + capacity_bytes(c.deferred_slot) + neighbours.memory_bytes() +
-         near_walls.memory_bytes();
+         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + capacity_bytes(c.deferred_slot) +
+         neighbours.memory_bytes() + near_walls.memory_bytes();
 }
 
 double System::max_stiffness() const {
