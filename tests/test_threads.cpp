@@ -95,6 +95,26 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
 }
 
+// The neighbour skin is a cost, not a model parameter: a pair is listed before it can touch,
+// and each sphere sums its contacts in partner order whatever else is listed, so any skin gives
+// the same bits. A skin ten times thinner rebuilds the lists far more often, so this also
+// checks that the rebuild rule never lets a contact go unlisted.
+TEST(NeighbourSkin, ChangesNoResult) {
+  const System start = dense_sample(laws::FrictionLawKind::rate_process);
+  System thin = start;
+  thin.neighbours.set_skin(start.neighbours.skin() / 10);  // rebuilt at the next step
+  const long builds_before = thin.neighbours.build_count();
+  const System wide_after = compress(start, 1, 1000);
+  const System thin_after = compress(thin, 2, 1000);
+  EXPECT_GT(thin_after.neighbours.build_count() - builds_before, 1);
+  EXPECT_LT(thin_after.neighbours.pair_count(), wide_after.neighbours.pair_count());
+  EXPECT_TRUE(same_bits(wide_after.particles.position, thin_after.particles.position));
+  EXPECT_TRUE(same_bits(wide_after.particles.velocity, thin_after.particles.velocity));
+  EXPECT_TRUE(same_bits(wide_after.particles.angular_velocity, thin_after.particles.angular_velocity));
+  for (int w = 0; w < wall_count; ++w)
+    EXPECT_EQ(wide_after.walls.loads.normal_force[w], thin_after.walls.loads.normal_force[w]);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Laws, ThreadCount,
                          ::testing::Values(laws::FrictionLawKind::coulomb, laws::FrictionLawKind::rate_process,
