@@ -118,7 +118,7 @@ constexpr std::size_t prefetch_from_spheres = 65536;
 // cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
 // then scattered in pair order.
 //
-// Threads share the rows in blocks (`partition`), one block per `omp for` iteration: every
+// Threads share the rows in blocks (`partition_rows`), one block per `omp for` iteration: every
 // thread of the team calls this. A sphere that only its own block's pairs
 // reach is summed directly by that block's thread, pairs in ascending index as on one thread;
 // a deferred sphere, reached from an earlier block, gets its pairs' shares through
@@ -268,6 +268,20 @@ void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbou
   }
 }
 
+// Block boundaries {0, ..., end} from the blocks' shares of `total` work: block b ends at
+// `place(its shares so far x total)`, never before the block ahead of it ends.
+template <typename Place>
+void boundaries_from_shares(const std::vector<double>& share, double total, std::uint32_t end, Place place,
+                            std::vector<std::uint32_t>& boundaries) {
+  boundaries.assign(1, 0);
+  double share_so_far = 0.0;
+  for (std::size_t b = 1; b < share.size(); ++b) {
+    share_so_far += share[b - 1];
+    boundaries.push_back(std::max(boundaries.back(), place(std::min(share_so_far, 1.0) * total)));
+  }
+  boundaries.push_back(end);
+}
+
 // Wall loads are summed per group of this many spheres, then over groups in order: a fixed
 // grouping, so that threads can sum groups of their own and the result is the same for any
 // number of them.
@@ -285,36 +299,31 @@ void set_finishing_blocks(PairContributions& partition, std::size_t spheres) {
       partition.finish_share[b] = static_cast<double>(partition.block_start[b + 1] - partition.block_start[b]) /
                                   static_cast<double>(std::max<std::size_t>(spheres, 1));
   }
-  partition.finish_start.assign(1, 0);
-  double share_so_far = 0.0;
-  for (std::size_t b = 1; b < blocks; ++b) {
-    share_so_far += partition.finish_share[b - 1];
-    const double groups = std::round(std::min(share_so_far, 1.0) * static_cast<double>(spheres) / wall_group);
-    const auto boundary = std::min(static_cast<std::size_t>(groups) * wall_group, spheres);
-    partition.finish_start.push_back(std::max(partition.finish_start.back(), static_cast<std::uint32_t>(boundary)));
-  }
-  partition.finish_start.push_back(static_cast<std::uint32_t>(spheres));
+  const auto nearest_group_boundary = [&](double target_spheres) {
+    const auto groups = static_cast<std::size_t>(std::round(target_spheres / wall_group));
+    return static_cast<std::uint32_t>(std::min(groups * wall_group, spheres));
+  };
+  boundaries_from_shares(partition.finish_share, static_cast<double>(spheres), static_cast<std::uint32_t>(spheres),
+                         nearest_group_boundary, partition.finish_start);
 }
 
 // Rows in `blocks` contiguous blocks, each with its share of the pairs (`pair_share`: equal at
 // first, then following the blocks' times); a sphere is deferred when a pair of an earlier
-// block reaches it, and so is every pair touching a deferred sphere. Spheres numbered in space (generated samples are)
-// keep the deferred ones to the blocks' boundaries: a few percent.
+// block reaches it, and so is every pair touching a deferred sphere. Spheres numbered in space
+// (generated samples are) keep the deferred ones to the blocks' boundaries: a few percent.
 void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int blocks, PairContributions& out) {
   const std::vector<std::uint32_t>& row_start = neighbours.row_start();
   const std::uint32_t* partner = neighbours.partner().data();
   const std::size_t pairs = neighbours.pair_count();
   if (out.pair_share.size() != static_cast<std::size_t>(blocks))
     out.pair_share.assign(static_cast<std::size_t>(blocks), 1.0 / blocks);
-  out.block_start.assign(1, 0);
-  double share_so_far = 0.0;
-  for (int b = 1; b < blocks; ++b) {
-    share_so_far += out.pair_share[static_cast<std::size_t>(b - 1)];
-    const auto target = static_cast<std::uint32_t>(std::min(share_so_far, 1.0) * static_cast<double>(pairs));
+  const auto row_reaching = [&](double target_pairs) {  // the first row starting at or past it
+    const auto target = static_cast<std::uint32_t>(target_pairs);
     const auto row = std::lower_bound(row_start.begin(), row_start.begin() + static_cast<std::ptrdiff_t>(spheres), target);
-    out.block_start.push_back(std::max(out.block_start.back(), static_cast<std::uint32_t>(row - row_start.begin())));
-  }
-  out.block_start.push_back(static_cast<std::uint32_t>(spheres));
+    return static_cast<std::uint32_t>(row - row_start.begin());
+  };
+  boundaries_from_shares(out.pair_share, static_cast<double>(pairs), static_cast<std::uint32_t>(spheres), row_reaching,
+                         out.block_start);
   out.deferred.assign(spheres, 0);
   for (std::size_t b = 0; b + 1 < out.block_start.size(); ++b)
     for (std::uint32_t k = row_start[out.block_start[b]]; k < row_start[out.block_start[b + 1]]; ++k)
@@ -523,8 +532,8 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
   }
 }
 
-void finish_wall_loads(const Walls& walls, const PairContributions& scratch, WallLoads& loads) {
-  if (walls.enabled) sum_wall_groups(scratch, loads);
+void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
+  if (walls.enabled) sum_wall_groups(scratch, walls.loads);
 }
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
@@ -534,7 +543,7 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
   begin_contact_forces(particles, neighbours, walls, wall_states, team, scratch);
 #pragma omp parallel num_threads(team) if (team > 1)
   contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch, nullptr);
-  finish_wall_loads(walls, scratch, walls.loads);
+  finish_wall_loads(walls, scratch);
 }
 
 }  // namespace creepdem

@@ -19,7 +19,7 @@ inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
 
 // How the pair loop's rows are shared among threads, and what crosses between them. Each
 // thread takes a contiguous block of rows; a sphere reached by a pair of an earlier block is
-// "deferred": the pairs touching it leave their shares here, kept per pair, and it sums them
+// "deferred": the pairs touching it leave their shares here, one slot per such pair, and it sums them
 // afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
 // bit, whatever the number of threads. Rebuilt with the neighbour list, and when the blocks'
 // shares change.
@@ -30,7 +30,9 @@ struct PairContributions {
   std::vector<std::uint32_t> finish_start;
   std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
   std::vector<std::uint32_t> deferred_spheres;  // ascending
-  std::vector<std::uint8_t> pair_deferred;  // per pair: 1 if it touches a deferred sphere
+  // Per pair: 1 if it touches a deferred sphere (the same as deferred_slot[k] != no_deferred_slot,
+  // but one byte, and there on one thread too: the pair loop tests it at every contact).
+  std::vector<std::uint8_t> pair_deferred;
   long partitioned_list = -1;               // the neighbour list build it was made for
   // Load balance: each block's share of the pairs, and its time in the pair loop (s) over the
   // last `steps_timed` steps; the shares follow the times (the results do not depend on them).
@@ -79,6 +81,6 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
                             const ClosingKick* closing_kick);
 
 // Last, after the team has met: the walls' loads from their groups' sums.
-void finish_wall_loads(const Walls& walls, const PairContributions& scratch, WallLoads& loads);
+void finish_wall_loads(Walls& walls, const PairContributions& scratch);
 
 }  // namespace creepdem

@@ -37,20 +37,21 @@ inline void kick_sphere(Particles& particles, std::size_t i, double half_step, d
 }
 
 // The spheres in contiguous blocks, [start[b], start[b+1]) for b < count, one block per
-// `omp for` iteration: the force loop's blocks, so that each thread kicks the spheres whose
-// forces it has just summed, in its own cache (moving a cache line between cores costs more
-// than the kick of a sphere on this kind of VM).
+// `omp for` iteration: the force loop's blocks, so that each thread drifts the spheres whose
+// pairs it then computes, in its own cache (moving a cache line between cores costs more than
+// the kick of a sphere on this kind of VM).
 struct SphereBlocks {
   const std::uint32_t* start;
   std::int64_t count;
 };
 
-// The half kick of spheres [first, last), on the calling thread.
+// The half kick of spheres [first, last), on the calling thread. Defined in integrator.cpp,
+// compiled for several vector widths (same bits on each).
 void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step, double damping);
 
-// The half kick, for all spheres. Defined in integrator.cpp, compiled for several vector
-// widths (same bits on each). No barrier at its end: a thread's blocks are the same in every
-// such loop over the same blocks, so only a loop over other data must wait.
+// The half kick, for all spheres, shared by the team in `blocks`. No barrier at its end: a
+// thread's blocks are the same in every such loop over the same blocks, so only a loop over
+// other data must wait.
 void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks);
 
 // The step's opening for all spheres: half kick with the last forces, drift over the full

@@ -65,7 +65,7 @@ void System::step() {
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
                            &closing_kick);
   }
-  finish_wall_loads(walls, pair_scratch, walls.loads);
+  finish_wall_loads(walls, pair_scratch);
   time += time_step;
   ++step_count;
 }
