@@ -30,3 +30,14 @@ target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}"
 # -ffp-contract=off: no fused multiply-add unless written, so the vector clones of the slider
 # batch (AVX-512 brings FMA) round exactly as the baseline build does (g++ contracts by default).
 target_compile_options(creepdem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+# The contact lanes read the spheres' data by index. g++ 12's generic tuning builds such reads
+# from scalar loads; these tuning switches let the AVX2 and AVX-512 clones use the gather
+# instructions instead (1.17x the whole benchmark, side by side, on this project's Intel VM).
+# The same values are loaded either way, so results do not change, and the choice is made at
+# build time for every machine alike (tuning, not -march).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather" CREEPDEM_HAS_GATHER_TUNING)
+if(CREEPDEM_HAS_GATHER_TUNING)
+  set_source_files_properties(creepdem/contact/forces.cpp PROPERTIES
+    COMPILE_OPTIONS "-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather")
+endif()

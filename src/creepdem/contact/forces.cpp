@@ -45,9 +45,9 @@ inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tan
 template <typename FrictionLaw>
 inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
 
-// The first sphere's sums over its row, kept in registers while the row lasts: the same
-// additions in the same order as through memory, without a store and reload per pair. Its
-// pairs' second spheres all have higher indices, so nothing else writes it meanwhile.
+// The first sphere's sums over its row, carried from one set of lanes to the next: the same
+// additions in the same order as through memory. Its pairs' second spheres all have higher
+// indices, so nothing else writes it meanwhile.
 struct RowSum {
   static constexpr std::uint32_t none = ~std::uint32_t{0};
   std::uint32_t sphere = none;
@@ -58,49 +58,18 @@ struct RowSum {
     forces[sphere] = force;
     torques[sphere] = torque;
   }
-  void load(std::uint32_t first, Vec3* forces, Vec3* torques) {
-    if (first == sphere) return;
-    store(forces, torques);
-    sphere = first;
-    force = forces[first];
-    torque = torques[first];
-  }
 };
 
-// The contacts noted in `lanes`: their inputs gathered (a loop without a chain through the
-// lane count), then kinematics, friction and loads over the lanes. A function of its own, not
-// a lambda, so that it is compiled as vector clones too.
+// The contacts noted in `lanes`: kinematics (which reads the spheres' and the histories'
+// data itself), friction and loads over the lanes. A function of its own, not a lambda, so
+// that it is compiled as vector clones too.
 template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particles& particles,
                                                 const ContactState* state, const laws::ContactModel& model,
                                                 const FrictionLaw& friction, double time_step) {
-  const Vec3* position = particles.position.data();
-  const Vec3* velocity = particles.velocity.data();
-  const Vec3* spin = particles.angular_velocity.data();
-  const double* radius = particles.radius.data();
-  laws::FrictionLanes& f = lanes.friction;
-  for (int c = 0; c < f.count; ++c) {
-    const std::uint32_t i = lanes.first[c], j = lanes.second[c];
-    const Vec3 branch = position[j] - position[i];
-    lanes.branch_x[c] = branch.x;
-    lanes.branch_y[c] = branch.y;
-    lanes.branch_z[c] = branch.z;
-    lanes.radius_first[c] = radius[i];
-    lanes.radius_second[c] = radius[j];
-    const Vec3 relative_velocity = velocity[j] - velocity[i];
-    lanes.velocity_x[c] = relative_velocity.x;
-    lanes.velocity_y[c] = relative_velocity.y;
-    lanes.velocity_z[c] = relative_velocity.z;
-    lanes.spin_first_x[c] = spin[i].x;
-    lanes.spin_first_y[c] = spin[i].y;
-    lanes.spin_first_z[c] = spin[i].z;
-    lanes.spin_second_x[c] = spin[j].x;
-    lanes.spin_second_y[c] = spin[j].y;
-    lanes.spin_second_z[c] = spin[j].z;
-    f.load(c, state[lanes.pair[c]]);
-  }
-  contact_kinematics(lanes, model, time_step, uses_tangential_speed<FrictionLaw>);
-  apply_friction_lanes(friction, f, model.tangential.stiffness, time_step);
+  contact_kinematics(lanes, particles.position.data(), particles.radius.data(), particles.velocity.data(),
+                     particles.angular_velocity.data(), state, model, time_step, uses_tangential_speed<FrictionLaw>);
+  apply_friction_lanes(friction, lanes.friction, model.tangential.stiffness, time_step);
   contact_loads(lanes);
 }
 
@@ -112,11 +81,154 @@ constexpr std::uint32_t partner_prefetch_distance = 128;
 // side by side: 0.96x at 27,368 spheres, ~4 MB of sphere data; 1.27x at 218,944, ~33 MB).
 constexpr std::size_t prefetch_from_spheres = 65536;
 
+// One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
+// contacts, the separated pairs waiting to be cleared and the current row's sums.
+template <typename FrictionLaw>
+struct PairSweep {
+  Particles& particles;
+  ContactState* state;
+  const laws::ContactModel& model;
+  const FrictionLaw& friction;
+  double time_step;
+  PairContributions& out;  // its slots: one pair, one thread
+  PairLanes lanes;
+  std::uint32_t separated[PairLanes::size];
+  int separated_count = 0;
+  RowSum row_sum;
+};
+
+// The noted contacts solved, then scattered in pair order: the history stored, the shares of
+// deferred spheres left in their slots, the others added onto the spheres. Out of line, so
+// that the contact test around its calls keeps its variables in registers.
+template <typename FrictionLaw>
+CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLaw>& sweep) {
+  PairLanes& lanes = sweep.lanes;
+  const laws::FrictionLanes& f = lanes.friction;
+  solve_contact_lanes(lanes, sweep.particles, sweep.state, sweep.model, sweep.friction, sweep.time_step);
+  PairContributions& out = sweep.out;
+  const std::uint8_t* deferred = out.deferred.data();
+  const std::uint8_t* pair_deferred = out.pair_deferred.data();
+  Vec3* force = sweep.particles.force.data();
+  Vec3* torque = sweep.particles.torque.data();
+  ContactState* state = sweep.state;
+  // The row sums in plain locals for the loop: kept in the RowSum, the compiler left them
+  // on the stack and reloaded them wider than stored (a failed store forwarding per pair).
+  std::uint32_t row = sweep.row_sum.sphere;
+  double force_x = sweep.row_sum.force.x, force_y = sweep.row_sum.force.y, force_z = sweep.row_sum.force.z;
+  double torque_x = sweep.row_sum.torque.x, torque_y = sweep.row_sum.torque.y, torque_z = sweep.row_sum.torque.z;
+  for (int c = 0; c < f.count; ++c) {
+    const std::uint32_t k = lanes.pair[c], i = lanes.first[c], j = lanes.second[c];
+    state[k] = f.state(c);
+    const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
+    const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
+    if (pair_deferred[k]) {
+      const std::uint32_t slot = out.deferred_slot[k];
+      out.force_on_second[slot] = on_second;
+      out.normal_cross_shear[slot] = moment_per_lever;
+      out.lever_first[slot] = lanes.lever_first[c];
+      out.lever_second[slot] = lanes.lever_second[c];
+    }
+    if (!deferred[i]) {
+      if (i != row) {  // a new row: the last one's sums are complete
+        if (row != RowSum::none) {
+          force[row] = {force_x, force_y, force_z};
+          torque[row] = {torque_x, torque_y, torque_z};
+        }
+        row = i;
+        force_x = force[i].x, force_y = force[i].y, force_z = force[i].z;
+        torque_x = torque[i].x, torque_y = torque[i].y, torque_z = torque[i].z;
+      }
+      const double lever = lanes.lever_first[c];
+      force_x -= on_second.x, force_y -= on_second.y, force_z -= on_second.z;
+      torque_x -= lever * moment_per_lever.x, torque_y -= lever * moment_per_lever.y,
+          torque_z -= lever * moment_per_lever.z;
+    }
+    if (!deferred[j]) {
+      force[j] += on_second;
+      torque[j] -= lanes.lever_second[c] * moment_per_lever;
+    }
+  }
+  sweep.row_sum = {row, {force_x, force_y, force_z}, {torque_x, torque_y, torque_z}};
+  lanes.friction.count = 0;
+}
+
+// The separated pairs' histories end, and a deferred one leaves nothing in its slot.
+template <typename FrictionLaw>
+[[gnu::noinline]] void end_separated(PairSweep<FrictionLaw>& sweep) {
+  PairContributions& out = sweep.out;
+  for (int s = 0; s < sweep.separated_count; ++s) {
+    const std::uint32_t k = sweep.separated[s];
+    sweep.state[k] = ContactState{};
+    if (out.pair_deferred[k]) {
+      const std::uint32_t slot = out.deferred_slot[k];
+      out.force_on_second[slot] = out.normal_cross_shear[slot] = Vec3{};
+    }
+  }
+  sweep.separated_count = 0;
+}
+
+// The pairs of rows [first_row, end_row) tested for contact: a contact is noted in the next
+// lane, a separated pair in the list to clear, each without a branch on the test (the pair is
+// written to both; the count that advances keeps it). Full lanes are resolved, a full list
+// cleared. Locals only in the loop, so that they stay in registers.
+template <bool fetch_ahead, typename FrictionLaw>
+inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+                                  std::uint32_t first_row, std::uint32_t end_row) {
+  const std::uint32_t* __restrict row_start = neighbours.row_start().data();
+  const std::uint32_t* __restrict partner = neighbours.partner().data();
+  const Particles& particles = sweep.particles;
+  const Vec3* __restrict position = particles.position.data();
+  const double* __restrict radius = particles.radius.data();
+  std::uint32_t* __restrict lane_pair = sweep.lanes.pair;
+  std::uint32_t* __restrict lane_first = sweep.lanes.first;
+  std::uint32_t* __restrict lane_second = sweep.lanes.second;
+  std::uint32_t* __restrict separated = sweep.separated;
+  const std::uint32_t last_pair =
+      neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
+  int contacts = sweep.lanes.friction.count, separations = sweep.separated_count;
+  for (std::uint32_t i = first_row; i < end_row; ++i) {
+    const Vec3 xi = position[i];
+    const double ri = radius[i];
+    const std::uint32_t row_end = row_start[i + 1];
+    for (std::uint32_t k = row_start[i]; k < row_end; ++k) {
+      const std::uint32_t j = partner[k];
+      if constexpr (fetch_ahead) {  // a later pair's partner, fetched meanwhile
+        const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
+        __builtin_prefetch(position + ahead);
+        __builtin_prefetch(radius + ahead);
+        __builtin_prefetch(particles.velocity.data() + ahead);
+        __builtin_prefetch(particles.angular_velocity.data() + ahead);
+        __builtin_prefetch(particles.force.data() + ahead, 1);
+        __builtin_prefetch(particles.torque.data() + ahead, 1);
+      }
+      const Vec3 branch = position[j] - xi;
+      const double touch = ri + radius[j];
+      const bool in_contact = !(norm_squared(branch) >= touch * touch);
+      lane_pair[contacts] = k;
+      lane_first[contacts] = i;
+      lane_second[contacts] = j;
+      contacts += in_contact;
+      separated[separations] = k;
+      separations += !in_contact;
+      if (contacts == PairLanes::size) {
+        sweep.lanes.friction.count = contacts;
+        resolve_lanes(sweep);
+        contacts = 0;
+      }
+      if (separations == PairLanes::size) {
+        sweep.separated_count = separations;
+        end_separated(sweep);
+        separations = 0;
+      }
+    }
+  }
+  sweep.lanes.friction.count = contacts;
+  sweep.separated_count = separations;
+}
+
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
-// order and those in contact noted in lanes (without a branch on contact: each is written to
-// the next lane, which only a contact keeps), the separated ones in a list whose history is
-// cleared. A full set of lanes is solved in vectorised loops (kinematics, friction, loads),
-// then scattered in pair order.
+// order and those in contact noted in lanes (note_contacts_of_rows). A full set of lanes is
+// solved in vectorised loops (kinematics, friction, loads), then scattered in pair order.
 //
 // Threads share the rows in blocks (`partition_rows`), one block per `omp for` iteration: every
 // thread of the team calls this. A sphere that only its own block's pairs
@@ -127,118 +239,30 @@ constexpr std::size_t prefetch_from_spheres = 65536;
 template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                                         const FrictionLaw& friction, double time_step, PairContributions& out) {
-  const std::uint32_t* row_start = neighbours.row_start().data();
-  const std::uint32_t* partner = neighbours.partner().data();
-  ContactState* state = neighbours.state().data();
-  const Vec3* position = particles.position.data();
-  const double* radius = particles.radius.data();
-  Vec3* force = particles.force.data();
-  Vec3* torque = particles.torque.data();
-  Vec3* force_on_second = out.force_on_second.data();
-  Vec3* normal_cross_shear = out.normal_cross_shear.data();
-  double* lever_first = out.lever_first.data();
-  double* lever_second = out.lever_second.data();
-  const std::uint8_t* deferred = out.deferred.data();
-  const std::uint8_t* pair_deferred = out.pair_deferred.data();
-  const std::uint32_t* deferred_slot = out.deferred_slot.data();
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
-  const Vec3* velocity = particles.velocity.data();
-  const Vec3* spin = particles.angular_velocity.data();
-  const std::uint32_t last_pair =
-      neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
-
-  {  // called by each thread of the team: lanes of its own
-    PairLanes lanes;
-    laws::FrictionLanes& f = lanes.friction;
-    f.count = 0;
-    std::uint32_t separated[PairLanes::size];
-    int separated_count = 0;
-    RowSum row_sum;
-    const auto end_separated = [&] {
-      for (int s = 0; s < separated_count; ++s) {
-        const std::uint32_t k = separated[s];
-        state[k] = ContactState{};  // the history ends
-        if (pair_deferred[k])  // and gives nothing
-          force_on_second[deferred_slot[k]] = normal_cross_shear[deferred_slot[k]] = Vec3{};
-      }
-      separated_count = 0;
-    };
-    const auto resolve_lanes = [&] {
-      solve_contact_lanes(lanes, particles, state, model, friction, time_step);
-      for (int c = 0; c < f.count; ++c) {
-        const std::uint32_t k = lanes.pair[c], i = lanes.first[c], j = lanes.second[c];
-        state[k] = f.state(c);
-        const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
-        const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
-        if (pair_deferred[k]) {
-          const std::uint32_t slot = deferred_slot[k];
-          force_on_second[slot] = on_second;
-          normal_cross_shear[slot] = moment_per_lever;
-          lever_first[slot] = lanes.lever_first[c];
-          lever_second[slot] = lanes.lever_second[c];
-        }
-        if (!deferred[i]) {
-          row_sum.load(i, force, torque);
-          row_sum.force -= on_second;
-          row_sum.torque -= lanes.lever_first[c] * moment_per_lever;
-        }
-        if (!deferred[j]) {
-          force[j] += on_second;
-          torque[j] -= lanes.lever_second[c] * moment_per_lever;
-        }
-      }
-      f.count = 0;
-    };
-    // The rows' pairs tested for contact, contacts noted in the lanes, lanes solved when full.
-    const auto note_contacts_of_rows = [&](std::uint32_t first_row, std::uint32_t end_row, auto fetching) {
-      for (std::uint32_t i = first_row; i < end_row; ++i) {
-        const Vec3 xi = position[i];
-        const double ri = radius[i];
-        for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-          const std::uint32_t j = partner[k];
-          if constexpr (decltype(fetching)::value) {  // a later pair's partner, fetched meanwhile
-            const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
-            __builtin_prefetch(position + ahead);
-            __builtin_prefetch(radius + ahead);
-            __builtin_prefetch(velocity + ahead);
-            __builtin_prefetch(spin + ahead);
-            __builtin_prefetch(force + ahead, 1);
-            __builtin_prefetch(torque + ahead, 1);
-          }
-          const Vec3 branch = position[j] - xi;
-          const double touch = ri + radius[j];
-          const bool in_contact = !(norm_squared(branch) >= touch * touch);
-          const int c = f.count;
-          lanes.pair[c] = k;
-          lanes.first[c] = i;
-          lanes.second[c] = j;
-          f.count += in_contact;
-          separated[separated_count] = k;
-          separated_count += !in_contact;
-          if (f.count == PairLanes::size) resolve_lanes();
-          if (separated_count == PairLanes::size) end_separated();
-        }
-      }
-    };
+  Vec3* force = particles.force.data();
+  Vec3* torque = particles.torque.data();
+  // Called by each thread of the team: a sweep of its own.
+  PairSweep<FrictionLaw> sweep{particles, neighbours.state().data(), model, friction, time_step, out, {}, {}, 0, {}};
+  sweep.lanes.friction.count = 0;
 #pragma omp for schedule(static, 1)
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      const double block_began = blocks > 1 ? wall_seconds() : 0.0;
-      // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
-      // its thread clears them, in cache for the sums that follow.
-      std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
-      std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
-      if (fetch_ahead)
-        note_contacts_of_rows(block_start[block], block_start[block + 1], std::true_type{});
-      else
-        note_contacts_of_rows(block_start[block], block_start[block + 1], std::false_type{});
-      resolve_lanes();  // a block's sums are complete before its thread moves on
-      end_separated();
-      row_sum.store(force, torque);
-      row_sum = RowSum{};
-      if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
-    }
+  for (std::int64_t block = 0; block < blocks; ++block) {
+    const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
+    // its thread clears them, in cache for the sums that follow.
+    std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
+    std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
+    if (fetch_ahead)
+      note_contacts_of_rows<true>(sweep, neighbours, block_start[block], block_start[block + 1]);
+    else
+      note_contacts_of_rows<false>(sweep, neighbours, block_start[block], block_start[block + 1]);
+    resolve_lanes(sweep);  // a block's sums are complete before its thread moves on
+    end_separated(sweep);
+    sweep.row_sum.store(force, torque);
+    sweep.row_sum = RowSum{};
+    if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
   }
 }
 

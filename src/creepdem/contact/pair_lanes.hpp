@@ -41,32 +41,45 @@ struct PairLanes {
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
 // normal force, and (if `tangential_speed_needed`) the contact point's tangential speed.
-inline void contact_kinematics(PairLanes& p, const laws::ContactModel& model, double time_step,
-                               bool tangential_speed_needed) {
+[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const Vec3* __restrict position, const double* __restrict radius,
+                               const Vec3* __restrict velocity, const Vec3* __restrict spin,
+                               const ContactState* __restrict state, const laws::ContactModel& model,
+                               double time_step, bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
   const double normal_stiffness = model.normal.stiffness, tangential_stiffness = model.tangential.stiffness;
+  const double* __restrict x = &position[0].x;
+  const double* __restrict v = &velocity[0].x;
+  const double* __restrict w = &spin[0].x;
+  const double* __restrict h = &state[0].shear_force.x;
+  constexpr std::uint32_t history = sizeof(ContactState) / sizeof(double);
   for (int c = 0; c < f.count; ++c) {
+    const auto i = static_cast<std::int32_t>(3 * p.first[c]), j = static_cast<std::int32_t>(3 * p.second[c]);
+    const auto k = static_cast<std::int32_t>(history * p.pair[c]);
     // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
-    const double bx = p.branch_x[c], by = p.branch_y[c], bz = p.branch_z[c];
+    const double bx = x[j] - x[i], by = x[j + 1] - x[i + 1], bz = x[j + 2] - x[i + 2];
+    const double radius_first = radius[static_cast<std::int32_t>(p.first[c])];
+    const double radius_second = radius[static_cast<std::int32_t>(p.second[c])];
     const double distance = std::sqrt(bx * bx + by * by + bz * bz);
     const double inverse_distance = 1.0 / distance;
     const double nx = bx * inverse_distance, ny = by * inverse_distance, nz = bz * inverse_distance;
-    const double normal_overlap = (p.radius_first[c] + p.radius_second[c]) - distance;
+    const double normal_overlap = (radius_first + radius_second) - distance;
     // Both lever arms end at the same contact point, mid-way through the overlap.
-    const double lever_first = p.radius_first[c] - 0.5 * normal_overlap;
-    const double lever_second = p.radius_second[c] - 0.5 * normal_overlap;
+    const double lever_first = radius_first - 0.5 * normal_overlap;
+    const double lever_second = radius_second - 0.5 * normal_overlap;
     // relative = (v2 - v1) - (l1 w1 + l2 w2) x n
-    const double ax = p.spin_first_x[c] * lever_first + p.spin_second_x[c] * lever_second;
-    const double ay = p.spin_first_y[c] * lever_first + p.spin_second_y[c] * lever_second;
-    const double az = p.spin_first_z[c] * lever_first + p.spin_second_z[c] * lever_second;
-    const double rx = p.velocity_x[c] - (ay * nz - az * ny);
-    const double ry = p.velocity_y[c] - (az * nx - ax * nz);
-    const double rz = p.velocity_z[c] - (ax * ny - ay * nx);
+    const double ax = w[i] * lever_first + w[j] * lever_second;
+    const double ay = w[i + 1] * lever_first + w[j + 1] * lever_second;
+    const double az = w[i + 2] * lever_first + w[j + 2] * lever_second;
+    const double rx = (v[j] - v[i]) - (ay * nz - az * ny);
+    const double ry = (v[j + 1] - v[i + 1]) - (az * nx - ax * nz);
+    const double rz = (v[j + 2] - v[i + 2]) - (ax * ny - ay * nx);
     // tangential = relative - (relative . n) n
     const double along_normal = rx * nx + ry * ny + rz * nz;
     const double tx = rx - nx * along_normal, ty = ry - ny * along_normal, tz = rz - nz * along_normal;
     // laws::rotate_into_tangent_plane: Fs - (Fs . n) n, rescaled to |Fs| (unchanged if Fs = 0).
-    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
+    const double sx = h[k], sy = h[k + 1], sz = h[k + 2];
+    f.accumulated_slip[c] = h[k + 3];
+    f.tangential_speed[c] = h[k + 5];
     const double before = sx * sx + sy * sy + sz * sz;
     const double shear_along_normal = sx * nx + sy * ny + sz * nz;
     const double px = sx - nx * shear_along_normal, py = sy - ny * shear_along_normal,
@@ -90,7 +103,7 @@ inline void contact_kinematics(PairLanes& p, const laws::ContactModel& model, do
 
 // What each contact gives its spheres, after the friction law: Fn n + Fs on the second, and
 // n x Fs for the moments.
-inline void contact_loads(PairLanes& p) {
+[[gnu::always_inline]] inline void contact_loads(PairLanes& p) {
   const laws::FrictionLanes& f = p.friction;
   for (int c = 0; c < f.count; ++c) {
     const double nx = p.normal_x[c], ny = p.normal_y[c], nz = p.normal_z[c];
