@@ -1,13 +1,14 @@
 #pragma once
 // Sphere pairs in contact, side by side: one array per quantity, so that the kinematics and
 // the elastic trial of many contacts are one loop the compiler vectorises, as the friction
-// laws' lanes are. The pair loop gathers each contact's inputs into a lane, runs
+// laws' lanes are. The pair loop notes each contact's pair and spheres in a lane, runs
 // `contact_kinematics`, a friction law and `contact_loads` over the lanes, then scatters.
 //
 // Each lane does exactly the IEEE operations, in the order, of the one-pair formulas (the
 // Vec3 expressions in the comments), with branches as selects that pick an unchanged value,
 // so the results are the same bits as the one-pair form's (and as before these lanes existed).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "creepdem/geometry/vec3.hpp"
@@ -20,13 +21,6 @@ struct PairLanes {
   static constexpr int size = laws::contact_lanes;
   // Which pair: its slot in the neighbour list, its first (lower) and second sphere.
   std::uint32_t pair[size], first[size], second[size];
-  // In: branch vector from the first centre to the second (m), radii (m), the second centre's
-  // velocity relative to the first's (m/s), both spins (rad/s).
-  double branch_x[size], branch_y[size], branch_z[size];
-  double radius_first[size], radius_second[size];
-  double velocity_x[size], velocity_y[size], velocity_z[size];
-  double spin_first_x[size], spin_first_y[size], spin_first_z[size];
-  double spin_second_x[size], spin_second_y[size], spin_second_z[size];
   // Out of the kinematics: unit normal, first to second, and both lever arms (m).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
@@ -40,25 +34,31 @@ struct PairLanes {
 
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
-// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed.
-[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const Vec3* __restrict position, const double* __restrict radius,
-                               const Vec3* __restrict velocity, const Vec3* __restrict spin,
-                               const ContactState* __restrict state, const laws::ContactModel& model,
-                               double time_step, bool tangential_speed_needed) {
+// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed. Each
+// lane reads its spheres' data and its pair's history by index, which the vector clones do
+// with gather instructions. Always inlined: out of line it is compiled for the baseline only.
+[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const Vec3* __restrict position,
+                                                      const double* __restrict radius,
+                                                      const Vec3* __restrict velocity, const Vec3* __restrict spin,
+                                                      const ContactState* __restrict state,
+                                                      const laws::ContactModel& model, double time_step,
+                                                      bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
   const double normal_stiffness = model.normal.stiffness, tangential_stiffness = model.tangential.stiffness;
+  // The arrays as doubles: sphere s's x, y, z at 3s, 3s + 1, 3s + 2; pair k's history at 6k.
   const double* __restrict x = &position[0].x;
   const double* __restrict v = &velocity[0].x;
   const double* __restrict w = &spin[0].x;
   const double* __restrict h = &state[0].shear_force.x;
-  constexpr std::uint32_t history = sizeof(ContactState) / sizeof(double);
+  static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactState) == 6 * sizeof(double));
+  static_assert(offsetof(ContactState, accumulated_slip) == 3 * sizeof(double) &&
+                offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
   for (int c = 0; c < f.count; ++c) {
-    const auto i = static_cast<std::int32_t>(3 * p.first[c]), j = static_cast<std::int32_t>(3 * p.second[c]);
-    const auto k = static_cast<std::int32_t>(history * p.pair[c]);
-    // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
+    const std::int64_t first = p.first[c], second = p.second[c];
+    const std::int64_t i = 3 * first, j = 3 * second, k = 6 * static_cast<std::int64_t>(p.pair[c]);
+    const double radius_first = radius[first], radius_second = radius[second];
     const double bx = x[j] - x[i], by = x[j + 1] - x[i + 1], bz = x[j + 2] - x[i + 2];
-    const double radius_first = radius[static_cast<std::int32_t>(p.first[c])];
-    const double radius_second = radius[static_cast<std::int32_t>(p.second[c])];
+    // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
     const double distance = std::sqrt(bx * bx + by * by + bz * bz);
     const double inverse_distance = 1.0 / distance;
     const double nx = bx * inverse_distance, ny = by * inverse_distance, nz = bz * inverse_distance;
