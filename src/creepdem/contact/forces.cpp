@@ -135,13 +135,20 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
           torque[row] = {torque_x, torque_y, torque_z};
         }
         row = i;
-        force_x = force[i].x, force_y = force[i].y, force_z = force[i].z;
-        torque_x = torque[i].x, torque_y = torque[i].y, torque_z = torque[i].z;
+        force_x = force[i].x;
+        force_y = force[i].y;
+        force_z = force[i].z;
+        torque_x = torque[i].x;
+        torque_y = torque[i].y;
+        torque_z = torque[i].z;
       }
-      const double lever = lanes.lever_first[c];
-      force_x -= on_second.x, force_y -= on_second.y, force_z -= on_second.z;
-      torque_x -= lever * moment_per_lever.x, torque_y -= lever * moment_per_lever.y,
-          torque_z -= lever * moment_per_lever.z;
+      const double lever = lanes.lever_first[c];  // -= on_second; -= lever * moment_per_lever
+      force_x -= on_second.x;
+      force_y -= on_second.y;
+      force_z -= on_second.z;
+      torque_x -= lever * moment_per_lever.x;
+      torque_y -= lever * moment_per_lever.y;
+      torque_z -= lever * moment_per_lever.z;
     }
     if (!deferred[j]) {
       force[j] += on_second;
@@ -179,10 +186,11 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const Particles& particles = sweep.particles;
   const Vec3* __restrict position = particles.position.data();
   const double* __restrict radius = particles.radius.data();
-  std::uint32_t* __restrict lane_pair = sweep.lanes.pair;
-  std::uint32_t* __restrict lane_first = sweep.lanes.first;
-  std::uint32_t* __restrict lane_second = sweep.lanes.second;
-  std::uint32_t* __restrict separated = sweep.separated;
+  // Written here and read by resolve_lanes and end_separated: no __restrict on these.
+  std::uint32_t* lane_pair = sweep.lanes.pair;
+  std::uint32_t* lane_first = sweep.lanes.first;
+  std::uint32_t* lane_second = sweep.lanes.second;
+  std::uint32_t* separated = sweep.separated;
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   int contacts = sweep.lanes.friction.count, separations = sweep.separated_count;
