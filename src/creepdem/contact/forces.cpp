@@ -85,13 +85,19 @@ constexpr std::size_t prefetch_from_spheres = 65536;
 // contacts, the separated pairs waiting to be cleared and the current row's sums.
 template <typename FrictionLaw>
 struct PairSweep {
+  // The lanes and the separated list are left unset (not zeroed at every step): their counts
+  // say how much of them holds anything.
+  PairSweep(Particles& particles_, ContactState* state_, const laws::ContactModel& model_,
+            const FrictionLaw& friction_, double time_step_, PairContributions& out_)
+      : particles(particles_), state(state_), model(model_), friction(friction_), time_step(time_step_), out(out_) {}
+
   Particles& particles;
   ContactState* state;
   const laws::ContactModel& model;
   const FrictionLaw& friction;
   double time_step;
   PairContributions& out;  // its slots: one pair, one thread
-  PairLanes lanes;
+  PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size];
   int separated_count = 0;
   RowSum row_sum;
@@ -112,7 +118,8 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
   // The row sums in plain locals for the loop: kept in the RowSum, the compiler left them
-  // on the stack and reloaded them wider than stored (a failed store forwarding per pair).
+  // on the stack and reloaded them wider than stored (a failed store forwarding per pair). A
+  // local RowSum copy with a load() stays in registers too, but measured 0.95x these scalars.
   std::uint32_t row = sweep.row_sum.sphere;
   double force_x = sweep.row_sum.force.x, force_y = sweep.row_sum.force.y, force_z = sweep.row_sum.force.z;
   double torque_x = sweep.row_sum.torque.x, torque_y = sweep.row_sum.torque.y, torque_z = sweep.row_sum.torque.z;
@@ -186,6 +193,10 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const Particles& particles = sweep.particles;
   const Vec3* __restrict position = particles.position.data();
   const double* __restrict radius = particles.radius.data();
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* spin = particles.angular_velocity.data();
+  const Vec3* force = particles.force.data();
+  const Vec3* torque = particles.torque.data();
   // Written here and read by resolve_lanes and end_separated: no __restrict on these.
   std::uint32_t* lane_pair = sweep.lanes.pair;
   std::uint32_t* lane_first = sweep.lanes.first;
@@ -204,10 +215,10 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
         const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
         __builtin_prefetch(position + ahead);
         __builtin_prefetch(radius + ahead);
-        __builtin_prefetch(particles.velocity.data() + ahead);
-        __builtin_prefetch(particles.angular_velocity.data() + ahead);
-        __builtin_prefetch(particles.force.data() + ahead, 1);
-        __builtin_prefetch(particles.torque.data() + ahead, 1);
+        __builtin_prefetch(velocity + ahead);
+        __builtin_prefetch(spin + ahead);
+        __builtin_prefetch(force + ahead, 1);
+        __builtin_prefetch(torque + ahead, 1);
       }
       const Vec3 branch = position[j] - xi;
       const double touch = ri + radius[j];
@@ -253,8 +264,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
-  PairSweep<FrictionLaw> sweep{particles, neighbours.state().data(), model, friction, time_step, out, {}, {}, 0, {}};
-  sweep.lanes.friction.count = 0;
+  PairSweep<FrictionLaw> sweep(particles, neighbours.state().data(), model, friction, time_step, out);
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;

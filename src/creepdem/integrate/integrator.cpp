@@ -1,8 +1,5 @@
 #include "creepdem/integrate/integrator.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "creepdem/simulation/vector_clones.hpp"
 
 namespace creepdem {
@@ -25,27 +22,15 @@ void kick_and_drift(Particles& particles, double half_step, double damping, doub
   // fused loop stalled on store forwarding and ran three times slower).
   kick(particles, half_step, damping, blocks);
   int exceeded = 0;  // a logical OR: the same answer in any order
-  // Component by component over the arrays as doubles: a Vec3 assigned whole is a store the
-  // vectoriser does not take. The same operations as position += dt v and broken_by.
-  static_assert(sizeof(Vec3) == 3 * sizeof(double));
-  double* __restrict x = reinterpret_cast<double*>(particles.position.data());
-  const double* __restrict v = reinterpret_cast<const double*>(particles.velocity.data());
-  const double* __restrict radius = particles.radius.data();
-  const double* __restrict x_built = reinterpret_cast<const double*>(reference.position);
-  const double* __restrict radius_built = reference.radius;
 #pragma omp for schedule(static, 1) nowait
   for (std::int64_t b = 0; b < blocks.count; ++b)
     for (std::uint32_t i = blocks.start[b]; i < blocks.start[b + 1]; ++i) {
-      const std::size_t c = 3 * static_cast<std::size_t>(i);
-      const double px = x[c] + v[c] * time_step, py = x[c + 1] + v[c + 1] * time_step,
-                   pz = x[c + 2] + v[c + 2] * time_step;
-      x[c] = px;
-      x[c + 1] = py;
-      x[c + 2] = pz;
-      const double dx = px - x_built[c], dy = py - x_built[c + 1], dz = pz - x_built[c + 2];
-      const double moved = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double grown = radius[i] - radius_built[i];
-      exceeded |= moved + std::max(grown, 0.0) > reference.half_skin ? 1 : 0;
+      const Vec3 position = particles.position[i] + time_step * particles.velocity[i];
+      // Stored component by component: a Vec3 assigned whole is a store g++ does not vectorise.
+      particles.position[i].x = position.x;
+      particles.position[i].y = position.y;
+      particles.position[i].z = position.z;
+      exceeded |= reference.broken_by(i, position, particles.radius[i]) ? 1 : 0;
     }
   if (exceeded != 0) {
 #pragma omp atomic write
