@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <numbers>
 
 #ifdef _OPENMP
@@ -90,10 +91,7 @@ void compress_by_platens(System& s, long steps) {
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
   perf_window().send("enable\n");
-  for (long k = 0; k < steps; ++k) {
-    apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
-    s.step();
-  }
+  run_controlled_steps(s, controls, ServoSettings{}, steps, 0.0);
   perf_window().send("disable\n");
 }
 
@@ -113,8 +111,15 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
 }
 
 // The packing tiled n x n x n inside one box of walls: the same local structure at 8 and 64
-// times the size, for the cost per particle-step as the system grows.
+// times the size, for the cost per particle-step as the system grows. The tiles' seams (where
+// spheres had touched walls) are not in equilibrium: the tiled sample is first held at 1 MPa
+// on all sides for `settling_steps` (untimed), until its list rebuilds per 1000 steps fall
+// from ~15 to a few, as near the single packing's rate. Built once per size per process.
+constexpr long settling_steps = 4000;
+
 System tiled_packing(int tiles) {
+  static std::map<int, System> settled;
+  if (const auto found = settled.find(tiles); found != settled.end()) return found->second;
   const System& one = dense_packing();
   System s;
   s.model = one.model;
@@ -131,7 +136,13 @@ System tiled_packing(int tiles) {
       }
   s.walls.box = {box.lower, box.lower + Vec3{tiles * box.length(0), tiles * box.length(1), tiles * box.length(2)}};
   s.prepare();
-  return s;
+  if (tiles > 1) {
+    const std::array<AxisControl, 3> hold = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                             AxisControl{WallControl::stress, 1e6, 0, 0},
+                                             AxisControl{WallControl::stress, 1e6, 0, 0}};
+    run_controlled_steps(s, hold, ServoSettings{}, settling_steps, 0.0);
+  }
+  return settled.emplace(tiles, std::move(s)).first->second;
 }
 
 void BM_Growth(benchmark::State& state) {
@@ -154,7 +165,7 @@ void BM_Growth(benchmark::State& state) {
 BENCHMARK(BM_Growth)
     ->Args({1, 1000})
     ->Args({2, 200})
-    ->Args({4, 20})
+    ->Args({4, 50})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);

@@ -11,6 +11,7 @@
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
+#include "creepdem/protocol/stage.hpp"
 #include "creepdem/walls/servo.hpp"
 
 namespace creepdem {
@@ -37,10 +38,7 @@ System compress(System s, int threads, int steps = 2000) {
   const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::stress, 1e6, 0, 0},
                                                AxisControl{WallControl::velocity, 0, 0.001, 0}};
-  for (int k = 0; k < steps; ++k) {
-    apply_wall_controls(s.walls, controls, ServoSettings{}, s.time_step, s.time);
-    s.step();
-  }
+  run_controlled_steps(s, controls, ServoSettings{}, steps, 0.0);
   omp_set_num_threads(omp_get_num_procs());
   return s;
 }

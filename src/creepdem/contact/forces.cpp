@@ -105,8 +105,9 @@ struct PairSweep {
 
 // The noted contacts solved, then scattered in pair order: the history stored, the shares of
 // deferred spheres left in their slots, the others added onto the spheres. Out of line, so
-// that the contact test around its calls keeps its variables in registers.
-template <typename FrictionLaw>
+// that the contact test around its calls keeps its variables in registers. Without deferred
+// spheres (one block: one thread) every sphere is summed directly, and the tests are left out.
+template <bool deferring, typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLaw>& sweep) {
   PairLanes& lanes = sweep.lanes;
   const laws::FrictionLanes& f = lanes.friction;
@@ -128,14 +129,14 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
     state[k] = f.state(c);
     const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
     const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
-    if (pair_deferred[k]) {
+    if (deferring && pair_deferred[k]) {
       const std::uint32_t slot = out.deferred_slot[k];
       out.force_on_second[slot] = on_second;
       out.normal_cross_shear[slot] = moment_per_lever;
       out.lever_first[slot] = lanes.lever_first[c];
       out.lever_second[slot] = lanes.lever_second[c];
     }
-    if (!deferred[i]) {
+    if (!deferring || !deferred[i]) {
       if (i != row) {  // a new row: the last one's sums are complete
         if (row != RowSum::none) {
           force[row] = {force_x, force_y, force_z};
@@ -157,7 +158,7 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
       torque_y -= lever * moment_per_lever.y;
       torque_z -= lever * moment_per_lever.z;
     }
-    if (!deferred[j]) {
+    if (!deferring || !deferred[j]) {
       force[j] += on_second;
       torque[j] -= lanes.lever_second[c] * moment_per_lever;
     }
@@ -167,13 +168,13 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
 }
 
 // The separated pairs' histories end, and a deferred one leaves nothing in its slot.
-template <typename FrictionLaw>
+template <bool deferring, typename FrictionLaw>
 [[gnu::noinline]] void end_separated(PairSweep<FrictionLaw>& sweep) {
   PairContributions& out = sweep.out;
   for (int s = 0; s < sweep.separated_count; ++s) {
     const std::uint32_t k = sweep.separated[s];
     sweep.state[k] = ContactState{};
-    if (out.pair_deferred[k]) {
+    if (deferring && out.pair_deferred[k]) {
       const std::uint32_t slot = out.deferred_slot[k];
       out.force_on_second[slot] = out.normal_cross_shear[slot] = Vec3{};
     }
@@ -185,7 +186,7 @@ template <typename FrictionLaw>
 // lane, a separated pair in the list to clear, each without a branch on the test (the pair is
 // written to both; the count that advances keeps it). Full lanes are resolved, a full list
 // cleared. Locals only in the loop, so that they stay in registers.
-template <bool fetch_ahead, typename FrictionLaw>
+template <bool fetch_ahead, bool deferring, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
   const std::uint32_t* __restrict row_start = neighbours.row_start().data();
@@ -231,18 +232,28 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
       separations += !in_contact;
       if (contacts == PairLanes::size) {
         sweep.lanes.friction.count = contacts;
-        resolve_lanes(sweep);
+        resolve_lanes<deferring>(sweep);
         contacts = 0;
       }
       if (separations == PairLanes::size) {
         sweep.separated_count = separations;
-        end_separated(sweep);
+        end_separated<deferring>(sweep);
         separations = 0;
       }
     }
   }
   sweep.lanes.friction.count = contacts;
   sweep.separated_count = separations;
+}
+
+// A block's rows swept, then its last lanes resolved and separated pairs cleared: its sums are
+// complete before its thread moves on.
+template <bool fetch_ahead, bool deferring, typename FrictionLaw>
+void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::uint32_t first_row,
+                 std::uint32_t end_row) {
+  note_contacts_of_rows<fetch_ahead, deferring>(sweep, neighbours, first_row, end_row);
+  resolve_lanes<deferring>(sweep);
+  end_separated<deferring>(sweep);
 }
 
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
@@ -261,6 +272,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
+  const bool deferring = !out.deferred_spheres.empty();
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
@@ -268,16 +280,17 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    const std::uint32_t first = block_start[block], end = block_start[block + 1];
     // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
     // its thread clears them, in cache for the sums that follow.
-    std::fill(force + block_start[block], force + block_start[block + 1], Vec3{});
-    std::fill(torque + block_start[block], torque + block_start[block + 1], Vec3{});
+    std::fill(force + first, force + end, Vec3{});
+    std::fill(torque + first, torque + end, Vec3{});
     if (fetch_ahead)
-      note_contacts_of_rows<true>(sweep, neighbours, block_start[block], block_start[block + 1]);
+      deferring ? sweep_block<true, true>(sweep, neighbours, first, end)
+                : sweep_block<true, false>(sweep, neighbours, first, end);
     else
-      note_contacts_of_rows<false>(sweep, neighbours, block_start[block], block_start[block + 1]);
-    resolve_lanes(sweep);  // a block's sums are complete before its thread moves on
-    end_separated(sweep);
+      deferring ? sweep_block<false, true>(sweep, neighbours, first, end)
+                : sweep_block<false, false>(sweep, neighbours, first, end);
     sweep.row_sum.store(force, torque);
     sweep.row_sum = RowSum{};
     if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;

@@ -79,6 +79,14 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
   return m.unbalanced_force_ratio <= stage.unbalanced_force_tolerance;
 }
 
+void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
+                          long steps, double start_time) {
+  for (long k = 0; k < steps; ++k) {
+    apply_wall_controls(system.walls, controls, servo, system.time_step, system.time - start_time);
+    system.step();
+  }
+}
+
 StageOutcome run_stage(System& system, const StageSettings& requested, const ServoSettings& servo,
                        StrainReference& reference, const Recorder& recorder, io::Progress& progress) {
   if (requested.zero_strain) reference = StrainReference::of(system.walls.box);

@@ -59,6 +59,11 @@ struct StageOutcome {
 // True when every stress-controlled axis is within tolerance of its target and the sample is at rest.
 bool stress_target_reached(const Measurement& m, const StageSettings& stage);
 
+// `steps` steps under fixed wall controls, the servo acting before each step, nothing measured
+// or recorded (`start_time`: the time the controls' ramps count from).
+void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
+                          long steps, double start_time);
+
 // Runs one stage, handing a measurement to the recorder's sink every every_steps and at both
 // ends. `reference` is reset at the start when the stage asks for zero_strain; temperature
 // and activation energy, when the stage sets them, stay set for the stages after it.
