@@ -100,12 +100,19 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
   System s = dense_packing();
   s.model.friction = friction;
   const long steps = state.range(0);
-  for (auto _ : state) compress_by_platens(s, steps);
+  const long builds_before = s.neighbours.build_count();
+  long steps_run = 0;
+  for (auto _ : state) {
+    compress_by_platens(s, steps);
+    steps_run += steps;
+  }
   const double particle_steps = static_cast<double>(s.particles.size()) * static_cast<double>(steps);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(particle_steps, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["spheres"] = static_cast<double>(s.particles.size());
   state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(s.neighbours.build_count() - builds_before) / static_cast<double>(steps_run);
   // Spheres reached from another thread's block of rows, summed after the pair loop.
   state.counters["deferred_spheres"] = static_cast<double>(s.pair_scratch.deferred_spheres.size());
 }
