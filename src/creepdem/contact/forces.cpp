@@ -246,14 +246,16 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   sweep.separated_count = separations;
 }
 
-// A block's rows swept, then its last lanes resolved and separated pairs cleared: its sums are
-// complete before its thread moves on.
+// A block's rows swept, then its last lanes resolved, separated pairs cleared and the last
+// row's sums stored: its sums are complete before its thread moves on.
 template <bool fetch_ahead, bool deferring, typename FrictionLaw>
 void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::uint32_t first_row,
                  std::uint32_t end_row) {
   note_contacts_of_rows<fetch_ahead, deferring>(sweep, neighbours, first_row, end_row);
   resolve_lanes<deferring>(sweep);
   end_separated<deferring>(sweep);
+  sweep.row_sum.store(sweep.particles.force.data(), sweep.particles.torque.data());
+  sweep.row_sum = RowSum{};
 }
 
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
@@ -291,8 +293,6 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     else
       deferring ? sweep_block<false, true>(sweep, neighbours, first, end)
                 : sweep_block<false, false>(sweep, neighbours, first, end);
-    sweep.row_sum.store(force, torque);
-    sweep.row_sum = RowSum{};
     if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
   }
 }

@@ -111,8 +111,7 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
   bool stopped = false;
   for (long step = 1; step <= steps_for_duration && !stopped; ++step) {
-    apply_wall_controls(system.walls, stage.controls, servo, system.time_step, system.time - start_time);
-    system.step();
+    run_controlled_steps(system, stage.controls, servo, 1, start_time);
     outcome.steps = step;
     const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;
