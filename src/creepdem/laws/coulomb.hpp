@@ -36,26 +36,35 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
   return true;
 }
 
-// Coulomb's cap over lanes, mu of contact c from `friction_of(c)`: apply_friction's operations
-// with its branch as selects (multiplying by 1 and keeping the old slip are exact), so a loop
-// the compiler vectorises and the same bits as the one-contact form.
+// Coulomb's cap over lanes, mu of contact c from `friction_of(c)`: apply_friction's operations,
+// so the same bits as the one-contact form. The test is a loop the compiler vectorises; the
+// square root and divisions, which bound that loop's speed, are left to the few sliding
+// contacts (in a dense sample at rest, ~1 in 700), solved one by one in a second pass.
 template <typename FrictionOf>
 inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double tangential_stiffness,
                               double time_step) {
+  bool sliding[contact_lanes];
+  bool any_sliding = false;
   for (int c = 0; c < lanes.count; ++c) {
     const double limit = friction_of(c) * lanes.normal_force[c];
     const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
-    const double trial_squared = x * x + y * y + z * z;
-    const bool sliding = !(trial_squared <= limit * limit);
-    const double trial = std::sqrt(trial_squared);
+    sliding[c] = !(x * x + y * y + z * z <= limit * limit);
+    any_sliding |= sliding[c];
+    lanes.sliding_speed[c] = 0.0;
+  }
+  if (!any_sliding) return;
+  for (int c = 0; c < lanes.count; ++c) {
+    if (!sliding[c]) continue;
+    const double limit = friction_of(c) * lanes.normal_force[c];
+    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
+    const double trial = std::sqrt(x * x + y * y + z * z);
     const double slip = (trial - limit) / tangential_stiffness;
-    const double scale = sliding ? limit / trial : 1.0;
+    const double scale = limit / trial;
     lanes.shear_x[c] = x * scale;
     lanes.shear_y[c] = y * scale;
     lanes.shear_z[c] = z * scale;
-    const double slip_before = lanes.accumulated_slip[c];
-    lanes.accumulated_slip[c] = sliding ? slip_before + slip : slip_before;
-    lanes.sliding_speed[c] = sliding ? (time_step > 0.0 ? slip / time_step : 0.0) : 0.0;
+    lanes.accumulated_slip[c] += slip;
+    lanes.sliding_speed[c] = time_step > 0.0 ? slip / time_step : 0.0;
   }
 }
 
