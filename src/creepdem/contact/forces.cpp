@@ -185,12 +185,15 @@ template <bool deferring, typename FrictionLaw>
 // The pairs of rows [first_row, end_row) tested for contact: a contact is noted in the next
 // lane, a separated pair in the list to clear, each without a branch on the test (the pair is
 // written to both; the count that advances keeps it). Full lanes are resolved, a full list
-// cleared. Locals only in the loop, so that they stay in registers.
+// cleared. Locals only in the loop, so that they stay in registers. One flat loop over the
+// pairs, each pair's row from the list's `first`: a loop over each row's ~4 pairs ended at
+// lengths the branch predictor could not foresee (flat, side by side: 1.09x Coulomb, 1.10x slider).
 template <bool fetch_ahead, bool deferring, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
   const std::uint32_t* __restrict row_start = neighbours.row_start().data();
   const std::uint32_t* __restrict partner = neighbours.partner().data();
+  const std::uint32_t* __restrict pair_first = neighbours.first().data();
   const Particles& particles = sweep.particles;
   const Vec3* __restrict position = particles.position.data();
   const double* __restrict radius = particles.radius.data();
@@ -206,40 +209,36 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   int contacts = sweep.lanes.friction.count, separations = sweep.separated_count;
-  for (std::uint32_t i = first_row; i < end_row; ++i) {
-    const Vec3 xi = position[i];
-    const double ri = radius[i];
-    const std::uint32_t row_end = row_start[i + 1];
-    for (std::uint32_t k = row_start[i]; k < row_end; ++k) {
-      const std::uint32_t j = partner[k];
-      if constexpr (fetch_ahead) {  // a later pair's partner, fetched meanwhile
-        const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
-        __builtin_prefetch(position + ahead);
-        __builtin_prefetch(radius + ahead);
-        __builtin_prefetch(velocity + ahead);
-        __builtin_prefetch(spin + ahead);
-        __builtin_prefetch(force + ahead, 1);
-        __builtin_prefetch(torque + ahead, 1);
-      }
-      const Vec3 branch = position[j] - xi;
-      const double touch = ri + radius[j];
-      const bool in_contact = !(norm_squared(branch) >= touch * touch);
-      lane_pair[contacts] = k;
-      lane_first[contacts] = i;
-      lane_second[contacts] = j;
-      contacts += in_contact;
-      separated[separations] = k;
-      separations += !in_contact;
-      if (contacts == PairLanes::size) {
-        sweep.lanes.friction.count = contacts;
-        resolve_lanes<deferring>(sweep);
-        contacts = 0;
-      }
-      if (separations == PairLanes::size) {
-        sweep.separated_count = separations;
-        end_separated<deferring>(sweep);
-        separations = 0;
-      }
+  const std::uint32_t end_pair = row_start[end_row];
+  for (std::uint32_t k = row_start[first_row]; k < end_pair; ++k) {
+    const std::uint32_t i = pair_first[k], j = partner[k];
+    if constexpr (fetch_ahead) {  // a later pair's partner, fetched meanwhile
+      const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
+      __builtin_prefetch(position + ahead);
+      __builtin_prefetch(radius + ahead);
+      __builtin_prefetch(velocity + ahead);
+      __builtin_prefetch(spin + ahead);
+      __builtin_prefetch(force + ahead, 1);
+      __builtin_prefetch(torque + ahead, 1);
+    }
+    const Vec3 branch = position[j] - position[i];
+    const double touch = radius[i] + radius[j];
+    const bool in_contact = !(norm_squared(branch) >= touch * touch);
+    lane_pair[contacts] = k;
+    lane_first[contacts] = i;
+    lane_second[contacts] = j;
+    contacts += in_contact;
+    separated[separations] = k;
+    separations += !in_contact;
+    if (contacts == PairLanes::size) {
+      sweep.lanes.friction.count = contacts;
+      resolve_lanes<deferring>(sweep);
+      contacts = 0;
+    }
+    if (separations == PairLanes::size) {
+      sweep.separated_count = separations;
+      end_separated<deferring>(sweep);
+      separations = 0;
     }
   }
   sweep.lanes.friction.count = contacts;

@@ -9,7 +9,7 @@
 namespace creepdem {
 
 std::size_t NeighbourList::memory_bytes() const {
-  return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(state_) +
+  return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(first_) + capacity_bytes(state_) +
          capacity_bytes(column_start_) + capacity_bytes(column_pair_) + capacity_bytes(reference_position_) +
          capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
          capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) +
@@ -27,6 +27,11 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
     exceeded |= rule.broken_by(i, particles.position[i], particles.radius[i]) ? 1 : 0;
   }
   return exceeded != 0;
+}
+
+void NeighbourList::build_first(std::size_t n) {
+  first_.resize(partner_.size());
+  for (std::uint32_t i = 0; i < n; ++i) std::fill(first_.begin() + row_start_[i], first_.begin() + row_start_[i + 1], i);
 }
 
 void NeighbourList::build_columns(std::size_t n) {
@@ -138,6 +143,7 @@ void NeighbourList::build(const Particles& particles) {
   // memory per sphere. Allocating it at the next build costs little beside the build.
   std::vector<ContactState>().swap(new_state_);
   build_columns(n);
+  build_first(n);
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;
   ++build_count_;

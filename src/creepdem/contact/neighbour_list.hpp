@@ -58,6 +58,9 @@ class NeighbourList {
   // Row i holds the partners j > i of sphere i, sorted, at [row_start[i], row_start[i+1]).
   const std::vector<std::uint32_t>& row_start() const { return row_start_; }
   const std::vector<std::uint32_t>& partner() const { return partner_; }
+  // Pair k's first sphere, the row it is in: the pair loop runs over pairs without nesting a
+  // loop over each row's few pairs, whose ends the branch predictor cannot foresee.
+  const std::vector<std::uint32_t>& first() const { return first_; }
   // Column j: the pairs k (ascending) in which sphere j is the partner, at
   // column_pair[column_start[j] .. column_start[j+1]). Lets each sphere gather its forces.
   const std::vector<std::uint32_t>& column_start() const { return column_start_; }
@@ -67,11 +70,13 @@ class NeighbourList {
 
  private:
   void build_columns(std::size_t sphere_count);
+  void build_first(std::size_t sphere_count);
 
   double skin_;
   long build_count_ = 0;
   std::vector<std::uint32_t> row_start_;
   std::vector<std::uint32_t> partner_;
+  std::vector<std::uint32_t> first_;
   std::vector<ContactState> state_;
   std::vector<std::uint32_t> column_start_, column_pair_;
   std::vector<Vec3> reference_position_;
