@@ -45,21 +45,6 @@ inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tan
 template <typename FrictionLaw>
 inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::RateProcessPaper>;
 
-// The first sphere's sums over its row, carried from one set of lanes to the next: the same
-// additions in the same order as through memory. Its pairs' second spheres all have higher
-// indices, so nothing else writes it meanwhile.
-struct RowSum {
-  static constexpr std::uint32_t none = ~std::uint32_t{0};
-  std::uint32_t sphere = none;
-  Vec3 force, torque;
-
-  void store(Vec3* forces, Vec3* torques) const {
-    if (sphere == none) return;
-    forces[sphere] = force;
-    torques[sphere] = torque;
-  }
-};
-
 // The contacts noted in `lanes`: kinematics (which reads the spheres' and the histories'
 // data itself), friction and loads over the lanes. A function of its own, not a lambda, so
 // that it is compiled as vector clones too.
@@ -82,7 +67,7 @@ constexpr std::uint32_t partner_prefetch_distance = 128;
 constexpr std::size_t prefetch_from_spheres = 65536;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
-// contacts, the separated pairs waiting to be cleared and the current row's sums.
+// contacts and the separated pairs waiting to be cleared.
 template <typename FrictionLaw>
 struct PairSweep {
   // The lanes and the separated list are left unset (not zeroed at every step): their counts
@@ -100,7 +85,6 @@ struct PairSweep {
   PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size];
   int separated_count = 0;
-  RowSum row_sum;
 };
 
 // The noted contacts solved, then scattered in pair order: the history stored, the shares of
@@ -118,12 +102,6 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
-  // The row sums in plain locals for the loop: kept in the RowSum, the compiler left them
-  // on the stack and reloaded them wider than stored (a failed store forwarding per pair). A
-  // local RowSum copy with a load() stays in registers too, but measured 0.95x these scalars.
-  std::uint32_t row = sweep.row_sum.sphere;
-  double force_x = sweep.row_sum.force.x, force_y = sweep.row_sum.force.y, force_z = sweep.row_sum.force.z;
-  double torque_x = sweep.row_sum.torque.x, torque_y = sweep.row_sum.torque.y, torque_z = sweep.row_sum.torque.z;
   for (int c = 0; c < f.count; ++c) {
     const std::uint32_t k = lanes.pair[c], i = lanes.first[c], j = lanes.second[c];
     state[k] = f.state(c);
@@ -136,34 +114,18 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
       out.lever_first[slot] = lanes.lever_first[c];
       out.lever_second[slot] = lanes.lever_second[c];
     }
+    // Both spheres through memory, the first too: its sums kept in registers over its row
+    // needed a branch where each row ends, which the predictor could not foresee (through
+    // memory, side by side: 1.06x Coulomb, 1.23x slider). Its row's pairs are consecutive.
     if (!deferring || !deferred[i]) {
-      if (i != row) {  // a new row: the last one's sums are complete
-        if (row != RowSum::none) {
-          force[row] = {force_x, force_y, force_z};
-          torque[row] = {torque_x, torque_y, torque_z};
-        }
-        row = i;
-        force_x = force[i].x;
-        force_y = force[i].y;
-        force_z = force[i].z;
-        torque_x = torque[i].x;
-        torque_y = torque[i].y;
-        torque_z = torque[i].z;
-      }
-      const double lever = lanes.lever_first[c];  // -= on_second; -= lever * moment_per_lever
-      force_x -= on_second.x;
-      force_y -= on_second.y;
-      force_z -= on_second.z;
-      torque_x -= lever * moment_per_lever.x;
-      torque_y -= lever * moment_per_lever.y;
-      torque_z -= lever * moment_per_lever.z;
+      force[i] -= on_second;
+      torque[i] -= lanes.lever_first[c] * moment_per_lever;
     }
     if (!deferring || !deferred[j]) {
       force[j] += on_second;
       torque[j] -= lanes.lever_second[c] * moment_per_lever;
     }
   }
-  sweep.row_sum = {row, {force_x, force_y, force_z}, {torque_x, torque_y, torque_z}};
   lanes.friction.count = 0;
 }
 
@@ -245,16 +207,14 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   sweep.separated_count = separations;
 }
 
-// A block's rows swept, then its last lanes resolved, separated pairs cleared and the last
-// row's sums stored: its sums are complete before its thread moves on.
+// A block's rows swept, then its last lanes resolved and separated pairs cleared: its sums are
+// complete before its thread moves on.
 template <bool fetch_ahead, bool deferring, typename FrictionLaw>
 void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::uint32_t first_row,
                  std::uint32_t end_row) {
   note_contacts_of_rows<fetch_ahead, deferring>(sweep, neighbours, first_row, end_row);
   resolve_lanes<deferring>(sweep);
   end_separated<deferring>(sweep);
-  sweep.row_sum.store(sweep.particles.force.data(), sweep.particles.torque.data());
-  sweep.row_sum = RowSum{};
 }
 
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
