@@ -163,11 +163,10 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const Vec3* spin = particles.angular_velocity.data();
   const Vec3* force = particles.force.data();
   const Vec3* torque = particles.torque.data();
-  // Written here and read by resolve_lanes and end_separated: no __restrict on these.
-  std::uint32_t* lane_pair = sweep.lanes.pair;
-  std::uint32_t* lane_first = sweep.lanes.first;
-  std::uint32_t* lane_second = sweep.lanes.second;
-  std::uint32_t* separated = sweep.separated;
+  // The lanes and the separated list are written here and read by resolve_lanes and
+  // end_separated (no __restrict), through the sweep's one address: as four pointers of their
+  // own, three went to the stack and were reloaded at every listed pair.
+  PairLanes& lanes = sweep.lanes;
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   int contacts = sweep.lanes.friction.count, separations = sweep.separated_count;
@@ -186,11 +185,11 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
     const Vec3 branch = position[j] - position[i];
     const double touch = radius[i] + radius[j];
     const bool in_contact = !(norm_squared(branch) >= touch * touch);
-    lane_pair[contacts] = k;
-    lane_first[contacts] = i;
-    lane_second[contacts] = j;
+    lanes.pair[contacts] = k;
+    lanes.first[contacts] = i;
+    lanes.second[contacts] = j;
     contacts += in_contact;
-    separated[separations] = k;
+    sweep.separated[separations] = k;
     separations += !in_contact;
     if (contacts == PairLanes::size) {
       sweep.lanes.friction.count = contacts;
