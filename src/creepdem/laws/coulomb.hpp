@@ -43,18 +43,19 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
 template <typename FrictionOf>
 inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double tangential_stiffness,
                               double time_step) {
-  bool sliding[contact_lanes];
-  bool any_sliding = false;
+  // The first pass marks a sliding lane with a speed of 1 (set in the second), and counts them:
+  // with a bool array or a constant 0 stored (which g++ turns into a memset), it stayed scalar.
+  int sliding_count = 0;
   for (int c = 0; c < lanes.count; ++c) {
     const double limit = friction_of(c) * lanes.normal_force[c];
     const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
-    sliding[c] = !(x * x + y * y + z * z <= limit * limit);
-    any_sliding |= sliding[c];
-    lanes.sliding_speed[c] = 0.0;
+    const bool sliding = !(x * x + y * y + z * z <= limit * limit);
+    lanes.sliding_speed[c] = sliding ? 1.0 : 0.0;
+    sliding_count += sliding ? 1 : 0;
   }
-  if (!any_sliding) return;
+  if (sliding_count == 0) return;
   for (int c = 0; c < lanes.count; ++c) {
-    if (!sliding[c]) continue;
+    if (lanes.sliding_speed[c] == 0.0) continue;
     const double limit = friction_of(c) * lanes.normal_force[c];
     const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
     const double trial = std::sqrt(x * x + y * y + z * z);
