@@ -31,6 +31,16 @@ PairSet listed_contacts(const NeighbourList& list, const Particles& p) {
   return pairs;
 }
 
+// The pair loop takes each pair's first sphere from first(): it must name the row holding the
+// pair, for every pair and after every rebuild. Returns the first pair where it does not, or -1.
+long first_mismatch(const NeighbourList& list, std::size_t spheres) {
+  if (list.first().size() != list.pair_count()) return 0;
+  for (std::uint32_t i = 0; i < spheres; ++i)
+    for (std::uint32_t k = list.row_start()[i]; k < list.row_start()[i + 1]; ++k)
+      if (list.first()[k] != i) return k;
+  return -1;
+}
+
 // A dense random assembly with overlaps, jiggled by random walks.
 class NeighbourListTest : public ::testing::TestWithParam<std::uint64_t> {};
 
@@ -48,6 +58,7 @@ TEST_P(NeighbourListTest, SameContactsAsBruteForceAcrossRebuilds) {
     for (auto& x : p.position) x += Vec3{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} * 1e-5;
     rebuilds += list.update(p) ? 1 : 0;
     ASSERT_EQ(listed_contacts(list, p), brute_force_contacts(p)) << "step " << step;
+    ASSERT_EQ(first_mismatch(list, p.size()), -1) << "step " << step;
   }
   EXPECT_GT(rebuilds, 20);  // the check ran across many rebuilds
 }
