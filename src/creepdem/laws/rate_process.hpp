@@ -99,14 +99,13 @@ inline SlowCreepStep slow_creep_step(double trial, double normal_force, double s
           solved ? rate.rate_prefactor * (sinh_u + step * cosh_u) : -1.0};
 }
 
-inline SliderSolution solve_slider_slip(double trial, double normal_force, double tangential_stiffness,
-                                        double time_step, const RateProcess& rate) {
+// Newton's method from its start, for a contact the slow-creep step did not solve (the lanes
+// call it directly: they have tried that step already).
+inline SliderSolution newton_slider_slip(double trial, double normal_force, double tangential_stiffness,
+                                         double time_step, const RateProcess& rate) {
   const double a = rate.rate_prefactor;
   const double b_fn = rate.friction_scale * normal_force;
   const double spring = tangential_stiffness * a * time_step;  // ks A dt, N
-  const SlowCreepStep quick = slow_creep_step(trial, normal_force, spring, rate);
-  if (quick.solved) return {quick.force_scale, quick.slip_rate, 1};
-
   const double inverse_product = 1.0 / (trial * b_fn);
   const double inverse_trial = b_fn * inverse_product;
   double u = trial * (trial * inverse_product);  // T/(B Fn), rounded as in slow_creep_step
@@ -134,6 +133,15 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   }
 }
 
+// The slider's step for one contact: the slow-creep step where it holds, Newton's method otherwise.
+inline SliderSolution solve_slider_slip(double trial, double normal_force, double tangential_stiffness,
+                                        double time_step, const RateProcess& rate) {
+  const double spring = tangential_stiffness * rate.rate_prefactor * time_step;  // ks A dt, N
+  const SlowCreepStep quick = slow_creep_step(trial, normal_force, spring, rate);
+  if (quick.solved) return {quick.force_scale, quick.slip_rate, 1};
+  return newton_slider_slip(trial, normal_force, tangential_stiffness, time_step, rate);
+}
+
 inline bool apply_friction(const EyringSlider& law, ContactState& state, const FrictionInput& in) {
   const double trial_squared = norm_squared(state.shear_force);
   if (trial_squared == 0.0 || in.time_step <= 0.0) return false;  // nothing to relax, or no time to do it in
@@ -147,7 +155,7 @@ inline bool apply_friction(const EyringSlider& law, ContactState& state, const F
 
 // The slider over lanes. Most contacts creep slowly and take the one-step solution; that part
 // is a loop of plain arithmetic (inline exp, selects), which the compiler vectorises. Contacts
-// outside it are solved one by one by solve_slider_slip. Defined in rate_process_batch.cpp,
+// outside it are solved one by one by newton_slider_slip. Defined in rate_process_batch.cpp,
 // compiled for several vector widths and picked at run time.
 void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double tangential_stiffness,
                           double time_step);

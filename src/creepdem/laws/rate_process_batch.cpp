@@ -28,7 +28,7 @@ void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double 
       continue;
     }
     const SliderSolution s =
-        solve_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step, law.rate);
+        newton_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step, law.rate);
     force_scale[c] = s.force_scale;
     slip_rate[c] = s.slip_rate;
   }
