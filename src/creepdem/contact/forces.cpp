@@ -169,7 +169,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   PairLanes& lanes = sweep.lanes;
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
-  int contacts = sweep.lanes.friction.count, separations = sweep.separated_count;
+  int contacts = lanes.friction.count, separations = sweep.separated_count;
   const std::uint32_t end_pair = row_start[end_row];
   for (std::uint32_t k = row_start[first_row]; k < end_pair; ++k) {
     const std::uint32_t i = pair_first[k], j = partner[k];
@@ -192,7 +192,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
     sweep.separated[separations] = k;
     separations += !in_contact;
     if (contacts == PairLanes::size) {
-      sweep.lanes.friction.count = contacts;
+      lanes.friction.count = contacts;
       resolve_lanes<deferring>(sweep);
       contacts = 0;
     }
@@ -202,7 +202,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
       separations = 0;
     }
   }
-  sweep.lanes.friction.count = contacts;
+  lanes.friction.count = contacts;
   sweep.separated_count = separations;
 }
 

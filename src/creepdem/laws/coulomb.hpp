@@ -36,10 +36,10 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
   return true;
 }
 
-// Coulomb's cap over lanes, mu of contact c from `friction_of(c)`: apply_friction's operations,
-// so the same bits as the one-contact form. The test is a loop the compiler vectorises; the
-// square root and divisions, which bound that loop's speed, are left to the few sliding
-// contacts (in a dense sample at rest, ~1 in 700), solved one by one in a second pass.
+// Coulomb's cap over lanes, mu of contact c from `friction_of(c)`. The test is a loop the
+// compiler vectorises; the square root and divisions are left to the few sliding contacts (in
+// a dense sample at rest, ~1 in 700), which the one-contact form caps one by one: the same
+// operations, so the same bits as apply_friction on every contact.
 template <typename FrictionOf>
 inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double tangential_stiffness,
                               double time_step) {
@@ -56,16 +56,10 @@ inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, doub
   if (sliding_count == 0) return;
   for (int c = 0; c < lanes.count; ++c) {
     if (lanes.sliding_speed[c] == 0.0) continue;
-    const double limit = friction_of(c) * lanes.normal_force[c];
-    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
-    const double trial = std::sqrt(x * x + y * y + z * z);
-    const double slip = (trial - limit) / tangential_stiffness;
-    const double scale = limit / trial;
-    lanes.shear_x[c] = x * scale;
-    lanes.shear_y[c] = y * scale;
-    lanes.shear_z[c] = z * scale;
-    lanes.accumulated_slip[c] += slip;
-    lanes.sliding_speed[c] = time_step > 0.0 ? slip / time_step : 0.0;
+    ContactState state = lanes.state(c);
+    apply_friction(Coulomb{friction_of(c)}, state, {lanes.normal_force[c], tangential_stiffness, time_step});
+    lanes.load(c, state);
+    lanes.sliding_speed[c] = state.sliding_speed;
   }
 }
 
