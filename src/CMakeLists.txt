@@ -2,6 +2,9 @@ add_library(creepdem
   creepdem/particles/spatial_order.cpp
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
+  creepdem/contact/avx512_rows.cpp
+  creepdem/contact/lane_copy.cpp
+  creepdem/contact/pair_test.cpp
   creepdem/contact/wall_neighbours.cpp
   creepdem/laws/rate_process_batch.cpp
   creepdem/walls/servo.cpp

@@ -17,6 +17,7 @@ add_executable(creepdem_tests
   test_threads.cpp
   test_creep_rate.cpp
   test_spatial_order.cpp
+  test_lane_copy.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <random>
 
+#include "creepdem/contact/avx512_rows.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
@@ -65,6 +66,21 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   const double spheres = static_cast<double>(start.particles.size());
   EXPECT_LT(static_cast<double>(one.memory_bytes()) / spheres, 1024.0);
   EXPECT_LT(static_cast<double>(two.memory_bytes()) / spheres, 1024.0);
+}
+
+// The AVX-512 paths (lane copies, contact test by eight) only move data and make the same
+// decisions: with them off, on one thread, and on, on two, the same bits.
+TEST_P(ThreadCount, PortableAndAvx512PathsAgreeBitForBit) {
+  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable paths run";
+  const System start = dense_sample(GetParam());
+  allow_avx512(false);
+  const System portable = compress(start, 1, 1000);
+  allow_avx512(true);
+  const System vector = compress(start, 2, 1000);
+  EXPECT_TRUE(same_bits(portable.particles.position, vector.particles.position));
+  EXPECT_TRUE(same_bits(portable.particles.velocity, vector.particles.velocity));
+  EXPECT_TRUE(same_bits(portable.particles.angular_velocity, vector.particles.angular_velocity));
+  EXPECT_NE(portable.walls.box.upper.z, start.walls.box.upper.z);
 }
 
 // Threads split the rows into blocks; spheres reached from another block sum their pairs

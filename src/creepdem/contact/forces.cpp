@@ -4,7 +4,9 @@
 #include <cmath>
 #include <type_traits>
 
+#include "creepdem/contact/avx512_rows.hpp"
 #include "creepdem/contact/pair_lanes.hpp"
+#include "creepdem/contact/pair_test.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/simulation/parallel.hpp"
 #include "creepdem/simulation/vector_clones.hpp"
@@ -52,8 +54,8 @@ template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particles& particles,
                                                 const ContactState* state, const laws::ContactModel& model,
                                                 const FrictionLaw& friction, double time_step) {
-  contact_kinematics(lanes, particles.position.data(), particles.radius.data(), particles.velocity.data(),
-                     particles.angular_velocity.data(), state, model, time_step, uses_tangential_speed<FrictionLaw>);
+  copy_into_lanes(lanes, particles.position.data(), particles.velocity.data(), particles.angular_velocity.data(), state);
+  contact_kinematics(lanes, particles.radius.data(), state, model, time_step, uses_tangential_speed<FrictionLaw>);
   apply_friction_lanes(friction, lanes.friction, model.tangential.stiffness, time_step);
   contact_loads(lanes);
 }
@@ -83,8 +85,10 @@ struct PairSweep {
   double time_step;
   PairContributions& out;  // its slots: one pair, one thread
   PairLanes lanes;         // lanes.friction.count starts at 0
-  std::uint32_t separated[PairLanes::size];
+  std::uint32_t separated[PairLanes::size + PairLanes::overflow];
   int separated_count = 0;
+  // Pairs tested eight at a time (note_pairs_by_eight_avx512) where the CPU can.
+  bool by_eight = avx512_available();
 };
 
 // The noted contacts solved, then scattered in pair order: the history stored, the shares of
@@ -144,6 +148,40 @@ template <bool deferring, typename FrictionLaw>
   sweep.separated_count = 0;
 }
 
+// Listed pairs from `k` tested eight at a time, until fewer than eight remain before `end`.
+// Each full set of lanes is resolved as it fills, the pairs noted past it carried over to the
+// next (lanes solved in whole sets of 64 keep the vector loops free of remainders); a full
+// separated list is cleared. Returns the first pair not tested.
+template <bool deferring, typename FrictionLaw>
+std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+                                     std::uint32_t k, std::uint32_t end, const FetchAhead* ahead) {
+  constexpr int full = PairLanes::size;
+  PairLanes& lanes = sweep.lanes;
+  const Particles& particles = sweep.particles;
+  PairNotes notes{lanes.pair, lanes.first, lanes.second, lanes.friction.count, sweep.separated, sweep.separated_count};
+  while (k + 8 <= end) {
+    k = note_pairs_by_eight_avx512(particles.position.data(), particles.radius.data(), neighbours.first().data(),
+                                   neighbours.partner().data(), k, end, full, notes, ahead);
+    sweep.separated_count = notes.separations;
+    if (notes.contacts >= full) {
+      lanes.friction.count = full;
+      resolve_lanes<deferring>(sweep);
+      notes.contacts -= full;
+      for (int c = 0; c < notes.contacts; ++c) {
+        lanes.pair[c] = lanes.pair[full + c];
+        lanes.first[c] = lanes.first[full + c];
+        lanes.second[c] = lanes.second[full + c];
+      }
+    }
+    lanes.friction.count = notes.contacts;
+    if (notes.separations >= full) {
+      end_separated<deferring>(sweep);
+      notes.separations = 0;
+    }
+  }
+  return k;
+}
+
 // The pairs of rows [first_row, end_row) tested for contact: a contact is noted in the next
 // lane, a separated pair in the list to clear, each without a branch on the test (the pair is
 // written to both; the count that advances keeps it). Full lanes are resolved, a full list
@@ -169,9 +207,14 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   PairLanes& lanes = sweep.lanes;
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
-  int contacts = lanes.friction.count, separations = sweep.separated_count;
   const std::uint32_t end_pair = row_start[end_row];
-  for (std::uint32_t k = row_start[first_row]; k < end_pair; ++k) {
+  std::uint32_t k = row_start[first_row];
+  if (sweep.by_eight) {
+    const FetchAhead ahead{position, radius, velocity, spin, force, torque, partner_prefetch_distance, last_pair};
+    k = note_contacts_by_eight<deferring>(sweep, neighbours, k, end_pair, fetch_ahead ? &ahead : nullptr);
+  }
+  int contacts = lanes.friction.count, separations = sweep.separated_count;
+  for (; k < end_pair; ++k) {
     const std::uint32_t i = pair_first[k], j = partner[k];
     if constexpr (fetch_ahead) {  // a later pair's partner, fetched meanwhile
       const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];

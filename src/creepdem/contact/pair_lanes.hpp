@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "creepdem/contact/lane_copy.hpp"
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
 #include "creepdem/laws/registry.hpp"
@@ -19,8 +20,13 @@ namespace creepdem {
 
 struct PairLanes {
   static constexpr int size = laws::contact_lanes;
+  // The contact test notes pairs eight at a time: up to 7 past a full set of lanes, carried
+  // over to the next set.
+  static constexpr int overflow = 7;
   // Which pair: its slot in the neighbour list, its first (lower) and second sphere.
-  std::uint32_t pair[size], first[size], second[size];
+  std::uint32_t pair[size + overflow], first[size + overflow], second[size + overflow];
+  // Into the kinematics: both spheres' positions, velocities and spins (copy_into_lanes).
+  Vec3Lanes<size> first_position, second_position, first_velocity, second_velocity, first_spin, second_spin;
   // Out of the kinematics: unit normal, first to second, and both lever arms (m).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
@@ -32,32 +38,44 @@ struct PairLanes {
   laws::FrictionLanes friction;
 };
 
+// Both spheres' positions, velocities and spins, and the pairs' shear histories and slips,
+// copied into the lanes.
+inline void copy_into_lanes(PairLanes& p, const Vec3* position, const Vec3* velocity, const Vec3* spin,
+                            const ContactState* state) {
+  const int count = p.friction.count;
+  laws::FrictionLanes& f = p.friction;
+  static_assert(sizeof(ContactState) == 6 * sizeof(double) && offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
+  double* const history[4] = {f.shear_x, f.shear_y, f.shear_z, f.accumulated_slip};
+  copy_rows_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
+  copy_into_lanes(position, p.first, count, p.first_position);
+  copy_into_lanes(position, p.second, count, p.second_position);
+  copy_into_lanes(velocity, p.first, count, p.first_velocity);
+  copy_into_lanes(velocity, p.second, count, p.second_velocity);
+  copy_into_lanes(spin, p.first, count, p.first_spin);
+  copy_into_lanes(spin, p.second, count, p.second_spin);
+}
+
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
-// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed. Each
-// lane reads its spheres' data and its pair's history by index, which the vector clones do
-// with gather instructions. Always inlined: out of line it is compiled for the baseline only.
-[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const Vec3* __restrict position,
-                                                      const double* __restrict radius,
-                                                      const Vec3* __restrict velocity, const Vec3* __restrict spin,
+// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed. The
+// spheres' kinematics and the shear histories come from the lanes (copy_into_lanes); the radii
+// and the contact point's last speed are read by index, which the vector clones do with gather instructions. Always inlined: out
+// of line it is compiled for the baseline only.
+[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const double* __restrict radius,
                                                       const ContactState* __restrict state,
                                                       const laws::ContactModel& model, double time_step,
                                                       bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
   const double normal_stiffness = model.normal.stiffness, tangential_stiffness = model.tangential.stiffness;
-  // The arrays as doubles: sphere s's x, y, z at 3s, 3s + 1, 3s + 2; pair k's history at 6k.
-  const double* __restrict x = &position[0].x;
-  const double* __restrict v = &velocity[0].x;
-  const double* __restrict w = &spin[0].x;
+  // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
-  static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(ContactState) == 6 * sizeof(double));
-  static_assert(offsetof(ContactState, accumulated_slip) == 3 * sizeof(double) &&
-                offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
+  static_assert(offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
   for (int c = 0; c < f.count; ++c) {
-    const std::int64_t first = p.first[c], second = p.second[c];
-    const std::int64_t i = 3 * first, j = 3 * second, k = 6 * static_cast<std::int64_t>(p.pair[c]);
-    const double radius_first = radius[first], radius_second = radius[second];
-    const double bx = x[j] - x[i], by = x[j + 1] - x[i + 1], bz = x[j + 2] - x[i + 2];
+    const std::int64_t k = 6 * static_cast<std::int64_t>(p.pair[c]);
+    const double radius_first = radius[p.first[c]], radius_second = radius[p.second[c]];
+    const double bx = p.second_position.x[c] - p.first_position.x[c];
+    const double by = p.second_position.y[c] - p.first_position.y[c];
+    const double bz = p.second_position.z[c] - p.first_position.z[c];
     // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
     const double distance = std::sqrt(bx * bx + by * by + bz * bz);
     const double inverse_distance = 1.0 / distance;
@@ -67,18 +85,17 @@ struct PairLanes {
     const double lever_first = radius_first - 0.5 * normal_overlap;
     const double lever_second = radius_second - 0.5 * normal_overlap;
     // relative = (v2 - v1) - (l1 w1 + l2 w2) x n
-    const double ax = w[i] * lever_first + w[j] * lever_second;
-    const double ay = w[i + 1] * lever_first + w[j + 1] * lever_second;
-    const double az = w[i + 2] * lever_first + w[j + 2] * lever_second;
-    const double rx = (v[j] - v[i]) - (ay * nz - az * ny);
-    const double ry = (v[j + 1] - v[i + 1]) - (az * nx - ax * nz);
-    const double rz = (v[j + 2] - v[i + 2]) - (ax * ny - ay * nx);
+    const double ax = p.first_spin.x[c] * lever_first + p.second_spin.x[c] * lever_second;
+    const double ay = p.first_spin.y[c] * lever_first + p.second_spin.y[c] * lever_second;
+    const double az = p.first_spin.z[c] * lever_first + p.second_spin.z[c] * lever_second;
+    const double rx = (p.second_velocity.x[c] - p.first_velocity.x[c]) - (ay * nz - az * ny);
+    const double ry = (p.second_velocity.y[c] - p.first_velocity.y[c]) - (az * nx - ax * nz);
+    const double rz = (p.second_velocity.z[c] - p.first_velocity.z[c]) - (ax * ny - ay * nx);
     // tangential = relative - (relative . n) n
     const double along_normal = rx * nx + ry * ny + rz * nz;
     const double tx = rx - nx * along_normal, ty = ry - ny * along_normal, tz = rz - nz * along_normal;
     // laws::rotate_into_tangent_plane: Fs - (Fs . n) n, rescaled to |Fs| (unchanged if Fs = 0).
-    const double sx = h[k], sy = h[k + 1], sz = h[k + 2];
-    f.accumulated_slip[c] = h[k + 3];
+    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
     f.tangential_speed[c] = h[k + 5];
     const double before = sx * sx + sy * sy + sz * sz;
     const double shear_along_normal = sx * nx + sy * ny + sz * nz;

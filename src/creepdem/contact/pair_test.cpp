@@ -1,0 +1,86 @@
+#include "creepdem/contact/pair_test.hpp"
+
+#include <algorithm>
+
+#include "creepdem/contact/avx512_rows.hpp"
+
+namespace creepdem {
+
+#ifdef CREEPDEM_HAVE_AVX512_ROWS
+// g++ 12's "uninitialised" pass-through operand of the unmasked intrinsics: see avx512_rows.hpp.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace {
+
+// Each listed pair's partner `distance` pairs on, fetched into the cache.
+CREEPDEM_AVX512 void fetch_partners_ahead(const FetchAhead& ahead, const std::uint32_t* partner, std::uint32_t k) {
+  for (std::uint32_t p = k; p < k + 8; ++p) {
+    const std::uint32_t sphere = partner[std::min(p + ahead.distance, ahead.last_pair)];
+    __builtin_prefetch(ahead.position + sphere);
+    __builtin_prefetch(ahead.radius + sphere);
+    __builtin_prefetch(ahead.velocity + sphere);
+    __builtin_prefetch(ahead.spin + sphere);
+    __builtin_prefetch(ahead.force + sphere, 1);
+    __builtin_prefetch(ahead.torque + sphere, 1);
+  }
+}
+
+// The eight lanes of `values` where `keep` is set, packed from its start, stored at `out`
+// (whole: eight values, the lists have room). A compress into a register and a plain store:
+// the compressing store is microcoded and slow on AMD's cores.
+CREEPDEM_AVX512 inline void store_kept(std::uint32_t* out, __mmask8 keep, __m256i values) {
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(keep, values));
+}
+
+}  // namespace
+
+CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius,
+                                                          const std::uint32_t* first, const std::uint32_t* partner,
+                                                          std::uint32_t begin, std::uint32_t end, int full,
+                                                          PairNotes& notes, const FetchAhead* ahead) {
+  const double* coordinates = &position[0].x;
+  // The notes' addresses and counts in registers: stores through them could alias the struct.
+  std::uint32_t* const noted_pair = notes.pair;
+  std::uint32_t* const noted_first = notes.first;
+  std::uint32_t* const noted_second = notes.second;
+  std::uint32_t* const noted_separated = notes.separated;
+  int contacts = notes.contacts, separations = notes.separations;
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  std::uint32_t k = begin;
+  for (; k + 8 <= end && contacts < full && separations < full; k += 8) {
+    if (ahead != nullptr) fetch_partners_ahead(*ahead, partner, k);
+    const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + k));
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
+    const EightRows at_i = load_eight_rows<3, 3>(coordinates, first + k);
+    const EightRows at_j = load_eight_rows<3, 3>(coordinates, partner + k);
+    // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
+    const __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y),
+                  bz = _mm512_sub_pd(at_j.z, at_i.z);
+    const __m512d distance_squared =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(bx, bx), _mm512_mul_pd(by, by)), _mm512_mul_pd(bz, bz));
+    const __m512d touch = _mm512_add_pd(_mm512_i32gather_pd(i, radius, 8), _mm512_i32gather_pd(j, radius, 8));
+    // in contact = !(|branch|^2 >= touch^2): not greater or equal, true if unordered (NaN)
+    const __mmask8 in_contact = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
+    const __mmask8 apart = static_cast<__mmask8>(~in_contact);
+    const __m256i pair = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
+    store_kept(noted_pair + contacts, in_contact, pair);
+    store_kept(noted_first + contacts, in_contact, i);
+    store_kept(noted_second + contacts, in_contact, j);
+    store_kept(noted_separated + separations, apart, pair);
+    const int touching = __builtin_popcount(in_contact);
+    contacts += touching;
+    separations += 8 - touching;
+  }
+  notes.contacts = contacts;
+  notes.separations = separations;
+  return k;
+}
+#pragma GCC diagnostic pop
+#else
+std::uint32_t note_pairs_by_eight_avx512(const Vec3*, const double*, const std::uint32_t*, const std::uint32_t*,
+                                         std::uint32_t begin, std::uint32_t, int, PairNotes&, const FetchAhead*) {
+  return begin;  // never called: avx512_available() is false
+}
+#endif
+
+}  // namespace creepdem

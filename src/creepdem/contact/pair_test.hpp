@@ -1,0 +1,41 @@
+#pragma once
+// The contact test of listed pairs, eight at a time with AVX-512: a pair is in contact unless
+// |x_j - x_i|^2 >= (r_i + r_j)^2, the one-pair test's operations, so the same decisions. The
+// pairs in contact are noted (pair, first and second sphere) after those already noted, the
+// separated ones in a list of their own, both in pair order.
+#include <cstdint>
+
+#include "creepdem/geometry/vec3.hpp"
+
+namespace creepdem {
+
+// Where the test writes, and how much each list holds.
+struct PairNotes {
+  std::uint32_t* pair;
+  std::uint32_t* first;
+  std::uint32_t* second;
+  int contacts;
+  std::uint32_t* separated;
+  int separations;
+};
+
+// The spheres whose data are fetched ahead for the pairs `distance` pairs on (large samples).
+struct FetchAhead {
+  const Vec3* position;
+  const double* radius;
+  const Vec3* velocity;
+  const Vec3* spin;
+  const Vec3* force;
+  const Vec3* torque;
+  std::uint32_t distance;
+  std::uint32_t last_pair;
+};
+
+// Tests pairs k = begin, begin + 8, ... while eight remain before `end` and both lists hold
+// fewer than `full` (their arrays have room for full + 7); returns the first pair not tested. `first` and
+// `partner` give each listed pair's spheres; `ahead` (or nullptr) what to fetch meanwhile.
+std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius, const std::uint32_t* first,
+                                         const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
+                                         int full, PairNotes& notes, const FetchAhead* ahead);
+
+}  // namespace creepdem

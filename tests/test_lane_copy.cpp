@@ -1,0 +1,112 @@
+// The AVX-512 lane copy and contact test against their portable definitions: the same values
+// in the same lanes, the same pairs noted in the same order, for every count and at the
+// boundaries (a last row at the array's end, spheres exactly touching, a NaN position).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/contact/lane_copy.hpp"
+#include "creepdem/contact/pair_test.hpp"
+
+namespace creepdem {
+namespace {
+
+std::vector<double> random_rows(std::size_t doubles, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<double> rows(doubles);
+  for (double& v : rows) v = value(random);
+  return rows;
+}
+
+// Copies `count` rows (stride, fields) picked at random, the array's last row among them.
+void expect_same_copies(std::size_t stride, int fields, int count) {
+  const std::size_t rows = 50;
+  const std::vector<double> data = random_rows(rows * stride, 3);
+  std::mt19937 random(static_cast<unsigned>(count));
+  std::vector<std::uint32_t> index(static_cast<std::size_t>(count));
+  for (auto& i : index) i = static_cast<std::uint32_t>(random() % rows);
+  if (count > 0) index.back() = rows - 1;
+  std::vector<double> portable(4 * 64, -7.0), vector(4 * 64, -7.0);
+  double* const to_portable[4] = {&portable[0], &portable[64], &portable[128], &portable[192]};
+  double* const to_vector[4] = {&vector[0], &vector[64], &vector[128], &vector[192]};
+  copy_rows_into_lanes_portable(data.data(), stride, index.data(), count, fields, to_portable);
+  copy_rows_into_lanes_avx512(data.data(), stride, index.data(), count, fields, to_vector);
+  EXPECT_EQ(portable, vector) << "stride " << stride << ", fields " << fields << ", count " << count;
+  for (int c = 0; c < count; ++c)  // the definition itself
+    ASSERT_EQ(portable[64 * (fields - 1) + static_cast<std::size_t>(c)],
+              data[stride * index[static_cast<std::size_t>(c)] + static_cast<std::size_t>(fields - 1)]);
+}
+
+TEST(LaneCopy, Avx512CopyGivesThePortableLanes) {
+  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+  for (int count = 0; count <= 64; ++count) {
+    expect_same_copies(3, 3, count);  // a Vec3 array
+    expect_same_copies(6, 4, count);  // ContactState: shear force and slip
+  }
+}
+
+// The one-pair test, as the pair loop's portable path does it.
+bool in_contact(const std::vector<Vec3>& position, const std::vector<double>& radius, std::uint32_t i,
+                std::uint32_t j) {
+  const Vec3 branch = position[j] - position[i];
+  const double touch = radius[i] + radius[j];
+  return !(norm_squared(branch) >= touch * touch);
+}
+
+TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
+  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+  const std::size_t spheres = 40, pairs = 203;  // not a multiple of 8: a tail is left
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(0.0, 3.0), size(0.3, 0.6);
+  std::vector<Vec3> position(spheres);
+  std::vector<double> radius(spheres);
+  for (std::size_t s = 0; s < spheres; ++s) {
+    position[s] = {coordinate(random), coordinate(random), coordinate(random)};
+    radius[s] = size(random);
+  }
+  // Spheres 0 and 1 exactly touching (|branch|^2 == touch^2: apart), 2 at a NaN (in contact).
+  position[0] = {0, 0, 0}, position[1] = {1.0, 0, 0}, radius[0] = radius[1] = 0.5;
+  position[2].y = std::nan("");
+  std::vector<std::uint32_t> first(pairs), partner(pairs);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    first[k] = static_cast<std::uint32_t>(k * spheres / pairs);
+    partner[k] = static_cast<std::uint32_t>(random() % spheres);
+  }
+  first[0] = 0, partner[0] = 1, first[1] = 1, partner[1] = 2, partner[pairs - 1] = spheres - 1;
+  ASSERT_FALSE(in_contact(position, radius, 0, 1));
+  ASSERT_TRUE(in_contact(position, radius, 1, 2));
+
+  for (const int full : {64, 16}) {  // lists that fill up (16) or not (64) before the end
+    std::vector<std::uint32_t> pair(full + 7), first_noted(full + 7), second_noted(full + 7), separated(full + 7);
+    std::vector<std::uint32_t> expected_contacts, expected_separated, contacts, separations;
+    PairNotes notes{pair.data(), first_noted.data(), second_noted.data(), 0, separated.data(), 0};
+    std::uint32_t k = 0;
+    while (k + 8 <= pairs) {
+      const std::uint32_t next = note_pairs_by_eight_avx512(position.data(), radius.data(), first.data(),
+                                                            partner.data(), k, pairs, full, notes, nullptr);
+      ASSERT_GT(next, k);
+      ASSERT_EQ((next - k) % 8, 0u);
+      for (; k < next; ++k)
+        (in_contact(position, radius, first[k], partner[k]) ? expected_contacts : expected_separated).push_back(k);
+      ASSERT_TRUE(next + 8 > pairs || notes.contacts >= full || notes.separations >= full);  // why it stopped
+      for (int c = 0; c < notes.contacts; ++c) {
+        EXPECT_EQ(first_noted[static_cast<std::size_t>(c)], first[pair[static_cast<std::size_t>(c)]]);
+        EXPECT_EQ(second_noted[static_cast<std::size_t>(c)], partner[pair[static_cast<std::size_t>(c)]]);
+        contacts.push_back(pair[static_cast<std::size_t>(c)]);
+      }
+      separations.insert(separations.end(), separated.begin(), separated.begin() + notes.separations);
+      notes.contacts = notes.separations = 0;  // as the pair loop does once it has used them
+    }
+    EXPECT_EQ(k, pairs / 8 * 8);
+    EXPECT_EQ(contacts, expected_contacts);
+    EXPECT_EQ(separations, expected_separated);
+    EXPECT_EQ(contacts.size() + separations.size(), k);
+  }
+}
+
+}  // namespace
+}  // namespace creepdem
