@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -81,9 +83,10 @@ TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
   ASSERT_TRUE(in_contact(position, radius, 1, 2));
 
   for (const int full : {64, 16}) {  // lists that fill up (16) or not (64) before the end
-    std::vector<std::uint32_t> pair(full + 7), first_noted(full + 7), second_noted(full + 7), separated(full + 7);
+    const auto lanes = std::make_unique<PairLanes>();
+    std::vector<std::uint32_t> separated(PairLanes::size + PairLanes::overflow);
     std::vector<std::uint32_t> expected_contacts, expected_separated, contacts, separations;
-    PairNotes notes{pair.data(), first_noted.data(), second_noted.data(), 0, separated.data(), 0};
+    PairNotes notes{*lanes, 0, separated.data(), 0};
     std::uint32_t k = 0;
     while (k + 8 <= pairs) {
       const std::uint32_t next = note_pairs_by_eight_avx512(position.data(), radius.data(), first.data(),
@@ -94,9 +97,16 @@ TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
         (in_contact(position, radius, first[k], partner[k]) ? expected_contacts : expected_separated).push_back(k);
       ASSERT_TRUE(next + 8 > pairs || notes.contacts >= full || notes.separations >= full);  // why it stopped
       for (int c = 0; c < notes.contacts; ++c) {
-        EXPECT_EQ(first_noted[static_cast<std::size_t>(c)], first[pair[static_cast<std::size_t>(c)]]);
-        EXPECT_EQ(second_noted[static_cast<std::size_t>(c)], partner[pair[static_cast<std::size_t>(c)]]);
-        contacts.push_back(pair[static_cast<std::size_t>(c)]);
+        const std::uint32_t pair = lanes->pair[c], i = first[pair], j = partner[pair];
+        EXPECT_EQ(lanes->first[c], i);
+        EXPECT_EQ(lanes->second[c], j);
+        const Vec3 branch = position[j] - position[i];  // NaN for sphere 2: compared as bits
+        EXPECT_EQ(std::memcmp(&lanes->branch_x[c], &branch.x, sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(&lanes->branch_y[c], &branch.y, sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(&lanes->branch_z[c], &branch.z, sizeof(double)), 0);
+        EXPECT_EQ(lanes->radius_first[c], radius[i]);
+        EXPECT_EQ(lanes->radius_second[c], radius[j]);
+        contacts.push_back(pair);
       }
       separations.insert(separations.end(), separated.begin(), separated.begin() + notes.separations);
       notes.contacts = notes.separations = 0;  // as the pair loop does once it has used them

@@ -54,8 +54,8 @@ template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particles& particles,
                                                 const ContactState* state, const laws::ContactModel& model,
                                                 const FrictionLaw& friction, double time_step) {
-  copy_into_lanes(lanes, particles.position.data(), particles.velocity.data(), particles.angular_velocity.data(), state);
-  contact_kinematics(lanes, particles.radius.data(), state, model, time_step, uses_tangential_speed<FrictionLaw>);
+  copy_into_lanes(lanes, particles.velocity.data(), particles.angular_velocity.data(), state);
+  contact_kinematics(lanes, state, model, time_step, uses_tangential_speed<FrictionLaw>);
   apply_friction_lanes(friction, lanes.friction, model.tangential.stiffness, time_step);
   contact_loads(lanes);
 }
@@ -158,7 +158,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
   constexpr int full = PairLanes::size;
   PairLanes& lanes = sweep.lanes;
   const Particles& particles = sweep.particles;
-  PairNotes notes{lanes.pair, lanes.first, lanes.second, lanes.friction.count, sweep.separated, sweep.separated_count};
+  PairNotes notes{lanes, lanes.friction.count, sweep.separated, sweep.separated_count};
   while (k + 8 <= end) {
     k = note_pairs_by_eight_avx512(particles.position.data(), particles.radius.data(), neighbours.first().data(),
                                    neighbours.partner().data(), k, end, full, notes, ahead);
@@ -167,11 +167,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
       lanes.friction.count = full;
       resolve_lanes<deferring>(sweep);
       notes.contacts -= full;
-      for (int c = 0; c < notes.contacts; ++c) {
-        lanes.pair[c] = lanes.pair[full + c];
-        lanes.first[c] = lanes.first[full + c];
-        lanes.second[c] = lanes.second[full + c];
-      }
+      for (int c = 0; c < notes.contacts; ++c) move_noted(lanes, full + c, c);
     }
     lanes.friction.count = notes.contacts;
     if (notes.separations >= full) {
@@ -231,6 +227,11 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
     lanes.pair[contacts] = k;
     lanes.first[contacts] = i;
     lanes.second[contacts] = j;
+    lanes.branch_x[contacts] = branch.x;
+    lanes.branch_y[contacts] = branch.y;
+    lanes.branch_z[contacts] = branch.z;
+    lanes.radius_first[contacts] = radius[i];
+    lanes.radius_second[contacts] = radius[j];
     contacts += in_contact;
     sweep.separated[separations] = k;
     separations += !in_contact;

@@ -23,10 +23,13 @@ struct PairLanes {
   // The contact test notes pairs eight at a time: up to 7 past a full set of lanes, carried
   // over to the next set.
   static constexpr int overflow = 7;
-  // Which pair: its slot in the neighbour list, its first (lower) and second sphere.
+  // Out of the contact test: which pair (its slot in the neighbour list, its first (lower) and
+  // second sphere), the branch from the first sphere's centre to the second's (m) and both radii (m).
   std::uint32_t pair[size + overflow], first[size + overflow], second[size + overflow];
-  // Into the kinematics: both spheres' positions, velocities and spins (copy_into_lanes).
-  Vec3Lanes<size> first_position, second_position, first_velocity, second_velocity, first_spin, second_spin;
+  double branch_x[size + overflow], branch_y[size + overflow], branch_z[size + overflow];
+  double radius_first[size + overflow], radius_second[size + overflow];
+  // Into the kinematics: both spheres' velocities and spins (copy_into_lanes).
+  Vec3Lanes<size> first_velocity, second_velocity, first_spin, second_spin;
   // Out of the kinematics: unit normal, first to second, and both lever arms (m).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
@@ -38,17 +41,26 @@ struct PairLanes {
   laws::FrictionLanes friction;
 };
 
-// Both spheres' positions, velocities and spins, and the pairs' shear histories and slips,
-// copied into the lanes.
-inline void copy_into_lanes(PairLanes& p, const Vec3* position, const Vec3* velocity, const Vec3* spin,
-                            const ContactState* state) {
+// Lane c noted (by the contact test) from slot `from`: the pair and its test's results.
+inline void move_noted(PairLanes& p, int from, int c) {
+  p.pair[c] = p.pair[from];
+  p.first[c] = p.first[from];
+  p.second[c] = p.second[from];
+  p.branch_x[c] = p.branch_x[from];
+  p.branch_y[c] = p.branch_y[from];
+  p.branch_z[c] = p.branch_z[from];
+  p.radius_first[c] = p.radius_first[from];
+  p.radius_second[c] = p.radius_second[from];
+}
+
+// Both spheres' velocities and spins, and the pairs' shear histories and slips, copied into
+// the lanes.
+inline void copy_into_lanes(PairLanes& p, const Vec3* velocity, const Vec3* spin, const ContactState* state) {
   const int count = p.friction.count;
   laws::FrictionLanes& f = p.friction;
   static_assert(sizeof(ContactState) == 6 * sizeof(double) && offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
   double* const history[4] = {f.shear_x, f.shear_y, f.shear_z, f.accumulated_slip};
   copy_rows_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
-  copy_into_lanes(position, p.first, count, p.first_position);
-  copy_into_lanes(position, p.second, count, p.second_position);
   copy_into_lanes(velocity, p.first, count, p.first_velocity);
   copy_into_lanes(velocity, p.second, count, p.second_velocity);
   copy_into_lanes(spin, p.first, count, p.first_spin);
@@ -58,11 +70,11 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* position, const Vec3* velo
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
 // normal force, and (if `tangential_speed_needed`) the contact point's tangential speed. The
-// spheres' kinematics and the shear histories come from the lanes (copy_into_lanes); the radii
-// and the contact point's last speed are read by index, which the vector clones do with gather instructions. Always inlined: out
-// of line it is compiled for the baseline only.
-[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const double* __restrict radius,
-                                                      const ContactState* __restrict state,
+// branch and radii come from the contact test, the spheres' velocities and spins and the shear
+// histories from the lanes (copy_into_lanes); the contact point's last speed is read by index,
+// which the vector clones do with a gather. Always inlined: out of line it is compiled for the
+// baseline only.
+[[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const ContactState* __restrict state,
                                                       const laws::ContactModel& model, double time_step,
                                                       bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
@@ -72,10 +84,8 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* position, const Vec3* velo
   static_assert(offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
   for (int c = 0; c < f.count; ++c) {
     const std::int64_t k = 6 * static_cast<std::int64_t>(p.pair[c]);
-    const double radius_first = radius[p.first[c]], radius_second = radius[p.second[c]];
-    const double bx = p.second_position.x[c] - p.first_position.x[c];
-    const double by = p.second_position.y[c] - p.first_position.y[c];
-    const double bz = p.second_position.z[c] - p.first_position.z[c];
+    const double radius_first = p.radius_first[c], radius_second = p.radius_second[c];
+    const double bx = p.branch_x[c], by = p.branch_y[c], bz = p.branch_z[c];  // x_second - x_first
     // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
     const double distance = std::sqrt(bx * bx + by * by + bz * bz);
     const double inverse_distance = 1.0 / distance;

@@ -31,6 +31,9 @@ CREEPDEM_AVX512 void fetch_partners_ahead(const FetchAhead& ahead, const std::ui
 CREEPDEM_AVX512 inline void store_kept(std::uint32_t* out, __mmask8 keep, __m256i values) {
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_maskz_compress_epi32(keep, values));
 }
+CREEPDEM_AVX512 inline void store_kept(double* out, __mmask8 keep, __m512d values) {
+  _mm512_storeu_pd(out, _mm512_maskz_compress_pd(keep, values));
+}
 
 }  // namespace
 
@@ -39,11 +42,9 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
                                                           std::uint32_t begin, std::uint32_t end, int full,
                                                           PairNotes& notes, const FetchAhead* ahead) {
   const double* coordinates = &position[0].x;
-  // The notes' addresses and counts in registers: stores through them could alias the struct.
-  std::uint32_t* const noted_pair = notes.pair;
-  std::uint32_t* const noted_first = notes.first;
-  std::uint32_t* const noted_second = notes.second;
-  std::uint32_t* const noted_separated = notes.separated;
+  // The counts and the list's address in registers: stores through them could alias the struct.
+  PairLanes& lanes = notes.lanes;
+  std::uint32_t* const separated = notes.separated;
   int contacts = notes.contacts, separations = notes.separations;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   std::uint32_t k = begin;
@@ -58,15 +59,21 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
                   bz = _mm512_sub_pd(at_j.z, at_i.z);
     const __m512d distance_squared =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(bx, bx), _mm512_mul_pd(by, by)), _mm512_mul_pd(bz, bz));
-    const __m512d touch = _mm512_add_pd(_mm512_i32gather_pd(i, radius, 8), _mm512_i32gather_pd(j, radius, 8));
+    const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j, radius, 8);
+    const __m512d touch = _mm512_add_pd(radius_i, radius_j);
     // in contact = !(|branch|^2 >= touch^2): not greater or equal, true if unordered (NaN)
     const __mmask8 in_contact = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
     const __mmask8 apart = static_cast<__mmask8>(~in_contact);
     const __m256i pair = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
-    store_kept(noted_pair + contacts, in_contact, pair);
-    store_kept(noted_first + contacts, in_contact, i);
-    store_kept(noted_second + contacts, in_contact, j);
-    store_kept(noted_separated + separations, apart, pair);
+    store_kept(lanes.pair + contacts, in_contact, pair);
+    store_kept(lanes.first + contacts, in_contact, i);
+    store_kept(lanes.second + contacts, in_contact, j);
+    store_kept(lanes.branch_x + contacts, in_contact, bx);
+    store_kept(lanes.branch_y + contacts, in_contact, by);
+    store_kept(lanes.branch_z + contacts, in_contact, bz);
+    store_kept(lanes.radius_first + contacts, in_contact, radius_i);
+    store_kept(lanes.radius_second + contacts, in_contact, radius_j);
+    store_kept(separated + separations, apart, pair);
     const int touching = __builtin_popcount(in_contact);
     contacts += touching;
     separations += 8 - touching;

@@ -1,19 +1,20 @@
 #pragma once
 // The contact test of listed pairs, eight at a time with AVX-512: a pair is in contact unless
 // |x_j - x_i|^2 >= (r_i + r_j)^2, the one-pair test's operations, so the same decisions. The
-// pairs in contact are noted (pair, first and second sphere) after those already noted, the
-// separated ones in a list of their own, both in pair order.
+// pairs in contact are noted (pair, spheres, the branch x_j - x_i and the radii, which the
+// kinematics need) after those already noted, the separated ones in a list of their own, both
+// in pair order.
 #include <cstdint>
 
+#include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/geometry/vec3.hpp"
 
 namespace creepdem {
 
-// Where the test writes, and how much each list holds.
+// Where the test writes, and how much each list holds: the pairs in contact in the lanes
+// (pair, spheres, branch and radii), the separated pairs in their list.
 struct PairNotes {
-  std::uint32_t* pair;
-  std::uint32_t* first;
-  std::uint32_t* second;
+  PairLanes& lanes;
   int contacts;
   std::uint32_t* separated;
   int separations;
@@ -32,7 +33,7 @@ struct FetchAhead {
 };
 
 // Tests pairs k = begin, begin + 8, ... while eight remain before `end` and both lists hold
-// fewer than `full` (their arrays have room for full + 7); returns the first pair not tested. `first` and
+// fewer than `full` (their arrays have room for full + 7, PairLanes::overflow); returns the first pair not tested. `first` and
 // `partner` give each listed pair's spheres; `ahead` (or nullptr) what to fetch meanwhile.
 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius, const std::uint32_t* first,
                                          const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
