@@ -12,8 +12,12 @@ namespace creepdem {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace {
 
-// Each listed pair's partner `distance` pairs on, fetched into the cache.
-CREEPDEM_AVX512 void fetch_partners_ahead(const FetchAhead& ahead, const std::uint32_t* partner, std::uint32_t k) {
+// The partners of pairs k + distance .. k + 7 + distance, fetched into the cache. Always
+// inlined: as a function of its own g++ deemed it free of side effects (a prefetch has none it
+// counts) and dropped its calls; none were left in the binary, and 219k spheres ran at 0.71x.
+[[gnu::always_inline]] CREEPDEM_AVX512 inline void fetch_partners_ahead(const FetchAhead& ahead,
+                                                                         const std::uint32_t* partner, std::uint32_t k) {
+#pragma GCC unroll 8
   for (std::uint32_t p = k; p < k + 8; ++p) {
     const std::uint32_t sphere = partner[std::min(p + ahead.distance, ahead.last_pair)];
     __builtin_prefetch(ahead.position + sphere);
