@@ -206,7 +206,8 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const std::uint32_t end_pair = row_start[end_row];
   std::uint32_t k = row_start[first_row];
   if (sweep.by_eight) {
-    const FetchAhead ahead{position, radius, velocity, spin, force, torque, partner_prefetch_distance, last_pair};
+    const FetchAhead ahead{position, radius, velocity, spin, force, torque, sweep.state,
+                           partner_prefetch_distance, last_pair};
     k = note_contacts_by_eight<deferring>(sweep, neighbours, k, end_pair, fetch_ahead ? &ahead : nullptr);
   }
   int contacts = lanes.friction.count, separations = sweep.separated_count;

@@ -12,7 +12,7 @@ namespace creepdem {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace {
 
-// The partners of pairs k + distance .. k + 7 + distance, fetched into the cache. Always
+// The partners and histories of pairs k + distance .. k + 7 + distance, fetched into the cache. Always
 // inlined: as a function of its own g++ deemed it free of side effects (a prefetch has none it
 // counts) and dropped its calls; none were left in the binary, and 219k spheres ran at 0.71x.
 [[gnu::always_inline]] CREEPDEM_AVX512 inline void fetch_partners_ahead(const FetchAhead& ahead,
@@ -26,6 +26,7 @@ namespace {
     __builtin_prefetch(ahead.spin + sphere);
     __builtin_prefetch(ahead.force + sphere, 1);
     __builtin_prefetch(ahead.torque + sphere, 1);
+    __builtin_prefetch(ahead.state + std::min(p + ahead.distance, ahead.last_pair), 1);
   }
 }
 

@@ -20,7 +20,8 @@ struct PairNotes {
   int separations;
 };
 
-// The spheres whose data are fetched ahead for the pairs `distance` pairs on (large samples).
+// The data fetched ahead for the pairs `distance` pairs on (large samples): their partners'
+// and their histories.
 struct FetchAhead {
   const Vec3* position;
   const double* radius;
@@ -28,6 +29,7 @@ struct FetchAhead {
   const Vec3* spin;
   const Vec3* force;
   const Vec3* torque;
+  const ContactState* state;  // by pair
   std::uint32_t distance;
   std::uint32_t last_pair;
 };
