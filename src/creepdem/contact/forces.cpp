@@ -184,6 +184,8 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
 // cleared. Locals only in the loop, so that they stay in registers. One flat loop over the
 // pairs, each pair's row from the list's `first`: a loop over each row's ~4 pairs ended at
 // lengths the branch predictor could not foresee (flat, side by side: 1.09x Coulomb, 1.10x slider).
+// With AVX-512 the pairs go eight at a time (note_contacts_by_eight), and this loop takes the
+// last few of the block; it writes the same notes.
 template <bool fetch_ahead, bool deferring, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
@@ -213,7 +215,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   for (; k < end_pair; ++k) {
     const std::uint32_t i = pair_first[k], j = partner[k];
-    if constexpr (fetch_ahead) {  // a later pair's partner, fetched meanwhile
+    if constexpr (fetch_ahead) {  // a later pair's partner and history, fetched meanwhile
       const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
       __builtin_prefetch(position + ahead);
       __builtin_prefetch(radius + ahead);
@@ -221,6 +223,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
       __builtin_prefetch(spin + ahead);
       __builtin_prefetch(force + ahead, 1);
       __builtin_prefetch(torque + ahead, 1);
+      __builtin_prefetch(sweep.state + std::min(k + partner_prefetch_distance, last_pair), 1);
     }
     const Vec3 branch = position[j] - position[i];
     const double touch = radius[i] + radius[j];
