@@ -58,7 +58,8 @@ inline void move_noted(PairLanes& p, int from, int c) {
 inline void copy_into_lanes(PairLanes& p, const Vec3* velocity, const Vec3* spin, const ContactState* state) {
   const int count = p.friction.count;
   laws::FrictionLanes& f = p.friction;
-  static_assert(sizeof(ContactState) == 6 * sizeof(double) && offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
+  static_assert(sizeof(ContactState) == 6 * sizeof(double) &&
+                offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
   double* const history[4] = {f.shear_x, f.shear_y, f.shear_z, f.accumulated_slip};
   copy_rows_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
   copy_into_lanes(velocity, p.first, count, p.first_velocity);
