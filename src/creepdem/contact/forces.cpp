@@ -195,10 +195,6 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const Particles& particles = sweep.particles;
   const Vec3* __restrict position = particles.position.data();
   const double* __restrict radius = particles.radius.data();
-  const Vec3* velocity = particles.velocity.data();
-  const Vec3* spin = particles.angular_velocity.data();
-  const Vec3* force = particles.force.data();
-  const Vec3* torque = particles.torque.data();
   // The lanes and the separated list are written here and read by resolve_lanes and
   // end_separated (no __restrict), through the sweep's one address: as four pointers of their
   // own, three went to the stack and were reloaded at every listed pair.
@@ -206,25 +202,22 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   const std::uint32_t last_pair =
       neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   const std::uint32_t end_pair = row_start[end_row];
+  const FetchAhead ahead{position,
+                         radius,
+                         particles.velocity.data(),
+                         particles.angular_velocity.data(),
+                         particles.force.data(),
+                         particles.torque.data(),
+                         sweep.state,
+                         partner_prefetch_distance,
+                         last_pair};
   std::uint32_t k = row_start[first_row];
-  if (sweep.by_eight) {
-    const FetchAhead ahead{position, radius, velocity, spin, force, torque, sweep.state,
-                           partner_prefetch_distance, last_pair};
+  if (sweep.by_eight)
     k = note_contacts_by_eight<deferring>(sweep, neighbours, k, end_pair, fetch_ahead ? &ahead : nullptr);
-  }
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   for (; k < end_pair; ++k) {
     const std::uint32_t i = pair_first[k], j = partner[k];
-    if constexpr (fetch_ahead) {  // a later pair's partner and history, fetched meanwhile
-      const std::uint32_t ahead = partner[std::min(k + partner_prefetch_distance, last_pair)];
-      __builtin_prefetch(position + ahead);
-      __builtin_prefetch(radius + ahead);
-      __builtin_prefetch(velocity + ahead);
-      __builtin_prefetch(spin + ahead);
-      __builtin_prefetch(force + ahead, 1);
-      __builtin_prefetch(torque + ahead, 1);
-      __builtin_prefetch(sweep.state + std::min(k + partner_prefetch_distance, last_pair), 1);
-    }
+    if constexpr (fetch_ahead) fetch_pair_ahead(ahead, partner, k);  // a later pair's data, meanwhile
     const Vec3 branch = position[j] - position[i];
     const double touch = radius[i] + radius[j];
     const bool in_contact = !(norm_squared(branch) >= touch * touch);

@@ -1,7 +1,5 @@
 #include "creepdem/contact/pair_test.hpp"
 
-#include <algorithm>
-
 #include "creepdem/contact/avx512_rows.hpp"
 
 namespace creepdem {
@@ -11,27 +9,6 @@ namespace creepdem {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace {
-
-// The partners and histories of pairs k + distance .. k + 7 + distance, fetched into the
-// cache. Always inlined: as a function of its own g++ deemed it free of side effects (a
-// prefetch has none it counts) and dropped its calls; none were left in the binary, and 219k
-// spheres ran at 6.1 M particle-steps/s against 10.5 M.
-[[gnu::always_inline]] CREEPDEM_AVX512 inline void fetch_partners_ahead(const FetchAhead& ahead,
-                                                                         const std::uint32_t* partner,
-                                                                         std::uint32_t k) {
-#pragma GCC unroll 8
-  for (std::uint32_t p = k; p < k + 8; ++p) {
-    const std::uint32_t later_pair = std::min(p + ahead.distance, ahead.last_pair);
-    const std::uint32_t sphere = partner[later_pair];
-    __builtin_prefetch(ahead.position + sphere);
-    __builtin_prefetch(ahead.radius + sphere);
-    __builtin_prefetch(ahead.velocity + sphere);
-    __builtin_prefetch(ahead.spin + sphere);
-    __builtin_prefetch(ahead.force + sphere, 1);
-    __builtin_prefetch(ahead.torque + sphere, 1);
-    __builtin_prefetch(ahead.state + later_pair, 1);
-  }
-}
 
 // The eight lanes of `values` where `keep` is set, packed from its start, stored at `out`
 // (whole: eight values, the lists have room). A compress into a register and a plain store:
@@ -57,7 +34,10 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   std::uint32_t k = begin;
   for (; k + 8 <= end && contacts < full && separations < full; k += 8) {
-    if (ahead != nullptr) fetch_partners_ahead(*ahead, partner, k);
+    if (ahead != nullptr) {
+#pragma GCC unroll 8
+      for (std::uint32_t p = k; p < k + 8; ++p) fetch_pair_ahead(*ahead, partner, p);
+    }
     const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + k));
     const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
     const EightRows at_i = load_eight_rows<3, 3>(coordinates, first + k);

@@ -34,6 +34,23 @@ struct FetchAhead {
   std::uint32_t last_pair;
 };
 
+// Pair p + distance's partner and history, fetched into the cache (both forms of the test call
+// it). Always inlined: as a function of its own g++ deemed it free of side effects (a prefetch
+// has none it counts) and dropped its calls; none were left in the binary, and 219k spheres ran
+// at 6.1 M particle-steps/s against 10.5 M.
+[[gnu::always_inline]] inline void fetch_pair_ahead(const FetchAhead& ahead, const std::uint32_t* partner,
+                                                    std::uint32_t p) {
+  const std::uint32_t later_pair = p + ahead.distance < ahead.last_pair ? p + ahead.distance : ahead.last_pair;
+  const std::uint32_t sphere = partner[later_pair];
+  __builtin_prefetch(ahead.position + sphere);
+  __builtin_prefetch(ahead.radius + sphere);
+  __builtin_prefetch(ahead.velocity + sphere);
+  __builtin_prefetch(ahead.spin + sphere);
+  __builtin_prefetch(ahead.force + sphere, 1);
+  __builtin_prefetch(ahead.torque + sphere, 1);
+  __builtin_prefetch(ahead.state + later_pair, 1);
+}
+
 // Tests pairs k = begin, begin + 8, ... while eight remain before `end` and both lists hold
 // fewer than `full` (their arrays have room for full + 7, PairLanes::overflow); returns the
 // first pair not tested. `first` and `partner` give each listed pair's spheres; `ahead` (or
