@@ -114,7 +114,7 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
   state.counters["rebuilds_per_1000_steps"] =
       1000.0 * static_cast<double>(s.neighbours.build_count() - builds_before) / static_cast<double>(steps_run);
   // Spheres reached from another thread's block of rows, summed after the pair loop.
-  state.counters["deferred_spheres"] = static_cast<double>(s.pair_scratch.deferred_spheres.size());
+  state.counters["cross_pairs"] = static_cast<double>(s.pair_scratch.cross_pair.size());
 }
 
 // The packing tiled n x n x n inside one box of walls: the same local structure at 8 and 64

@@ -82,19 +82,24 @@ TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
   ASSERT_FALSE(in_contact(position, radius, 0, 1));
   ASSERT_TRUE(in_contact(position, radius, 1, 2));
 
-  for (const int full : {64, 16}) {  // lists that fill up (16) or not (64) before the end
+  // Lists that fill up (16) or not (64) before the end; every partner the block's own (40), or
+  // those from 25 on cross pairs, which neither list takes.
+  for (const auto& [full, partner_end] : {std::pair{64, 40u}, std::pair{16, 40u}, std::pair{64, 25u}, std::pair{16, 25u}}) {
     const auto lanes = std::make_unique<PairLanes>();
     std::vector<std::uint32_t> separated(PairLanes::size + PairLanes::overflow);
     std::vector<std::uint32_t> expected_contacts, expected_separated, contacts, separations;
     PairNotes notes{*lanes, 0, separated.data(), 0};
-    std::uint32_t k = 0;
+    std::uint32_t k = 0, own_pairs = 0;
     while (k + 8 <= pairs) {
       const std::uint32_t next = note_pairs_by_eight_avx512(position.data(), radius.data(), first.data(),
-                                                            partner.data(), k, pairs, full, notes, nullptr);
+                                                            partner.data(), k, pairs, partner_end, full, notes, nullptr);
       ASSERT_GT(next, k);
       ASSERT_EQ((next - k) % 8, 0u);
-      for (; k < next; ++k)
+      for (; k < next; ++k) {
+        if (partner[k] >= partner_end) continue;
+        ++own_pairs;
         (in_contact(position, radius, first[k], partner[k]) ? expected_contacts : expected_separated).push_back(k);
+      }
       ASSERT_TRUE(next + 8 > pairs || notes.contacts >= full || notes.separations >= full);  // why it stopped
       for (int c = 0; c < notes.contacts; ++c) {
         const std::uint32_t pair = lanes->pair[c], i = first[pair], j = partner[pair];
@@ -114,7 +119,10 @@ TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
     EXPECT_EQ(k, pairs / 8 * 8);
     EXPECT_EQ(contacts, expected_contacts);
     EXPECT_EQ(separations, expected_separated);
-    EXPECT_EQ(contacts.size() + separations.size(), k);
+    EXPECT_EQ(contacts.size() + separations.size(), own_pairs);
+    if (partner_end < spheres) {
+      EXPECT_LT(own_pairs, k);  // some were left out
+    }
   }
 }
 

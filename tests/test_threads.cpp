@@ -83,8 +83,9 @@ TEST_P(ThreadCount, PortableAndAvx512PathsAgreeBitForBit) {
   EXPECT_NE(portable.walls.box.upper.z, start.walls.box.upper.z);
 }
 
-// Threads split the rows into blocks; spheres reached from another block sum their pairs
-// afterwards. With the spheres numbered at random nearly every sphere is such a one, and with
+// Threads split the rows into blocks; a pair joining two blocks is solved by the later one's
+// thread, and its row's sphere adds its share last. With the spheres numbered at random half
+// the pairs are such pairs, and with
 // three threads on two cores the blocks are more than the cores: still the same bits.
 TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   System start = dense_sample(laws::FrictionLawKind::coulomb);
@@ -97,12 +98,13 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   const System one = compress(start, 1, 300);
   const System two = compress(start, 2, 300);
   const System three = compress(start, 3, 300);
-  ASSERT_GT(two.pair_scratch.deferred_spheres.size(), start.particles.size() / 4);  // the hard case
-  // The deferred pairs' shares have a slot each, and the other pairs none.
-  const auto& flags = two.pair_scratch.pair_deferred;
-  EXPECT_EQ(two.pair_scratch.force_on_second.size(),
-            static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1)));
-  EXPECT_LT(two.pair_scratch.force_on_second.size(), two.neighbours.pair_count());
+  // The hard case: a third of the pairs or more join the blocks (a boundary in space: a few percent).
+  ASSERT_GT(two.pair_scratch.cross_pair.size(), two.neighbours.pair_count() / 3);
+  // The cross pairs have a slot each, and the other pairs none.
+  const auto& slots = two.pair_scratch.cross_slot;
+  EXPECT_EQ(two.pair_scratch.cross_force_on_second.size(),
+            static_cast<std::size_t>(std::count_if(slots.begin(), slots.end(), [](auto s) { return s != no_cross_slot; })));
+  EXPECT_LT(two.pair_scratch.cross_pair.size(), two.neighbours.pair_count());
   EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
   EXPECT_TRUE(same_bits(one.particles.position, three.particles.position));
   EXPECT_TRUE(same_bits(one.particles.angular_velocity, three.particles.angular_velocity));

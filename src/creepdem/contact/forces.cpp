@@ -91,18 +91,16 @@ struct PairSweep {
   bool by_eight = avx512_available();
 };
 
-// The noted contacts solved, then scattered in pair order: the history stored, the shares of
-// deferred spheres left in their slots, the others added onto the spheres. Out of line, so
-// that the contact test around its calls keeps its variables in registers. Without deferred
-// spheres (one block: one thread) every sphere is summed directly, and the tests are left out.
-template <bool deferring, typename FrictionLaw>
+// The noted contacts solved, then scattered in pair order: the history stored, the loads added
+// onto both spheres; for cross pairs (another block's rows, `cross`) onto the second sphere
+// only, the first's share left in the pair's slot. Out of line, so that the contact test around
+// its calls keeps its variables in registers.
+template <bool cross, typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLaw>& sweep) {
   PairLanes& lanes = sweep.lanes;
   const laws::FrictionLanes& f = lanes.friction;
   solve_contact_lanes(lanes, sweep.particles, sweep.state, sweep.model, sweep.friction, sweep.time_step);
   PairContributions& out = sweep.out;
-  const std::uint8_t* deferred = out.deferred.data();
-  const std::uint8_t* pair_deferred = out.pair_deferred.data();
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
@@ -111,82 +109,118 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
     state[k] = f.state(c);
     const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
     const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
-    if (deferring && pair_deferred[k]) {
-      const std::uint32_t slot = out.deferred_slot[k];
-      out.force_on_second[slot] = on_second;
-      out.normal_cross_shear[slot] = moment_per_lever;
-      out.lever_first[slot] = lanes.lever_first[c];
-      out.lever_second[slot] = lanes.lever_second[c];
-    }
     // Both spheres through memory, the first too: its sums kept in registers over its row
     // needed a branch where each row ends, which the predictor could not foresee (through
     // memory, side by side: 1.06x Coulomb, 1.23x slider). Its row's pairs are consecutive.
-    if (!deferring || !deferred[i]) {
+    if constexpr (cross) {
+      const std::uint32_t slot = out.cross_slot[k];
+      out.cross_force_on_second[slot] = on_second;
+      out.cross_lever_moment[slot] = lanes.lever_first[c] * moment_per_lever;
+    } else {
       force[i] -= on_second;
       torque[i] -= lanes.lever_first[c] * moment_per_lever;
     }
-    if (!deferring || !deferred[j]) {
-      force[j] += on_second;
-      torque[j] -= lanes.lever_second[c] * moment_per_lever;
-    }
+    force[j] += on_second;
+    torque[j] -= lanes.lever_second[c] * moment_per_lever;
   }
   lanes.friction.count = 0;
 }
 
-// The separated pairs' histories end, and a deferred one leaves nothing in its slot.
-template <bool deferring, typename FrictionLaw>
+// The separated pairs' histories end, and a cross one leaves nothing in its slot (+0, which
+// changes no sum: a sum that starts at +0 is never -0).
+template <bool cross, typename FrictionLaw>
 [[gnu::noinline]] void end_separated(PairSweep<FrictionLaw>& sweep) {
   PairContributions& out = sweep.out;
   for (int s = 0; s < sweep.separated_count; ++s) {
     const std::uint32_t k = sweep.separated[s];
     sweep.state[k] = ContactState{};
-    if (deferring && out.pair_deferred[k]) {
-      const std::uint32_t slot = out.deferred_slot[k];
-      out.force_on_second[slot] = out.normal_cross_shear[slot] = Vec3{};
+    if constexpr (cross) {
+      const std::uint32_t slot = out.cross_slot[k];
+      out.cross_force_on_second[slot] = out.cross_lever_moment[slot] = Vec3{};
     }
   }
   sweep.separated_count = 0;
 }
 
-// Listed pairs from `k` tested eight at a time, until fewer than eight remain before `end`.
-// Each full set of lanes is resolved as it fills, the pairs noted past it carried over to the
-// next (lanes solved in whole sets of 64 keep the vector loops free of remainders); a full
-// separated list is cleared. Returns the first pair not tested.
-template <bool deferring, typename FrictionLaw>
+// Listed pairs from `k` tested eight at a time, until fewer than eight remain before `end`; those
+// with partners from `partner_end` on (cross pairs) are left to their partners' block. Each full
+// set of lanes is resolved as it fills, the pairs noted past it carried over to the next (lanes
+// solved in whole sets of 64 keep the vector loops free of remainders); a full separated list is
+// cleared. Returns the first pair not tested.
+template <typename FrictionLaw>
 std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
-                                     std::uint32_t k, std::uint32_t end, const FetchAhead* ahead) {
+                                     std::uint32_t k, std::uint32_t end, std::uint32_t partner_end,
+                                     const FetchAhead* ahead) {
   constexpr int full = PairLanes::size;
   PairLanes& lanes = sweep.lanes;
   const Particles& particles = sweep.particles;
   PairNotes notes{lanes, lanes.friction.count, sweep.separated, sweep.separated_count};
   while (k + 8 <= end) {
     k = note_pairs_by_eight_avx512(particles.position.data(), particles.radius.data(), neighbours.first().data(),
-                                   neighbours.partner().data(), k, end, full, notes, ahead);
+                                   neighbours.partner().data(), k, end, partner_end, full, notes, ahead);
     sweep.separated_count = notes.separations;
     if (notes.contacts >= full) {
       lanes.friction.count = full;
-      resolve_lanes<deferring>(sweep);
+      resolve_lanes<false>(sweep);
       notes.contacts -= full;
       for (int c = 0; c < notes.contacts; ++c) move_noted(lanes, full + c, c);
     }
     lanes.friction.count = notes.contacts;
     if (notes.separations >= full) {
-      end_separated<deferring>(sweep);
+      end_separated<false>(sweep);
       notes.separations = 0;
     }
   }
   return k;
 }
 
-// The pairs of rows [first_row, end_row) tested for contact: a contact is noted in the next
-// lane, a separated pair in the list to clear, each without a branch on the test (the pair is
-// written to both; the count that advances keeps it). Full lanes are resolved, a full list
-// cleared. Locals only in the loop, so that they stay in registers. One flat loop over the
-// pairs, each pair's row from the list's `first`: a loop over each row's ~4 pairs ended at
-// lengths the branch predictor could not foresee (flat, side by side: 1.09x Coulomb, 1.10x slider).
-// With AVX-512 the pairs go eight at a time (note_contacts_by_eight), and this loop takes the
-// last few of the block; it writes the same notes.
-template <bool fetch_ahead, bool deferring, typename FrictionLaw>
+// Listed pair k (spheres i < j) tested as one pair: noted in the next lane if in contact, in the
+// separated list if not, each without a branch on the test (the pair is written to both; the
+// count that advances keeps it); in neither if not `own` (a cross pair, another block's).
+[[gnu::always_inline]] inline void note_one_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
+                                                 int& separations, std::uint32_t k, std::uint32_t i,
+                                                 std::uint32_t j, const Vec3* __restrict position,
+                                                 const double* __restrict radius, bool own) {
+  const Vec3 branch = position[j] - position[i];
+  const double touch = radius[i] + radius[j];
+  const bool in_contact = !(norm_squared(branch) >= touch * touch);
+  lanes.pair[contacts] = k;
+  lanes.first[contacts] = i;
+  lanes.second[contacts] = j;
+  lanes.branch_x[contacts] = branch.x;
+  lanes.branch_y[contacts] = branch.y;
+  lanes.branch_z[contacts] = branch.z;
+  lanes.radius_first[contacts] = radius[i];
+  lanes.radius_second[contacts] = radius[j];
+  contacts += in_contact & own;
+  separated[separations] = k;
+  separations += !in_contact & own;
+}
+
+// Full lanes resolved, a full separated list cleared, by the one-pair tests' loops (their
+// counts in registers: set in the sweep only when used).
+template <bool cross, typename FrictionLaw>
+[[gnu::always_inline]] inline void empty_full_lists(PairSweep<FrictionLaw>& sweep, int& contacts, int& separations) {
+  if (contacts == PairLanes::size) {
+    sweep.lanes.friction.count = contacts;
+    resolve_lanes<cross>(sweep);
+    contacts = 0;
+  }
+  if (separations == PairLanes::size) {
+    sweep.separated_count = separations;
+    end_separated<cross>(sweep);
+    separations = 0;
+  }
+}
+
+// The pairs of rows [first_row, end_row) tested for contact, but for the cross pairs (partners
+// from end_row on), which their partners' block takes: each noted (note_one_pair), full lanes
+// resolved, a full separated list cleared. Locals only in the loop, so that they stay in
+// registers. One flat loop over the pairs, each pair's row from the list's `first`: a loop over
+// each row's ~4 pairs ended at lengths the branch predictor could not foresee (flat, side by
+// side: 1.09x Coulomb, 1.10x slider). With AVX-512 the pairs go eight at a time
+// (note_contacts_by_eight), and this loop takes the last few of the block; it writes the same notes.
+template <bool fetch_ahead, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
   const std::uint32_t* __restrict row_start = neighbours.row_start().data();
@@ -213,48 +247,54 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
                          last_pair};
   std::uint32_t k = row_start[first_row];
   if (sweep.by_eight)
-    k = note_contacts_by_eight<deferring>(sweep, neighbours, k, end_pair, fetch_ahead ? &ahead : nullptr);
+    k = note_contacts_by_eight(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   for (; k < end_pair; ++k) {
-    const std::uint32_t i = pair_first[k], j = partner[k];
+    const std::uint32_t j = partner[k];
     if constexpr (fetch_ahead) fetch_pair_ahead(ahead, partner, k);  // a later pair's data, meanwhile
-    const Vec3 branch = position[j] - position[i];
-    const double touch = radius[i] + radius[j];
-    const bool in_contact = !(norm_squared(branch) >= touch * touch);
-    lanes.pair[contacts] = k;
-    lanes.first[contacts] = i;
-    lanes.second[contacts] = j;
-    lanes.branch_x[contacts] = branch.x;
-    lanes.branch_y[contacts] = branch.y;
-    lanes.branch_z[contacts] = branch.z;
-    lanes.radius_first[contacts] = radius[i];
-    lanes.radius_second[contacts] = radius[j];
-    contacts += in_contact;
-    sweep.separated[separations] = k;
-    separations += !in_contact;
-    if (contacts == PairLanes::size) {
-      lanes.friction.count = contacts;
-      resolve_lanes<deferring>(sweep);
-      contacts = 0;
-    }
-    if (separations == PairLanes::size) {
-      sweep.separated_count = separations;
-      end_separated<deferring>(sweep);
-      separations = 0;
-    }
+    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], j, position, radius, j < end_row);
+    empty_full_lists<false>(sweep, contacts, separations);
   }
   lanes.friction.count = contacts;
   sweep.separated_count = separations;
 }
 
-// A block's rows swept, then its last lanes resolved and separated pairs cleared: its sums are
-// complete before its thread moves on.
-template <bool fetch_ahead, bool deferring, typename FrictionLaw>
-void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::uint32_t first_row,
-                 std::uint32_t end_row) {
-  note_contacts_of_rows<fetch_ahead, deferring>(sweep, neighbours, first_row, end_row);
-  resolve_lanes<deferring>(sweep);
-  end_separated<deferring>(sweep);
+// The cross pairs into a block (`count` of them from `cross_pair`, ascending), tested and
+// solved before the block's rows: each adds onto its second sphere, of this block, the first
+// share of its sum, and leaves its first sphere's share in its slot. The lanes are empty before
+// and after.
+template <typename FrictionLaw>
+void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+                       const std::uint32_t* cross_pair, std::uint32_t count) {
+  const std::uint32_t* __restrict partner = neighbours.partner().data();
+  const std::uint32_t* __restrict pair_first = neighbours.first().data();
+  const Vec3* __restrict position = sweep.particles.position.data();
+  const double* __restrict radius = sweep.particles.radius.data();
+  PairLanes& lanes = sweep.lanes;
+  int contacts = 0, separations = 0;
+  for (std::uint32_t c = 0; c < count; ++c) {
+    const std::uint32_t k = cross_pair[c];
+    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], partner[k], position, radius, true);
+    empty_full_lists<true>(sweep, contacts, separations);
+  }
+  lanes.friction.count = contacts;
+  sweep.separated_count = separations;
+  resolve_lanes<true>(sweep);
+  end_separated<true>(sweep);
+}
+
+// A block: the cross pairs into it, then its rows swept, then its last lanes resolved and
+// separated pairs cleared: its sums are complete (but for its rows' cross pairs' shares) before
+// its thread moves on.
+template <bool fetch_ahead, typename FrictionLaw>
+void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::size_t block) {
+  const PairContributions& out = sweep.out;
+  if (!out.cross_pair.empty())
+    sweep_cross_pairs(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
+                      out.cross_start[block + 1] - out.cross_start[block]);
+  note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
+  resolve_lanes<false>(sweep);
+  end_separated<false>(sweep);
 }
 
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
@@ -262,18 +302,16 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
 // solved in vectorised loops (kinematics, friction, loads), then scattered in pair order.
 //
 // Threads share the rows in blocks (`partition_rows`), one block per `omp for` iteration: every
-// thread of the team calls this. A sphere that only its own block's pairs
-// reach is summed directly by that block's thread, pairs in ascending index as on one thread;
-// a deferred sphere, reached from an earlier block, gets its pairs' shares through
-// PairContributions and sums them afterwards in the same order (gather_deferred_spheres).
-// Hence the same bits for any number of threads.
+// thread of the team calls this. A block's thread takes the cross pairs into its spheres first,
+// then its rows' other pairs, in ascending index: each sphere's sum as on one thread, but for
+// its rows' cross pairs, which come last and are added afterwards (add_cross_shares). Hence
+// the same bits for any number of threads.
 template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                                         const FrictionLaw& friction, double time_step, PairContributions& out) {
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
-  const bool deferring = !out.deferred_spheres.empty();
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
@@ -282,40 +320,29 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
     const std::uint32_t first = block_start[block], end = block_start[block + 1];
-    // Only this block's pairs reach its spheres (or they are deferred and summed anew later):
-    // its thread clears them, in cache for the sums that follow.
+    // Only this block's thread adds onto its spheres: it clears them, in cache for the sums.
     std::fill(force + first, force + end, Vec3{});
     std::fill(torque + first, torque + end, Vec3{});
-    if (fetch_ahead)
-      deferring ? sweep_block<true, true>(sweep, neighbours, first, end)
-                : sweep_block<true, false>(sweep, neighbours, first, end);
-    else
-      deferring ? sweep_block<false, true>(sweep, neighbours, first, end)
-                : sweep_block<false, false>(sweep, neighbours, first, end);
-    if (blocks > 1) out.block_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
+    const auto b = static_cast<std::size_t>(block);
+    fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
+    if (blocks > 1) out.block_seconds[b] += wall_seconds() - block_began;
   }
 }
 
-// The sums of the deferred spheres in [first, last): each sphere's pairs in ascending index
-// (its column, then its row), the order of the direct sums.
-void gather_deferred_spheres(Particles& particles, const NeighbourList& neighbours, const PairContributions& in,
-                             std::uint32_t first, std::uint32_t last) {
+// The cross pairs' shares of the spheres in [first, last) whose rows end in cross pairs, added
+// after their other pairs in ascending index: the end of the one-thread sum.
+void add_cross_shares(Particles& particles, const NeighbourList& neighbours, const PairContributions& in,
+                      std::uint32_t first, std::uint32_t last) {
   const std::uint32_t* row_start = neighbours.row_start().data();
-  const std::uint32_t* column_start = neighbours.column_start().data();
-  const std::uint32_t* column_pair = neighbours.column_pair().data();
-  const auto begin = std::lower_bound(in.deferred_spheres.begin(), in.deferred_spheres.end(), first);
-  for (auto it = begin; it != in.deferred_spheres.end() && *it < last; ++it) {
+  const auto begin = std::lower_bound(in.spheres_with_cross_pairs.begin(), in.spheres_with_cross_pairs.end(), first);
+  for (auto it = begin; it != in.spheres_with_cross_pairs.end() && *it < last; ++it) {
     const std::uint32_t i = *it;
-    Vec3 force{}, torque{};
-    for (std::uint32_t c = column_start[i]; c < column_start[i + 1]; ++c) {  // pairs k below row i's
-      const std::uint32_t slot = in.deferred_slot[column_pair[c]];
-      force += in.force_on_second[slot];
-      torque -= in.lever_second[slot] * in.normal_cross_shear[slot];
-    }
+    Vec3 force = particles.force[i], torque = particles.torque[i];
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t slot = in.deferred_slot[k];
-      force -= in.force_on_second[slot];
-      torque -= in.lever_first[slot] * in.normal_cross_shear[slot];
+      const std::uint32_t slot = in.cross_slot[k];
+      if (slot == no_cross_slot) continue;
+      force -= in.cross_force_on_second[slot];
+      torque -= in.cross_lever_moment[slot];
     }
     particles.force[i] = force;
     particles.torque[i] = torque;
@@ -341,10 +368,10 @@ void boundaries_from_shares(const std::vector<double>& share, double total, std:
 // number of them.
 constexpr std::size_t wall_group = 512;
 
-// The spheres that each thread finishes after the pair loop (deferred sums, walls, closing
-// kick): contiguous ranges of whole wall groups (every group's sum is one thread's), sized by
-// `finish_share` (at first, each block's rows' spheres), apart from the rows' blocks: the
-// deferred spheres' sums, all in later blocks, would otherwise leave the earlier threads idle.
+// The spheres that each thread finishes after the pair loop (cross pairs' shares, walls,
+// closing kick): contiguous ranges of whole wall groups (every group's sum is one thread's),
+// sized by `finish_share` (at first, each block's rows' spheres), apart from the rows' blocks:
+// their work per sphere differs from the pair loop's, and so do the times that balance them.
 void set_finishing_blocks(PairContributions& partition, std::size_t spheres) {
   const std::size_t blocks = partition.block_start.size() - 1;
   if (partition.finish_share.size() != blocks) {
@@ -362,9 +389,9 @@ void set_finishing_blocks(PairContributions& partition, std::size_t spheres) {
 }
 
 // Rows in `blocks` contiguous blocks, each with its share of the pairs (`pair_share`: equal at
-// first, then following the blocks' times); a sphere is deferred when a pair of an earlier
-// block reaches it, and so is every pair touching a deferred sphere. Spheres numbered in space
-// (generated samples are) keep the deferred ones to the blocks' boundaries: a few percent.
+// first, then following the blocks' times), and the cross pairs between blocks listed by the
+// block of their partners, with a slot each. Spheres numbered in space (generated samples are)
+// keep the cross pairs to the blocks' boundaries: a few percent.
 void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int blocks, PairContributions& out) {
   const std::vector<std::uint32_t>& row_start = neighbours.row_start();
   const std::uint32_t* partner = neighbours.partner().data();
@@ -378,27 +405,35 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   };
   boundaries_from_shares(out.pair_share, static_cast<double>(pairs), static_cast<std::uint32_t>(spheres), row_reaching,
                          out.block_start);
-  out.deferred.assign(spheres, 0);
-  for (std::size_t b = 0; b + 1 < out.block_start.size(); ++b)
-    for (std::uint32_t k = row_start[out.block_start[b]]; k < row_start[out.block_start[b + 1]]; ++k)
-      if (partner[k] >= out.block_start[b + 1]) out.deferred[partner[k]] = 1;
-  out.deferred_spheres.clear();
-  for (std::uint32_t i = 0; i < spheres; ++i)
-    if (out.deferred[i]) out.deferred_spheres.push_back(i);
-  out.pair_deferred.assign(pairs, 0);
+  const std::size_t block_count = out.block_start.size() - 1;
+  std::vector<std::uint32_t> block_of(spheres);
+  for (std::size_t b = 0; b < block_count; ++b)
+    std::fill(block_of.begin() + out.block_start[b], block_of.begin() + out.block_start[b + 1],
+              static_cast<std::uint32_t>(b));
+  // Cross pairs counted by their partners' block, then listed in ascending pair order.
+  out.cross_start.assign(block_count + 1, 0);
+  const auto crosses = [&](std::uint32_t i, std::uint32_t k) { return block_of[partner[k]] != block_of[i]; };
   for (std::uint32_t i = 0; i < spheres; ++i)
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
-      out.pair_deferred[k] = out.deferred[i] | out.deferred[partner[k]];
-  // Slots for the deferred pairs alone, in pair order; none at all when nothing is deferred.
-  std::uint32_t slots = 0;
-  out.deferred_slot.assign(out.deferred_spheres.empty() ? 0 : pairs, no_deferred_slot);
-  if (!out.deferred_spheres.empty())
-    for (std::uint32_t k = 0; k < pairs; ++k)
-      if (out.pair_deferred[k]) out.deferred_slot[k] = slots++;
-  out.force_on_second.assign(slots, Vec3{});
-  out.normal_cross_shear.assign(slots, Vec3{});
-  out.lever_first.assign(slots, 0.0);
-  out.lever_second.assign(slots, 0.0);
+      if (crosses(i, k)) ++out.cross_start[block_of[partner[k]] + 1];
+  for (std::size_t b = 0; b < block_count; ++b) out.cross_start[b + 1] += out.cross_start[b];
+  const std::uint32_t slots = out.cross_start.back();
+  out.cross_pair.resize(slots);
+  out.cross_slot.assign(slots == 0 ? 0 : pairs, no_cross_slot);
+  out.spheres_with_cross_pairs.clear();
+  std::vector<std::uint32_t> fill(out.cross_start.begin(), out.cross_start.end() - 1);
+  for (std::uint32_t i = 0; i < spheres; ++i) {
+    const std::size_t listed_before = out.spheres_with_cross_pairs.size();
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+      if (crosses(i, k)) {
+        const std::uint32_t slot = fill[block_of[partner[k]]]++;
+        out.cross_pair[slot] = k;
+        out.cross_slot[k] = slot;
+        if (out.spheres_with_cross_pairs.size() == listed_before) out.spheres_with_cross_pairs.push_back(i);
+      }
+  }
+  out.cross_force_on_second.assign(slots, Vec3{});
+  out.cross_lever_moment.assign(slots, Vec3{});
   set_finishing_blocks(out, spheres);
   out.block_seconds.assign(static_cast<std::size_t>(blocks) > 1 ? static_cast<std::size_t>(blocks) : 0, 0.0);
   out.finish_seconds.assign(out.block_seconds.size(), 0.0);
@@ -570,7 +605,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
                             const ClosingKick* closing_kick) {
   all_pair_forces(particles, neighbours, model, time_step, scratch);  // ends in a barrier
-  // Then each thread finishes its spheres, with no barrier between: the deferred ones' sums,
+  // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
   // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
 #pragma omp for schedule(static, 1) nowait
@@ -578,7 +613,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
     const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
     const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
-    gather_deferred_spheres(particles, neighbours, scratch, first, last);
+    add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
     if (closing_kick != nullptr) kick_spheres(particles, first, last, closing_kick->half_step, closing_kick->damping);

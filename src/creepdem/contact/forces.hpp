@@ -14,25 +14,28 @@ namespace creepdem {
 // Per sphere, one state per wall (index 6*i + w): the shear history of sphere-wall contacts.
 using WallContactStates = std::vector<ContactState>;
 
-// PairContributions::deferred_slot of a pair that leaves no share (it touches no deferred sphere).
-inline constexpr std::uint32_t no_deferred_slot = ~std::uint32_t{0};
+// PairContributions::cross_slot of a pair within one block.
+inline constexpr std::uint32_t no_cross_slot = ~std::uint32_t{0};
 
 // How the pair loop's rows are shared among threads, and what crosses between them. Each
-// thread takes a contiguous block of rows; a sphere reached by a pair of an earlier block is
-// "deferred": the pairs touching it leave their shares here, one slot per such pair, and it sums them
-// afterwards in the fixed order of the one-thread loop, so the result is the same, bit for
-// bit, whatever the number of threads. Rebuilt with the neighbour list, and when the blocks'
-// shares change.
+// thread takes a contiguous block of rows. A "cross" pair joins a row of an earlier block to a
+// sphere of a later one: the later block's thread solves it, before its own rows, and adds it
+// onto that sphere (first in its sum, as on one thread); what the row's sphere receives waits in
+// the pair's slot, and is added after the sphere's other pairs (last in its sum, as on one
+// thread: rows are sorted by partner, so cross pairs end their rows). Each sphere thus sums its
+// pairs in the one-thread order, bit for bit, whatever the number of threads. Rebuilt with the
+// neighbour list, and when the blocks' shares change.
 struct PairContributions {
   std::vector<std::uint32_t> block_start;   // rows of block b: [block_start[b], block_start[b+1])
-  // The spheres block b's thread finishes (deferred sums, walls, closing kick), in whole groups
-  // of the wall loads' sums: [finish_start[b], finish_start[b+1]).
+  // The spheres block b's thread finishes (cross pairs' shares, walls, closing kick), in whole
+  // groups of the wall loads' sums: [finish_start[b], finish_start[b+1]).
   std::vector<std::uint32_t> finish_start;
-  std::vector<std::uint8_t> deferred;       // per sphere: 1 if reached from an earlier block
-  std::vector<std::uint32_t> deferred_spheres;  // ascending
-  // Per pair: 1 if it touches a deferred sphere (the same as deferred_slot[k] != no_deferred_slot,
-  // but one byte, and there on one thread too: the pair loop tests it at every contact).
-  std::vector<std::uint8_t> pair_deferred;
+  // The cross pairs into block b's spheres: cross_pair[cross_start[b] .. cross_start[b+1]),
+  // ascending; a pair's place in this list is its slot.
+  std::vector<std::uint32_t> cross_start, cross_pair;
+  // Per pair, when there is more than one block: its slot, or no_cross_slot.
+  std::vector<std::uint32_t> cross_slot;
+  std::vector<std::uint32_t> spheres_with_cross_pairs;  // ascending: rows that end in cross pairs
   long partitioned_list = -1;               // the neighbour list build it was made for
   // Load balance: each block's share of the pairs, and its time in the pair loop (s) over the
   // last `steps_timed` steps; the shares follow the times (the results do not depend on them).
@@ -41,13 +44,9 @@ struct PairContributions {
   std::vector<double> finish_share, finish_seconds;
   int steps_timed = 0;
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
-  // Per pair, when some sphere is deferred: the slot of a deferred pair, in which it leaves
-  // what it gives its spheres (no_deferred_slot for the others).
-  std::vector<std::uint32_t> deferred_slot;
-  // Per slot: what the deferred pair gives its spheres.
-  std::vector<Vec3> force_on_second;     // N; the first sphere feels the opposite
-  std::vector<Vec3> normal_cross_shear;  // N, n x Fs; moment on a sphere = -lever * this
-  std::vector<double> lever_first, lever_second;  // m
+  // Per slot: what the cross pair gives its row's sphere, to be subtracted from its sums.
+  std::vector<Vec3> cross_force_on_second;  // N; the row's sphere feels the opposite
+  std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs), the row's sphere's moment is minus this
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<double> wall_group_force, wall_group_stiffness;  // N, N/m

@@ -24,14 +24,16 @@ CREEPDEM_AVX512 inline void store_kept(double* out, __mmask8 keep, __m512d value
 
 CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius,
                                                           const std::uint32_t* first, const std::uint32_t* partner,
-                                                          std::uint32_t begin, std::uint32_t end, int full,
-                                                          PairNotes& notes, const FetchAhead* ahead) {
+                                                          std::uint32_t begin, std::uint32_t end,
+                                                          std::uint32_t partner_end, int full, PairNotes& notes,
+                                                          const FetchAhead* ahead) {
   const double* coordinates = &position[0].x;
   // The counts and the list's address in registers: stores through them could alias the struct.
   PairLanes& lanes = notes.lanes;
   std::uint32_t* const separated = notes.separated;
   int contacts = notes.contacts, separations = notes.separations;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i partners_end = _mm256_set1_epi32(static_cast<int>(partner_end));
   std::uint32_t k = begin;
   for (; k + 8 <= end && contacts < full && separations < full; k += 8) {
     if (ahead != nullptr) {
@@ -50,8 +52,10 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j, radius, 8);
     const __m512d touch = _mm512_add_pd(radius_i, radius_j);
     // in contact = !(|branch|^2 >= touch^2): not greater or equal, true if unordered (NaN)
-    const __mmask8 in_contact = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
-    const __mmask8 apart = static_cast<__mmask8>(~in_contact);
+    const __mmask8 touching_test = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
+    const __mmask8 own = _mm256_cmplt_epu32_mask(j, partners_end);  // not a cross pair
+    const __mmask8 in_contact = touching_test & own;
+    const __mmask8 apart = static_cast<__mmask8>(~touching_test & own);
     const __m256i pair = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     store_kept(lanes.pair + contacts, in_contact, pair);
     store_kept(lanes.first + contacts, in_contact, i);
@@ -62,9 +66,8 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     store_kept(lanes.radius_first + contacts, in_contact, radius_i);
     store_kept(lanes.radius_second + contacts, in_contact, radius_j);
     store_kept(separated + separations, apart, pair);
-    const int touching = __builtin_popcount(in_contact);
-    contacts += touching;
-    separations += 8 - touching;
+    contacts += __builtin_popcount(in_contact);
+    separations += __builtin_popcount(apart);
   }
   notes.contacts = contacts;
   notes.separations = separations;
@@ -73,7 +76,8 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
 #pragma GCC diagnostic pop
 #else
 std::uint32_t note_pairs_by_eight_avx512(const Vec3*, const double*, const std::uint32_t*, const std::uint32_t*,
-                                         std::uint32_t begin, std::uint32_t, int, PairNotes&, const FetchAhead*) {
+                                         std::uint32_t begin, std::uint32_t, std::uint32_t, int, PairNotes&,
+                                         const FetchAhead*) {
   return begin;  // never called: avx512_available() is false
 }
 #endif

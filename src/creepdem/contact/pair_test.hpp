@@ -53,10 +53,12 @@ struct FetchAhead {
 
 // Tests pairs k = begin, begin + 8, ... while eight remain before `end` and both lists hold
 // fewer than `full` (their arrays have room for full + 7, PairLanes::overflow); returns the
-// first pair not tested. `first` and `partner` give each listed pair's spheres; `ahead` (or
-// nullptr) what to fetch meanwhile.
+// first pair not tested. `first` and `partner` give each listed pair's spheres; a pair whose
+// partner is `partner_end` or past it is left out of both lists (a cross pair, another
+// block's); `ahead` (or nullptr) what to fetch meanwhile.
 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius, const std::uint32_t* first,
                                          const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
-                                         int full, PairNotes& notes, const FetchAhead* ahead);
+                                         std::uint32_t partner_end, int full, PairNotes& notes,
+                                         const FetchAhead* ahead);
 
 }  // namespace creepdem

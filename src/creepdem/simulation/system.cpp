@@ -76,8 +76,8 @@ std::size_t System::memory_bytes() const {
   return capacity_bytes(p.position) + capacity_bytes(p.velocity) + capacity_bytes(p.angular_velocity) +
          capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
          capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
-         capacity_bytes(c.force_on_second) + capacity_bytes(c.normal_cross_shear) + capacity_bytes(c.lever_first) +
-         capacity_bytes(c.lever_second) + capacity_bytes(c.pair_deferred) + capacity_bytes(c.deferred_slot) +
+         capacity_bytes(c.cross_pair) + capacity_bytes(c.cross_slot) + capacity_bytes(c.spheres_with_cross_pairs) +
+         capacity_bytes(c.cross_force_on_second) + capacity_bytes(c.cross_lever_moment) +
          neighbours.memory_bytes() + near_walls.memory_bytes();
 }
 
