@@ -217,28 +217,34 @@ BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // Two threads against one on the Coulomb platen compression, in one process: the thread
 // count alternates every `burst` steps, so the VM's drift (20-30% from minute to minute here)
-// falls on both alike. Reports the median over rounds of (one-thread time / two-thread time).
+// falls on both alike. Each count steps a system of its own, so that the two threads' blocks
+// keep the shares their balancing found (every 200 steps, from their measured times); the two
+// systems go through the same states, bit for bit. Reports the median over rounds of
+// (one-thread time / two-thread time), and whether both ended in the same positions.
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
-  System s = dense_packing();
+  const System packing = dense_packing();
+  System on_one = packing, on_two = packing;
   const long burst = state.range(0);
   const int threads_before = omp_get_max_threads();
-  std::vector<double> ratios;
-  const auto timed_burst = [&](int threads) {
+  const auto steps_on = [](System& s, int threads, long steps) {
     omp_set_num_threads(threads);
-    compress_by_platens(s, 1);  // untimed: the rows are shared anew for this thread count
     const auto start = std::chrono::steady_clock::now();
-    compress_by_platens(s, burst);
+    compress_by_platens(s, steps);
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  steps_on(on_one, 1, 400);  // untimed: two balancings of the two threads' blocks
+  steps_on(on_two, 2, 400);
+  std::vector<double> ratios;
   for (auto _ : state) {
-    const double one = timed_burst(1);
-    const double two = timed_burst(2);
+    const double one = steps_on(on_one, 1, burst);
+    const double two = steps_on(on_two, 2, burst);
     ratios.push_back(one / two);
   }
   omp_set_num_threads(threads_before);
   std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
   state.counters["two_over_one"] = ratios[ratios.size() / 2];
+  state.counters["same_positions"] = on_one.particles.position == on_two.particles.position ? 1.0 : 0.0;
 #else
   state.SkipWithError("built without OpenMP");
 #endif
