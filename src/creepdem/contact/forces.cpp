@@ -67,6 +67,8 @@ constexpr std::uint32_t partner_prefetch_distance = 128;
 // Below this many spheres their data stay in cache, and fetching ahead gains nothing (measured
 // side by side: 0.96x at 27,368 spheres, ~4 MB of sphere data; 1.27x at 218,944, ~33 MB).
 constexpr std::size_t prefetch_from_spheres = 65536;
+// The cross pairs' row spheres are fetched this many cross pairs ahead (large samples).
+constexpr std::uint32_t cross_prefetch_distance = 16;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
 // contacts and the separated pairs waiting to be cleared.
@@ -263,17 +265,27 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
 // solved before the block's rows: each adds onto its second sphere, of this block, the first
 // share of its sum, and leaves its first sphere's share in its slot. The lanes are empty before
 // and after.
-template <typename FrictionLaw>
+template <bool fetch_ahead, typename FrictionLaw>
 void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                        const std::uint32_t* cross_pair, std::uint32_t count) {
   const std::uint32_t* __restrict partner = neighbours.partner().data();
   const std::uint32_t* __restrict pair_first = neighbours.first().data();
-  const Vec3* __restrict position = sweep.particles.position.data();
-  const double* __restrict radius = sweep.particles.radius.data();
+  const Particles& particles = sweep.particles;
+  const Vec3* __restrict position = particles.position.data();
+  const double* __restrict radius = particles.radius.data();
   PairLanes& lanes = sweep.lanes;
   int contacts = 0, separations = 0;
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::uint32_t k = cross_pair[c];
+    if constexpr (fetch_ahead) {  // a later cross pair's row sphere (scattered, in another block) and history
+      const std::uint32_t later = cross_pair[c + cross_prefetch_distance < count ? c + cross_prefetch_distance : count - 1];
+      const std::uint32_t i = pair_first[later];
+      __builtin_prefetch(position + i);
+      __builtin_prefetch(radius + i);
+      __builtin_prefetch(particles.velocity.data() + i);
+      __builtin_prefetch(particles.angular_velocity.data() + i);
+      __builtin_prefetch(sweep.state + later, 1);
+    }
     note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], partner[k], position, radius, true);
     empty_full_lists<true>(sweep, contacts, separations);
   }
@@ -290,7 +302,7 @@ template <bool fetch_ahead, typename FrictionLaw>
 void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::size_t block) {
   const PairContributions& out = sweep.out;
   if (!out.cross_pair.empty())
-    sweep_cross_pairs(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
+    sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
                       out.cross_start[block + 1] - out.cross_start[block]);
   note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
   resolve_lanes<false>(sweep);
