@@ -462,26 +462,20 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeig
                         std::uint32_t first, std::uint32_t last, PairContributions& groups) {
   const bool frictional = model.wall_friction.friction_coefficient > 0.0;
   const Box box = walls.box;
-  const std::size_t group_count = groups.wall_group_force.size() / wall_count;
+  const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = 0; side < 2; ++side) {
       const int w = wall_index(axis, side);
       const auto wall = static_cast<std::size_t>(w);
-      double* group_force = groups.wall_group_force.data() + wall * group_count;
-      double* group_stiffness = groups.wall_group_stiffness.data() + wall * group_count;
-      int* group_contacts = groups.wall_group_contacts.data() + wall * group_count;
+      WallGroupLoad* group_loads = groups.wall_group_loads.data() + wall * group_count;
       for (std::size_t g = first / wall_group; g < (last + wall_group - 1) / wall_group; ++g)
-        group_force[g] = group_stiffness[g] = 0.0, group_contacts[g] = 0;
-      // A group's sums in registers, stored when it ends: the slots of neighbouring groups
-      // share cache lines with another thread's, so adding to them in place would make the
-      // line travel between cores at every contact.
+        group_loads[g] = WallGroupLoad{};
+      // A group's sums in registers, stored when it ends.
       std::size_t group = first / wall_group;
       double sum_force = 0.0, sum_stiffness = 0.0;
       int contacts = 0;
       const auto close_group = [&] {
-        group_force[group] = sum_force;
-        group_stiffness[group] = sum_stiffness;
-        group_contacts[group] = contacts;
+        group_loads[group] = {sum_force, sum_stiffness, contacts};
         sum_force = sum_stiffness = 0.0;
         contacts = 0;
       };
@@ -529,12 +523,13 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeig
 
 // The walls' loads: their groups' sums in order (an empty group adds +0, which changes no sum).
 void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {
-  const std::size_t group_count = groups.wall_group_force.size() / wall_count;
+  const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
   for (std::size_t wall = 0; wall < wall_count; ++wall)
     for (std::size_t g = 0; g < group_count; ++g) {
-      loads.normal_force[wall] += groups.wall_group_force[wall * group_count + g];
-      loads.stiffness[wall] += groups.wall_group_stiffness[wall * group_count + g];
-      loads.contact_count[wall] += groups.wall_group_contacts[wall * group_count + g];
+      const WallGroupLoad& group = groups.wall_group_loads[wall * group_count + g];
+      loads.normal_force[wall] += group.normal_force;
+      loads.stiffness[wall] += group.stiffness;
+      loads.contact_count[wall] += group.contacts;
     }
 }
 
@@ -606,9 +601,7 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
   if (walls.enabled) {
     wall_states.resize(6 * spheres);
     const std::size_t groups = wall_count * ((spheres + wall_group - 1) / wall_group);
-    scratch.wall_group_force.resize(groups);
-    scratch.wall_group_stiffness.resize(groups);
-    scratch.wall_group_contacts.resize(groups);
+    scratch.wall_group_loads.resize(groups);
   }
 }
 

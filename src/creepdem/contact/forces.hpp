@@ -17,6 +17,15 @@ using WallContactStates = std::vector<ContactState>;
 // PairContributions::cross_slot of a pair within one block.
 inline constexpr std::uint32_t no_cross_slot = ~std::uint32_t{0};
 
+// A group of spheres' share of a wall's load, on a cache line of its own: neighbouring groups
+// are often summed by different threads, and a line written from two cores travels between
+// them at every write.
+struct alignas(64) WallGroupLoad {
+  double normal_force = 0.0;  // N
+  double stiffness = 0.0;     // N/m
+  int contacts = 0;
+};
+
 // How the pair loop's rows are shared among threads, and what crosses between them. Each
 // thread takes a contiguous block of rows. A "cross" pair joins a row of an earlier block to a
 // sphere of a later one: the later block's thread solves it, before its own rows, and adds it
@@ -49,8 +58,7 @@ struct PairContributions {
   std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs), the row's sphere's moment is minus this
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
-  std::vector<double> wall_group_force, wall_group_stiffness;  // N, N/m
-  std::vector<int> wall_group_contacts;
+  std::vector<WallGroupLoad> wall_group_loads;
 };
 
 // Refills particles.force, particles.torque and walls.loads for the current positions (sphere-
