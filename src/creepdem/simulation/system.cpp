@@ -38,28 +38,31 @@ void System::rebuild_lists(bool spheres_moved_too_far) {
   }
 }
 
-// One parallel region a step (waking threads costs microseconds each time, barriers less):
-// the team opens the step, one thread moves the walls, rebuilds the lists if needed and
-// prepares the forces, the team computes them and closes the step.
+// One parallel region a step (waking threads costs microseconds each time, barriers less).
+// Before it, the walls move and the rows are shared among the threads (the drift reads
+// neither); the team kicks and drifts, meets, rebuilds the lists on one thread if a sphere or
+// a wall moved too far (rarely), computes the forces and closes the step.
 void System::step() {
   const double half_step = 0.5 * time_step;
   const std::size_t n = particles.size();
   if (!neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
   const int team = thread_team_size(static_cast<std::int64_t>(n));
+  walls.move(time_step);
+  const bool walls_moved = near_walls.walls_moved(walls.box);
+  begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+  // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
+  const SphereBlocks blocks = force_blocks(pair_scratch);
   int moved_too_far = 0;
-  // The force loop's blocks of the last step; all spheres in one block if they are stale.
-  const std::uint32_t all_spheres[2] = {0, static_cast<std::uint32_t>(n)};
-  const bool blocks_current = !pair_scratch.block_start.empty() && pair_scratch.block_start.back() == n;
-  const SphereBlocks opening_blocks = blocks_current ? force_blocks(pair_scratch) : SphereBlocks{all_spheres, 1};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), opening_blocks, moved_too_far);
+    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
 #pragma omp barrier
+    if (walls_moved || moved_too_far != 0) {  // read after the barrier: the same for every thread
 #pragma omp single
-    {
-      walls.move(time_step);
-      rebuild_lists(moved_too_far != 0);
-      begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+      {
+        rebuild_lists(moved_too_far != 0);
+        begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+      }
     }
     const ClosingKick closing_kick{half_step, damping};
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
