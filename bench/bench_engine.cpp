@@ -113,7 +113,7 @@ void platen_compression(benchmark::State& state, laws::FrictionLawKind friction)
   state.counters["pairs_listed"] = static_cast<double>(s.neighbours.pair_count());
   state.counters["rebuilds_per_1000_steps"] =
       1000.0 * static_cast<double>(s.neighbours.build_count() - builds_before) / static_cast<double>(steps_run);
-  // Spheres reached from another thread's block of rows, summed after the pair loop.
+  // Pairs joining two threads' blocks of rows, solved by the later block's thread.
   state.counters["cross_pairs"] = static_cast<double>(s.pair_scratch.cross_pair.size());
 }
 

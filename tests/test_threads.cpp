@@ -102,8 +102,9 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   ASSERT_GT(two.pair_scratch.cross_pair.size(), two.neighbours.pair_count() / 3);
   // The cross pairs have a slot each, and the other pairs none.
   const auto& slots = two.pair_scratch.cross_slot;
+  const auto has_slot = [](std::uint32_t slot) { return slot != no_cross_slot; };
   EXPECT_EQ(two.pair_scratch.cross_force_on_second.size(),
-            static_cast<std::size_t>(std::count_if(slots.begin(), slots.end(), [](auto s) { return s != no_cross_slot; })));
+            static_cast<std::size_t>(std::count_if(slots.begin(), slots.end(), has_slot)));
   EXPECT_LT(two.pair_scratch.cross_pair.size(), two.neighbours.pair_count());
   EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
   EXPECT_TRUE(same_bits(one.particles.position, three.particles.position));

@@ -277,8 +277,9 @@ void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neigh
   int contacts = 0, separations = 0;
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::uint32_t k = cross_pair[c];
-    if constexpr (fetch_ahead) {  // a later cross pair's row sphere (scattered, in another block) and history
-      const std::uint32_t later = cross_pair[c + cross_prefetch_distance < count ? c + cross_prefetch_distance : count - 1];
+    if constexpr (fetch_ahead) {  // a later cross pair's row sphere (in another block) and history
+      const std::uint32_t ahead = c + cross_prefetch_distance;
+      const std::uint32_t later = cross_pair[ahead < count ? ahead : count - 1];
       const std::uint32_t i = pair_first[later];
       __builtin_prefetch(position + i);
       __builtin_prefetch(radius + i);
@@ -303,7 +304,7 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
   const PairContributions& out = sweep.out;
   if (!out.cross_pair.empty())
     sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
-                      out.cross_start[block + 1] - out.cross_start[block]);
+                                   out.cross_start[block + 1] - out.cross_start[block]);
   note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
   resolve_lanes<false>(sweep);
   end_separated<false>(sweep);

@@ -55,7 +55,7 @@ struct PairContributions {
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
   // Per slot: what the cross pair gives its row's sphere, to be subtracted from its sums.
   std::vector<Vec3> cross_force_on_second;  // N; the row's sphere feels the opposite
-  std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs), the row's sphere's moment is minus this
+  std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs); the row's sphere's moment is minus this
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<WallGroupLoad> wall_group_loads;

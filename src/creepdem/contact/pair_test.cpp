@@ -52,10 +52,10 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j, radius, 8);
     const __m512d touch = _mm512_add_pd(radius_i, radius_j);
     // in contact = !(|branch|^2 >= touch^2): not greater or equal, true if unordered (NaN)
-    const __mmask8 touching_test = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
+    const __mmask8 touching = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
     const __mmask8 own = _mm256_cmplt_epu32_mask(j, partners_end);  // not a cross pair
-    const __mmask8 in_contact = touching_test & own;
-    const __mmask8 apart = static_cast<__mmask8>(~touching_test & own);
+    const __mmask8 in_contact = touching & own;
+    const __mmask8 apart = static_cast<__mmask8>(~touching & own);
     const __m256i pair = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     store_kept(lanes.pair + contacts, in_contact, pair);
     store_kept(lanes.first + contacts, in_contact, i);
