@@ -18,8 +18,7 @@ SphereBlocks force_blocks(const PairContributions& partition) {
 }  // namespace
 
 void System::prepare() {
-  neighbours.build(particles);
-  near_walls.build(particles, walls.box, neighbours.skin());
+  build_lists();
   // The initial forces are evaluated with zero tangential increment (the past is unknown).
   compute_contact_forces(particles, neighbours, walls, near_walls, wall_states, model, 0.0, pair_scratch);
 }
@@ -31,11 +30,12 @@ void System::update_neighbours() {
 }
 
 void System::rebuild_lists(bool spheres_moved_too_far) {
-  const bool walls_moved = near_walls.walls_moved(walls.box);
-  if (walls_moved || spheres_moved_too_far) {
-    neighbours.build(particles);
-    near_walls.build(particles, walls.box, neighbours.skin());
-  }
+  if (spheres_moved_too_far || near_walls.walls_moved(walls.box)) build_lists();
+}
+
+void System::build_lists() {
+  neighbours.build(particles);
+  near_walls.build(particles, walls.box, neighbours.skin());
 }
 
 // One parallel region a step (waking threads costs microseconds each time, barriers less).
@@ -60,7 +60,7 @@ void System::step() {
     if (walls_moved || moved_too_far != 0) {  // read after the barrier: the same for every thread
 #pragma omp single
       {
-        rebuild_lists(moved_too_far != 0);
+        build_lists();
         begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
       }
     }

@@ -35,6 +35,8 @@ struct System {
 
   // Rebuilds both lists if `spheres_moved_too_far` or a wall has moved past their rule.
   void rebuild_lists(bool spheres_moved_too_far);
+  // Builds both lists now (they rest on the same rule, so they are built together).
+  void build_lists();
 
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;
