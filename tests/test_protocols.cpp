@@ -119,16 +119,22 @@ TEST(Protocols, CreepAtLowStressRatioDecelerates) {
 TEST(Protocols, HigherActivationEnergyCreepsLess) {
   // Fig. 12: the same sample and test with dF raised from 105 to 140 kJ/mol. Each contact then
   // needs B * 35000/(R T) = 0.41 more friction for the same slip rate, so at the same q fewer
-  // contacts are near sliding and the assembly creeps less. Seeds 7, 8, 9 gave creep-strain
-  // ratios 0.43, 0.19 and 0.25; 0.6 leaves room for round-off to move the small sample.
+  // contacts are near sliding and the assembly creeps less. Over seeds 1-10 these 1717-sphere
+  // variants gave creep-strain ratios 0.35-0.50 (mean 0.41, standard deviation 0.04; seed 7,
+  // the one run here, 0.43): the bounds 0.25 and 0.6 lie four deviations out, so neither
+  // round-off nor the packing crosses them, while a dF that did not act (ratio near 1) would;
+  // dF = 175 kJ/mol reads 0.26. The 215-sphere variants used before read 0.01-4 over seeds
+  // 1-30: with 2-4 contacts sliding, the packing set even the sign.
   const SmallRun low = run_small("fig12_creep_dF105");
   const SmallRun high = run_small("fig12_creep_dF140");
   const auto creep_strain = [](const SmallRun& run) {
     EXPECT_EQ(run.stages[2].outcome.end, StageEnd::duration_elapsed);
     return run.stages[2].outcome.last.axial_strain - run.stages[2].outcome.first.axial_strain;
   };
-  EXPECT_GT(creep_strain(high), 0.0);
-  EXPECT_LT(creep_strain(high), 0.6 * creep_strain(low));
+  ASSERT_GT(creep_strain(low), 0.0);
+  const double ratio = creep_strain(high) / creep_strain(low);
+  EXPECT_GT(ratio, 0.25);
+  EXPECT_LT(ratio, 0.6);
   // Both decelerate: primary creep, whatever the activation energy.
   for (const SmallRun* run : {&low, &high}) {
     const auto& rates = run->stages[2].outcome.rates;
