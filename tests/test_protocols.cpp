@@ -99,7 +99,9 @@ TEST(Protocols, CreepAtLowStressRatioDecelerates) {
   const auto& rates = run.stages[2].outcome.rates;
   ASSERT_GT(rates.size(), 10u);
   // Primary creep: the windowed rate falls by over a decade across two decades of time
-  // (the paper's slope m of -0.8 to -1 predicts two decades).
+  // (the paper's slope m of -0.8 to -1 predicts two decades). Seeds 1-10 of this 724-sphere
+  // sample read last / first 0.011-0.056, before and after a change of the slider's round-off;
+  // at 215 spheres a burst in the last window could read 0.86.
   EXPECT_LT(rates.back().rate, 0.1 * rates.front().rate);
   EXPECT_GT(rates.back().rate, 0.0);
   EXPECT_GT(rates.back().time / rates.front().time, 50.0);

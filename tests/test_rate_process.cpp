@@ -96,6 +96,33 @@ TEST(EyringSlider, ConstantSpeedConvergesToEquationTwo) {
   }
 }
 
+TEST(EyringSlider, OneStepSolutionAgreesWithNewtonToRoundOff) {
+  // Where the one-step solution (slow_creep_step) holds, it must land where Newton's method
+  // does: within Newton's stop (5e-15 in u) plus its own bound (7e-16), so force_scale to
+  // 6e-15 / u0 and the slip rate to 6e-15 coth(u) relative; u0 >= 10 here, so 1e-15 and 1e-14
+  // bound both. Mobilised friction 0.3 to 1.2 spans slow creep to Newton's fast sliding.
+  const double ks = 1e6, dt = 4.33e-7, spring = ks * paper.rate_prefactor * dt;
+  int solved = 0, beyond_one_newton_step = 0, left_to_newton = 0;
+  for (double fn : {0.01, 1.0, 10.0})
+    for (double mu = 0.3; mu <= 1.2; mu += 0.005) {
+      const double trial = mu * fn;
+      const SlowCreepStep quick = slow_creep_step(trial, fn, spring, paper);
+      const SliderSolution newton = newton_slider_slip(trial, fn, ks, dt, paper);
+      if (!quick.solved) {
+        ++left_to_newton;
+        continue;
+      }
+      ++solved;
+      beyond_one_newton_step += newton.iterations >= 2;
+      EXPECT_NEAR(quick.force_scale, newton.force_scale, 1e-15) << fn << " " << mu;
+      EXPECT_NEAR(quick.slip_rate / newton.slip_rate, 1.0, 1e-14) << fn << " " << mu;
+    }
+  // Both regimes are met: contacts Newton needs two steps for, and contacts left to it.
+  EXPECT_GT(beyond_one_newton_step, 5);
+  EXPECT_GT(left_to_newton, 5);
+  EXPECT_GT(solved, 100);
+}
+
 TEST(EyringSlider, StableAtHugeStepsAndFastSliding) {
   // 1 m/s, dt = 100 x sqrt(m/k) of a Table 1 sphere (2.2e-4 s): a step slips ~2e-4 m, far more
   // than the spring's reach (mu Fn / ks ~ 3e-6 m). The implicit slip must stay bounded.

@@ -69,12 +69,19 @@ struct SliderSolution {
 // so a step below 1e-7 leaves an error below 5e-15 in u: converged.
 inline constexpr double slider_converged_step = 1e-7;
 
-// The one-step solution of slow creep, where most contacts are: from u0 = T/(B Fn),
-// h(u0) = -ks A dt sinh(u0) and 1/(ks A dt cosh + B Fn) = (1 - x + ...)/(B Fn) with
-// x = ks A dt cosh / (B Fn) <= 1e-7, so the x^2 term left out is below 1e-14 of a step that is
-// itself < 1e-7. Then |Fs| = T + B Fn s and sinh(u0 + s) = sinh + s cosh + O(s^2 sinh).
+// The step without iterations, where most contacts are: near u0 = T/(B Fn), whose sinh and
+// cosh it takes once. Put p = ks A dt sinh(u0), r = ks A dt cosh(u0), q = r + B Fn. Since
+// T = B Fn u0, the root u0 + d solves p cosh d + r sinh d + B Fn d = 0, that is
+// p + q d + p d^2/2 + r d^3/6 + ... = 0, so d = -p/q to within (1/2 + 1/6) |d|^3 (as p < q).
+// Within |d| <= slow_creep_reach = 1e-5 that is 7e-16 in u, below Newton's own stop (5e-15
+// in u, below): the two agree to round-off. |Fs| = B Fn (u0 + d) = T + B Fn d, and the slip
+// rate is A sinh(u0 + d) = A (sinh(u0) (1 + d^2/2) + cosh(u0) d (1 + d^2/6)), the series'
+// next terms below 1e-20 of it. While the platens move, this leaves 0.7% of the contacts to
+// Newton (4% when d was held to 1e-7 and 1/q expanded in ks A dt cosh(u0) / (B Fn)).
 // Branch-free (selects, bitwise &), so a loop of these vectorises. `solved` is false where
 // Newton must go on (or T = 0); force_scale and slip_rate are then 1 and -1.
+inline constexpr double slow_creep_reach = 1e-5;
+
 struct SlowCreepStep {
   bool solved;
   double force_scale, slip_rate;
@@ -91,12 +98,12 @@ inline SlowCreepStep slow_creep_step(double trial, double normal_force, double s
   // exp(u) and exp(-u) from one series; sinh and cosh need no division.
   const ExponentialPair e = inline_exp_pair(u);
   const double sinh_u = 0.5 * (e.plus - e.minus), cosh_u = 0.5 * (e.plus + e.minus);
-  const double relative_spring = spring * cosh_u * inverse_b_fn;
-  const double step = -spring * sinh_u * inverse_b_fn * (1.0 - relative_spring);
-  const bool solved = (trial > 0.0) & (relative_spring <= slider_converged_step) &
-                      (std::abs(step) <= slider_converged_step);
-  return {solved, solved ? 1.0 + b_fn * step * inverse_trial : 1.0,
-          solved ? rate.rate_prefactor * (sinh_u + step * cosh_u) : -1.0};
+  const double p = spring * sinh_u, r = spring * cosh_u;
+  const double d = -p / (r + b_fn);
+  const bool solved = (trial > 0.0) & (u0 < 700.0) & (std::abs(d) <= slow_creep_reach);
+  const double d2 = d * d;
+  const double slip_rate = rate.rate_prefactor * (sinh_u * (1.0 + 0.5 * d2) + cosh_u * d * (1.0 + d2 * (1.0 / 6.0)));
+  return {solved, solved ? 1.0 + b_fn * d * inverse_trial : 1.0, solved ? slip_rate : -1.0};
 }
 
 // Newton's method from its start, for a contact the slow-creep step did not solve (the lanes
