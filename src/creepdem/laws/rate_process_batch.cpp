@@ -24,7 +24,8 @@ void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double 
     unsolved += quick.solved ? 0 : 1;
   }
   // Most sets of lanes have no contact left (0.7% of contacts are): no scan for them.
-  for (int c = 0; c < count && unsolved > 0; ++c) {
+  const int scanned = unsolved > 0 ? count : 0;
+  for (int c = 0; c < scanned; ++c) {
     if (slip_rate[c] >= 0.0) continue;
     if (trial[c] == 0.0 || time_step <= 0.0) {  // nothing to relax, or no time to do it in
       slip_rate[c] = 0.0;
