@@ -7,9 +7,11 @@
 #include <cstring>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 #include "creepdem/contact/avx512_rows.hpp"
 #include "creepdem/integrate/integrator.hpp"
+#include "creepdem/measure/measurements.hpp"
 #include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
@@ -33,13 +35,15 @@ System dense_sample(laws::FrictionLawKind friction) {
   return s;
 }
 
-// 2,000 steps of platen compression with servo lateral walls.
+// Platen compression with servo lateral walls.
+constexpr std::array<AxisControl, 3> platen_compression = {AxisControl{WallControl::stress, 1e6, 0, 0},
+                                                           AxisControl{WallControl::stress, 1e6, 0, 0},
+                                                           AxisControl{WallControl::velocity, 0, 0.001, 0}};
+
+// 2,000 steps of it; all but the last open the next (System::step_opening_next).
 System compress(System s, int threads, int steps = 2000) {
   omp_set_num_threads(threads);
-  const std::array<AxisControl, 3> controls = {AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::stress, 1e6, 0, 0},
-                                               AxisControl{WallControl::velocity, 0, 0.001, 0}};
-  run_controlled_steps(s, controls, ServoSettings{}, steps, 0.0);
+  run_controlled_steps(s, platen_compression, ServoSettings{}, steps, 0.0);
   omp_set_num_threads(omp_get_num_procs());
   return s;
 }
@@ -130,6 +134,48 @@ TEST(NeighbourSkin, ChangesNoResult) {
   EXPECT_TRUE(same_bits(wide_after.particles.angular_velocity, thin_after.particles.angular_velocity));
   for (int w = 0; w < wall_count; ++w)
     EXPECT_EQ(wide_after.walls.loads.normal_force[w], thin_after.walls.loads.normal_force[w]);
+}
+
+// The same steps, each ended on its own (System::step).
+System compress_step_by_step(System s, int threads, int steps) {
+  omp_set_num_threads(threads);
+  for (int k = 0; k < steps; ++k) {
+    apply_wall_controls(s.walls, platen_compression, ServoSettings{}, s.time_step, s.time);
+    s.step();
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  return s;
+}
+
+// step_opening_next() runs each sphere's closing kick and the next step's kick and drift in
+// one pass: the same operations in the same order as two plain steps, so the same bits. A thin
+// skin makes the fused drift decide many rebuilds of the list.
+TEST(StepOpeningNext, ChangesNoBitOfPlainSteps) {
+  System start = dense_sample(laws::FrictionLawKind::rate_process);
+  start.neighbours.set_skin(start.neighbours.skin() / 10);  // rebuilt at the next step
+  const long builds_before = start.neighbours.build_count();
+  for (int threads : {1, 2}) {
+    const System plain = compress_step_by_step(start, threads, 600);
+    const System fused = compress(start, threads, 600);
+    EXPECT_GT(fused.neighbours.build_count() - builds_before, 5) << threads;
+    EXPECT_EQ(fused.neighbours.build_count(), plain.neighbours.build_count()) << threads;
+    EXPECT_FALSE(fused.spheres_ahead());
+    EXPECT_EQ(fused.step_count, plain.step_count);
+    EXPECT_EQ(fused.time, plain.time);
+    EXPECT_TRUE(same_bits(plain.particles.position, fused.particles.position)) << threads;
+    EXPECT_TRUE(same_bits(plain.particles.velocity, fused.particles.velocity)) << threads;
+    EXPECT_TRUE(same_bits(plain.particles.angular_velocity, fused.particles.angular_velocity)) << threads;
+    EXPECT_TRUE(same_bits(plain.particles.force, fused.particles.force)) << threads;
+    for (int w = 0; w < wall_count; ++w)
+      EXPECT_EQ(plain.walls.loads.normal_force[w], fused.walls.loads.normal_force[w]) << threads;
+  }
+  // Half a step ahead, the spheres are not there to be measured; a plain step brings them back.
+  System ahead = start;
+  ahead.step_opening_next();
+  ASSERT_TRUE(ahead.spheres_ahead());
+  EXPECT_THROW(measure(ahead, StrainReference::of(ahead.walls.box)), std::logic_error);
+  ahead.step();
+  EXPECT_NO_THROW(measure(ahead, StrainReference::of(ahead.walls.box)));
 }
 
 INSTANTIATE_TEST_SUITE_P(

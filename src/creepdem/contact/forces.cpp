@@ -609,11 +609,12 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const ClosingKick* closing_kick) {
+                            const StepClosing* closing) {
   all_pair_forces(particles, neighbours, model, time_step, scratch);  // ends in a barrier
   // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
   // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
+  bool moved_too_far = false;
 #pragma omp for schedule(static, 1) nowait
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
@@ -622,8 +623,12 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
-    if (closing_kick != nullptr) kick_spheres(particles, first, last, closing_kick->half_step, closing_kick->damping);
+    if (closing != nullptr) moved_too_far = close_step(particles, first, last, *closing) || moved_too_far;
     if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
+  }
+  if (moved_too_far) {
+#pragma omp atomic write
+    *closing->next_moved_too_far = 1;
   }
 }
 

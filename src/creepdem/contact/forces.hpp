@@ -5,6 +5,7 @@
 
 #include "creepdem/contact/neighbour_list.hpp"
 #include "creepdem/contact/wall_neighbours.hpp"
+#include "creepdem/integrate/integrator.hpp"
 #include "creepdem/laws/registry.hpp"
 #include "creepdem/particles/particles.hpp"
 #include "creepdem/walls/walls.hpp"
@@ -74,18 +75,14 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
                           WallContactStates& wall_states, int blocks, PairContributions& scratch);
 
-// The step's closing half kick, done by each thread on the spheres it has just finished.
-struct ClosingKick {
-  double half_step, damping;
-};
-
 // Then the forces, called by every thread of the team (or by one thread outside a parallel
-// region), and the closing kick if one is given. Each thread finishes its own spheres with no
-// barrier at the end: the team must meet (the region's end) before anyone reads the forces.
+// region), and the step's closing (integrate/integrator.hpp) if one is given: each thread
+// closes the spheres it has just finished. No barrier at the end: the team must meet (the
+// region's end) before anyone reads the forces.
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const ClosingKick* closing_kick);
+                            const StepClosing* closing);
 
 // Last, after the team has met: the walls' loads from their groups' sums.
 void finish_wall_loads(Walls& walls, const PairContributions& scratch);

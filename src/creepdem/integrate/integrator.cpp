@@ -1,5 +1,7 @@
 #include "creepdem/integrate/integrator.hpp"
 
+#include <algorithm>
+
 #include "creepdem/simulation/vector_clones.hpp"
 
 namespace creepdem {
@@ -16,26 +18,52 @@ void kick(Particles& particles, double half_step, double damping, const SphereBl
 }
 
 CREEPDEM_VECTOR_CLONES
+bool drift_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double time_step,
+                   const ListReference& reference) {
+  int exceeded = 0;  // a logical OR: the same answer in any order
+  for (std::uint32_t i = first; i < last; ++i) {
+    const Vec3 position = particles.position[i] + time_step * particles.velocity[i];
+    // Stored component by component: a Vec3 assigned whole is a store g++ does not vectorise.
+    particles.position[i].x = position.x;
+    particles.position[i].y = position.y;
+    particles.position[i].z = position.z;
+    exceeded |= reference.broken_by(i, position, particles.radius[i]) ? 1 : 0;
+  }
+  return exceeded != 0;
+}
+
 void kick_and_drift(Particles& particles, double half_step, double damping, double time_step,
                     const ListReference& reference, const SphereBlocks& blocks, int& moved_too_far) {
   // Two loops: the kick's stores are long retired when the drift reads the velocities back (a
   // fused loop stalled on store forwarding and ran three times slower).
   kick(particles, half_step, damping, blocks);
-  int exceeded = 0;  // a logical OR: the same answer in any order
+  bool exceeded = false;
 #pragma omp for schedule(static, 1) nowait
   for (std::int64_t b = 0; b < blocks.count; ++b)
-    for (std::uint32_t i = blocks.start[b]; i < blocks.start[b + 1]; ++i) {
-      const Vec3 position = particles.position[i] + time_step * particles.velocity[i];
-      // Stored component by component: a Vec3 assigned whole is a store g++ does not vectorise.
-      particles.position[i].x = position.x;
-      particles.position[i].y = position.y;
-      particles.position[i].z = position.z;
-      exceeded |= reference.broken_by(i, position, particles.radius[i]) ? 1 : 0;
-    }
-  if (exceeded != 0) {
+    exceeded = drift_spheres(particles, blocks.start[b], blocks.start[b + 1], time_step, reference) || exceeded;
+  if (exceeded) {
 #pragma omp atomic write
     moved_too_far = 1;
   }
+}
+
+// Spheres per chunk when the next step opens at once: 512 spheres' kinematics, forces and
+// masses (~80 KB) stay in the L2 cache from one pass to the next.
+constexpr std::uint32_t opening_chunk = 512;
+
+bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing) {
+  if (closing.next_reference == nullptr) {
+    kick_spheres(particles, first, last, closing.half_step, closing.damping);
+    return false;
+  }
+  bool exceeded = false;
+  for (std::uint32_t begin = first; begin < last; begin += opening_chunk) {
+    const std::uint32_t end = std::min(begin + opening_chunk, last);
+    kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // this step's close
+    kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // the next one's open
+    exceeded = drift_spheres(particles, begin, end, closing.next_time_step, *closing.next_reference) || exceeded;
+  }
+  return exceeded;
 }
 
 }  // namespace creepdem

@@ -54,6 +54,27 @@ void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last,
 // other data must wait.
 void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks);
 
+// The drift over the full step of spheres [first, last), on the calling thread. True if some
+// sphere broke the list's rebuild rule.
+bool drift_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double time_step,
+                   const ListReference& reference);
+
+// How a step ends for the spheres a thread has just finished: the closing half kick and, where
+// the next step follows at once (System::step_opening_next), that step's opening too (its half
+// kick with the same forces, its drift, the list's rule as it stands after this step).
+struct StepClosing {
+  double half_step, damping;
+  const ListReference* next_reference = nullptr;  // null: the step ends here
+  double next_time_step = 0.0;                    // s
+  int* next_moved_too_far = nullptr;  // shared by the team: set to 1 if a sphere broke the rule
+};
+
+// The closing of spheres [first, last), on the calling thread. Opening the next step, it runs
+// the closing kick, the next kick and the drift chunk by chunk, so that each pass finds its
+// chunk in cache: the same operations on each sphere, in the same order, as a closing kick
+// now and an opening (kick_and_drift) at the next step. True if some sphere broke the rule.
+bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing);
+
 // The step's opening for all spheres: half kick with the last forces, drift over the full
 // step, and the list's rebuild rule. Sets `moved_too_far` (shared by the team) to 1 if some
 // sphere broke the rule, and leaves it alone otherwise; a barrier must follow before it is read.

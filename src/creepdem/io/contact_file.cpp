@@ -1,12 +1,15 @@
 #include "creepdem/io/contact_file.hpp"
 
 #include <fmt/format.h>
+#include <stdexcept>
 
 #include "creepdem/io/atomic_file.hpp"
 
 namespace creepdem::io {
 
 void write_contact_file(const std::filesystem::path& file, const System& s) {
+  if (s.spheres_ahead())
+    throw std::logic_error("write_contact_file: the spheres are half a step ahead (System::step_opening_next)");
   AtomicFile out(file);
   out.write("sphere_i,sphere_j,normal_force_N,shear_force_N,mobilised_friction,sliding_speed_m_per_s,"
             "tangential_speed_m_per_s,accumulated_slip_m\n");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace creepdem {
@@ -85,6 +86,8 @@ double quantile(std::vector<double>& values, double q) {
 }
 
 Measurement measure(const System& s, const StrainReference& reference, const MeasureSettings& settings) {
+  if (s.spheres_ahead())
+    throw std::logic_error("measure: the spheres are half a step ahead (System::step_opening_next); end with step()");
   Measurement m;
   m.time = s.time;
   m.step = s.step_count;

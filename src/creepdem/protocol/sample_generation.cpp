@@ -96,7 +96,9 @@ void grow_to_full_size(System& system, const GenerationSettings& s, const std::v
     system.step();
   }
   particles.radius = full_radii;
-  for (long step = 0; step < s.settle_steps; ++step) system.step();
+  // Radii change between the growth's steps (the list's rule reads them), not the settling's.
+  for (long step = 0; step < s.settle_steps; ++step)
+    step + 1 < s.settle_steps ? system.step_opening_next() : system.step();
   system.model = test_model;
   // Generation is not part of the test: the clock starts with the first stage.
   system.time = 0.0;

@@ -1,5 +1,6 @@
 #include "creepdem/protocol/stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace creepdem {
@@ -83,7 +84,8 @@ void run_controlled_steps(System& system, const std::array<AxisControl, 3>& cont
                           long steps, double start_time) {
   for (long k = 0; k < steps; ++k) {
     apply_wall_controls(system.walls, controls, servo, system.time_step, system.time - start_time);
-    system.step();
+    // The servo reads the walls only: between these steps nothing looks at the spheres.
+    k + 1 < steps ? system.step_opening_next() : system.step();
   }
 }
 
@@ -110,8 +112,13 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
   // A stage ends at the step boundary that first reaches its duration (small slack for round-off).
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
   bool stopped = false;
-  for (long step = 1; step <= steps_for_duration && !stopped; ++step) {
-    run_controlled_steps(system, stage.controls, servo, 1, start_time);
+  const auto next_multiple = [](long step, long every) { return (step / every + 1) * every; };
+  for (long step = 0; step < steps_for_duration && !stopped;) {
+    // Up to the next step whose end is looked at, the steps run without a look in between.
+    const long next_looked_at = std::min({next_multiple(step, recorder.every_steps),
+                                          next_multiple(step, check_every_steps), steps_for_duration});
+    run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time);
+    step = next_looked_at;
     outcome.steps = step;
     const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;

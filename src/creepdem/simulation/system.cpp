@@ -38,25 +38,34 @@ void System::build_lists() {
   near_walls.build(particles, walls.box, neighbours.skin());
 }
 
+void System::step() { advance(false); }
+
+void System::step_opening_next() { advance(true); }
+
 // One parallel region a step (waking threads costs microseconds each time, barriers less).
 // Before it, the walls move and the rows are shared among the threads (the drift reads
-// neither); the team kicks and drifts, meets, rebuilds the lists on one thread if a sphere or
-// a wall moved too far (rarely), computes the forces and closes the step.
-void System::step() {
+// neither). The team kicks and drifts, unless the last step did (step_opening_next), meets,
+// rebuilds the lists on one thread if a sphere or a wall moved too far (rarely), computes the
+// forces and closes the step, opening the next one if asked to.
+void System::advance(bool open_next) {
   const double half_step = 0.5 * time_step;
   const std::size_t n = particles.size();
-  if (!neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
+  const bool opened = next_step_opened_;
+  if (!opened && !neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
   const int team = thread_team_size(static_cast<std::int64_t>(n));
   walls.move(time_step);
   const bool walls_moved = near_walls.walls_moved(walls.box);
   begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
   // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
   const SphereBlocks blocks = force_blocks(pair_scratch);
-  int moved_too_far = 0;
+  int moved_too_far = opened ? next_moved_too_far_ : 0;
+  int next_moved_too_far = 0;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
+    if (!opened) {
+      kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
 #pragma omp barrier
+    }
     if (walls_moved || moved_too_far != 0) {  // read after the barrier: the same for every thread
 #pragma omp single
       {
@@ -64,11 +73,16 @@ void System::step() {
         begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
       }
     }
-    const ClosingKick closing_kick{half_step, damping};
+    // The rule of the list as it stands now, rebuilt or not, for the next step's drift.
+    const ListReference next_reference = neighbours.reference();
+    const StepClosing closing{half_step, damping, open_next ? &next_reference : nullptr, time_step,
+                              &next_moved_too_far};
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
-                           &closing_kick);
+                           &closing);
   }
   finish_wall_loads(walls, pair_scratch);
+  next_step_opened_ = open_next;
+  next_moved_too_far_ = next_moved_too_far;
   time += time_step;
   ++step_count;
 }

@@ -29,6 +29,17 @@ struct System {
   // Advances one time step. Wall velocities must already be set for this step.
   void step();
 
+  // Advances one time step and opens the next: each sphere's closing half kick, then the next
+  // step's half kick and drift, in one pass while its data are in cache (at large sizes, the
+  // opening otherwise streams every sphere from memory once more). The same operations in the
+  // same order as step() then step(): the same bits. Until step() or step_opening_next()
+  // follows, the spheres are half a step ahead of `time`: set the walls' velocities, nothing
+  // else, and read no sphere (measure() refuses). The time step must stay the same.
+  void step_opening_next();
+
+  // True between step_opening_next() and the step that follows it.
+  bool spheres_ahead() const { return next_step_opened_; }
+
   // Rebuilds the neighbour list and the spheres near walls when motion since their last
   // build requires it.
   void update_neighbours();
@@ -43,6 +54,12 @@ struct System {
 
   // Bytes held by the per-sphere and per-pair arrays (capacities), for memory per sphere.
   std::size_t memory_bytes() const;
+
+ private:
+  void advance(bool open_next);
+
+  bool next_step_opened_ = false;  // the last step kicked and drifted the spheres into this one
+  int next_moved_too_far_ = 0;     // ... and some sphere broke the list's rule doing so
 };
 
 }  // namespace creepdem
