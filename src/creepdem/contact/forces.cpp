@@ -321,7 +321,8 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
 // the same bits for any number of threads.
 template <typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                                        const FrictionLaw& friction, double time_step, PairContributions& out) {
+                                        const FrictionLaw& friction, double time_step, bool forces_cleared,
+                                        PairContributions& out) {
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
@@ -333,9 +334,12 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
     const std::uint32_t first = block_start[block], end = block_start[block + 1];
-    // Only this block's thread adds onto its spheres: it clears them, in cache for the sums.
-    std::fill(force + first, force + end, Vec3{});
-    std::fill(torque + first, torque + end, Vec3{});
+    // Only this block's thread adds onto its spheres: it clears them, in cache for the sums
+    // (unless the last step's opening did, when it had them in cache).
+    if (!forces_cleared) {
+      std::fill(force + first, force + end, Vec3{});
+      std::fill(torque + first, torque + end, Vec3{});
+    }
     const auto b = static_cast<std::size_t>(block);
     fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
     if (blocks > 1) out.block_seconds[b] += wall_seconds() - block_began;
@@ -535,18 +539,19 @@ void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {
 }
 
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                     double time_step, PairContributions& scratch) {
+                     double time_step, bool forces_cleared, PairContributions& scratch) {
   switch (model.friction) {
     case laws::FrictionLawKind::coulomb:
-      pair_forces(particles, neighbours, model, model.coulomb, time_step, scratch);
+      pair_forces(particles, neighbours, model, model.coulomb, time_step, forces_cleared, scratch);
       break;
     case laws::FrictionLawKind::rate_process:
-      pair_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, scratch);
+      pair_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, forces_cleared,
+                  scratch);
       break;
     case laws::FrictionLawKind::rate_process_paper:
       pair_forces(particles, neighbours, model,
                   laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
-                  scratch);
+                  forces_cleared, scratch);
       break;
   }
 }
@@ -609,8 +614,8 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const StepClosing* closing) {
-  all_pair_forces(particles, neighbours, model, time_step, scratch);  // ends in a barrier
+                            const StepClosing* closing, bool forces_cleared) {
+  all_pair_forces(particles, neighbours, model, time_step, forces_cleared, scratch);  // ends in a barrier
   // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
   // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
@@ -642,7 +647,8 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, wall_states, team, scratch);
 #pragma omp parallel num_threads(team) if (team > 1)
-  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch, nullptr);
+  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch, nullptr,
+                         false);
   finish_wall_loads(walls, scratch);
 }
 

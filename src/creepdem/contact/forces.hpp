@@ -77,12 +77,13 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 
 // Then the forces, called by every thread of the team (or by one thread outside a parallel
 // region), and the step's closing (integrate/integrator.hpp) if one is given: each thread
-// closes the spheres it has just finished. No barrier at the end: the team must meet (the
-// region's end) before anyone reads the forces.
+// closes the spheres it has just finished. `forces_cleared`: the last step's closing left every
+// sphere's force and torque at zero (it opened this step). No barrier at the end: the team must
+// meet (the region's end) before anyone reads the forces.
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const StepClosing* closing);
+                            const StepClosing* closing, bool forces_cleared);
 
 // Last, after the team has met: the walls' loads from their groups' sums.
 void finish_wall_loads(Walls& walls, const PairContributions& scratch);

@@ -62,6 +62,9 @@ bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, c
     kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // this step's close
     kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // the next one's open
     exceeded = drift_spheres(particles, begin, end, closing.next_time_step, *closing.next_reference) || exceeded;
+    // Nothing reads these forces again: cleared now for the next step's sums, while in cache.
+    std::fill(particles.force.begin() + begin, particles.force.begin() + end, Vec3{});
+    std::fill(particles.torque.begin() + begin, particles.torque.begin() + end, Vec3{});
   }
   return exceeded;
 }

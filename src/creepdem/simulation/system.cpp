@@ -78,7 +78,7 @@ void System::advance(bool open_next) {
     const StepClosing closing{half_step, damping, open_next ? &next_reference : nullptr, time_step,
                               &next_moved_too_far};
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
-                           &closing);
+                           &closing, opened);
   }
   finish_wall_loads(walls, pair_scratch);
   next_step_opened_ = open_next;
