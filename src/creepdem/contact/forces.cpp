@@ -216,16 +216,15 @@ template <bool cross, typename FrictionLaw>
 }
 
 // The pairs of rows [first_row, end_row) tested for contact, but for the cross pairs (partners
-// from block_end, their block's end, on), which their partners' block takes: each noted
-// (note_one_pair), full lanes resolved, a full separated list cleared. Locals only in the
-// loop, so that they stay in registers. One flat loop over the pairs, each pair's row from the
-// list's `first`: a loop over each row's ~4 pairs ended at lengths the branch predictor could
-// not foresee (flat, side by side: 1.09x Coulomb, 1.10x slider). With AVX-512 the pairs go
-// eight at a time (note_contacts_by_eight), and this loop takes the last few of the block; it
-// writes the same notes.
+// from end_row on), which their partners' block takes: each noted (note_one_pair), full lanes
+// resolved, a full separated list cleared. Locals only in the loop, so that they stay in
+// registers. One flat loop over the pairs, each pair's row from the list's `first`: a loop over
+// each row's ~4 pairs ended at lengths the branch predictor could not foresee (flat, side by
+// side: 1.09x Coulomb, 1.10x slider). With AVX-512 the pairs go eight at a time
+// (note_contacts_by_eight), and this loop takes the last few of the block; it writes the same notes.
 template <bool fetch_ahead, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
-                                  std::uint32_t first_row, std::uint32_t end_row, std::uint32_t block_end) {
+                                  std::uint32_t first_row, std::uint32_t end_row) {
   const std::uint32_t* __restrict row_start = neighbours.row_start().data();
   const std::uint32_t* __restrict partner = neighbours.partner().data();
   const std::uint32_t* __restrict pair_first = neighbours.first().data();
@@ -250,12 +249,12 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
                          last_pair};
   std::uint32_t k = row_start[first_row];
   if (sweep.by_eight)
-    k = note_contacts_by_eight(sweep, neighbours, k, end_pair, block_end, fetch_ahead ? &ahead : nullptr);
+    k = note_contacts_by_eight(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   for (; k < end_pair; ++k) {
     const std::uint32_t j = partner[k];
     if constexpr (fetch_ahead) fetch_pair_ahead(ahead, partner, k);  // a later pair's data, meanwhile
-    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], j, position, radius, j < block_end);
+    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], j, position, radius, j < end_row);
     empty_full_lists<false>(sweep, contacts, separations);
   }
   lanes.friction.count = contacts;
@@ -297,28 +296,6 @@ void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neigh
   end_separated<true>(sweep);
 }
 
-// Wall loads are summed per group of this many spheres, then over groups in order: a fixed
-// grouping, so that threads can sum groups of their own and the result is the same for any
-// number of them.
-constexpr std::uint32_t wall_group = 512;
-
-// What finishes spheres [first, last) once their pair sums are complete: their cross pairs'
-// shares, their walls, and the step's closing if one is given. True if the closing's drift
-// broke the list's rule.
-struct SphereFinishing {
-  Particles& particles;
-  const NeighbourList& neighbours;
-  const Walls& walls;
-  const WallNeighbours& near_walls;
-  WallContactStates& wall_states;
-  const laws::ContactModel& model;
-  double time_step;
-  PairContributions& scratch;
-  const StepClosing* closing;
-
-  bool operator()(std::uint32_t first, std::uint32_t last) const;
-};
-
 // A block: the cross pairs into it, then its rows swept, then its last lanes resolved and
 // separated pairs cleared: its sums are complete (but for its rows' cross pairs' shares) before
 // its thread moves on.
@@ -328,32 +305,9 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
   if (!out.cross_pair.empty())
     sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
                                    out.cross_start[block + 1] - out.cross_start[block]);
-  note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1],
-                                     out.block_start[block + 1]);
+  note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
   resolve_lanes<false>(sweep);
   end_separated<false>(sweep);
-}
-
-// Spheres finished at a time when one block holds all rows: a chunk's spheres are still in
-// cache when its rows end. Whole groups of the wall loads' sums (sphere_wall_forces).
-constexpr std::uint32_t finishing_chunk = 4 * wall_group;
-
-// All rows as one block, finished as they go. Partners come after their rows, so once the rows
-// before c are swept and their lanes resolved, every sphere before c has its whole pair sum:
-// those spheres are finished then (walls, the step's closing), while in cache. The same
-// additions in the same order as sweep_block and the finishing after it: the same bits.
-template <bool fetch_ahead, typename FrictionLaw>
-bool sweep_and_finish(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::uint32_t end,
-                      const SphereFinishing& finish) {
-  bool moved_too_far = false;
-  for (std::uint32_t first = 0; first < end; first += finishing_chunk) {
-    const std::uint32_t last = std::min(first + finishing_chunk, end);
-    note_contacts_of_rows<fetch_ahead>(sweep, neighbours, first, last, end);
-    resolve_lanes<false>(sweep);
-    end_separated<false>(sweep);
-    moved_too_far = finish(first, last) || moved_too_far;
-  }
-  return moved_too_far;
 }
 
 // Every listed pair's force and moment, added onto its spheres. Listed pairs are taken in
@@ -364,13 +318,11 @@ bool sweep_and_finish(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighb
 // thread of the team calls this. A block's thread takes the cross pairs into its spheres first,
 // then its rows' other pairs, in ascending index: each sphere's sum as on one thread, but for
 // its rows' cross pairs, which come last and are added afterwards (add_cross_shares). Hence
-// the same bits for any number of threads. With one block and `finish_as_rows_end`, its
-// spheres are finished within the sweep (sweep_and_finish). True if that finishing's drift broke
-// the list's rule.
+// the same bits for any number of threads.
 template <typename FrictionLaw>
-CREEPDEM_VECTOR_CLONES bool pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                                         const FrictionLaw& friction, double time_step, bool forces_cleared,
-                                        const SphereFinishing* finish_as_rows_end, PairContributions& out) {
+                                        PairContributions& out) {
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
@@ -378,7 +330,6 @@ CREEPDEM_VECTOR_CLONES bool pair_forces(Particles& particles, NeighbourList& nei
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
   PairSweep<FrictionLaw> sweep(particles, neighbours.state().data(), model, friction, time_step, out);
-  bool moved_too_far = false;
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = blocks > 1 ? wall_seconds() : 0.0;
@@ -390,14 +341,9 @@ CREEPDEM_VECTOR_CLONES bool pair_forces(Particles& particles, NeighbourList& nei
       std::fill(torque + first, torque + end, Vec3{});
     }
     const auto b = static_cast<std::size_t>(block);
-    if (blocks == 1 && finish_as_rows_end != nullptr)
-      moved_too_far = fetch_ahead ? sweep_and_finish<true>(sweep, neighbours, end, *finish_as_rows_end)
-                                  : sweep_and_finish<false>(sweep, neighbours, end, *finish_as_rows_end);
-    else
-      fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
+    fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
     if (blocks > 1) out.block_seconds[b] += wall_seconds() - block_began;
   }
-  return moved_too_far;
 }
 
 // The cross pairs' shares of the spheres in [first, last) whose rows end in cross pairs, added
@@ -433,6 +379,11 @@ void boundaries_from_shares(const std::vector<double>& share, double total, std:
   }
   boundaries.push_back(end);
 }
+
+// Wall loads are summed per group of this many spheres, then over groups in order: a fixed
+// grouping, so that threads can sum groups of their own and the result is the same for any
+// number of them.
+constexpr std::size_t wall_group = 512;
 
 // The spheres that each thread finishes after the pair loop (cross pairs' shares, walls,
 // closing kick): contiguous ranges of whole wall groups (every group's sum is one thread's),
@@ -587,29 +538,22 @@ void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {
     }
 }
 
-bool all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                     double time_step, bool forces_cleared, const SphereFinishing* finish_as_rows_end,
-                     PairContributions& scratch) {
+void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
+                     double time_step, bool forces_cleared, PairContributions& scratch) {
   switch (model.friction) {
     case laws::FrictionLawKind::coulomb:
-      return pair_forces(particles, neighbours, model, model.coulomb, time_step, forces_cleared, finish_as_rows_end,
-                         scratch);
+      pair_forces(particles, neighbours, model, model.coulomb, time_step, forces_cleared, scratch);
+      break;
     case laws::FrictionLawKind::rate_process:
-      return pair_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step,
-                         forces_cleared, finish_as_rows_end, scratch);
+      pair_forces(particles, neighbours, model, laws::EyringSlider{model.rate_process()}, time_step, forces_cleared,
+                  scratch);
+      break;
     case laws::FrictionLawKind::rate_process_paper:
-      return pair_forces(particles, neighbours, model,
-                         laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
-                         forces_cleared, finish_as_rows_end, scratch);
+      pair_forces(particles, neighbours, model,
+                  laws::RateProcessPaper{model.rate_process(), model.initial_friction_coefficient}, time_step,
+                  forces_cleared, scratch);
+      break;
   }
-  return false;
-}
-
-bool SphereFinishing::operator()(std::uint32_t first, std::uint32_t last) const {
-  add_cross_shares(particles, neighbours, scratch, first, last);
-  if (walls.enabled)
-    sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
-  return closing != nullptr && close_step(particles, first, last, *closing);
 }
 
 // Every this many steps on several threads, the blocks' shares of the pairs move towards
@@ -671,25 +615,21 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
                             const WallNeighbours& near_walls, WallContactStates& wall_states,
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
                             const StepClosing* closing, bool forces_cleared) {
-  const SphereFinishing finish{particles, neighbours, walls,     near_walls, wall_states,
-                               model,     time_step,  scratch,   closing};
-  // One block of rows on one thread: its spheres are finished within the pair loop, in cache.
+  all_pair_forces(particles, neighbours, model, time_step, forces_cleared, scratch);  // ends in a barrier
+  // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
+  // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
-  const bool finish_in_rows = blocks == 1 && scratch.block_start.size() == 2;
-  // The pair loop ends in a barrier. Then each thread finishes its spheres, with no barrier
-  // between: the cross pairs' shares, then every sphere's walls (a sphere takes its walls after
-  // its pairs), then the closing.
-  bool moved_too_far = all_pair_forces(particles, neighbours, model, time_step, forces_cleared,
-                                       finish_in_rows ? &finish : nullptr, scratch);
-  if (!finish_in_rows) {
+  bool moved_too_far = false;
 #pragma omp for schedule(static, 1) nowait
-    for (std::int64_t block = 0; block < blocks; ++block) {
-      const double block_began = blocks > 1 ? wall_seconds() : 0.0;
-      const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
-      const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
-      moved_too_far = finish(first, last) || moved_too_far;
-      if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
-    }
+  for (std::int64_t block = 0; block < blocks; ++block) {
+    const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
+    const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
+    add_cross_shares(particles, neighbours, scratch, first, last);
+    if (walls.enabled)
+      sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
+    if (closing != nullptr) moved_too_far = close_step(particles, first, last, *closing) || moved_too_far;
+    if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
   }
   if (moved_too_far) {
 #pragma omp atomic write
