@@ -617,7 +617,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
                             const StepClosing* closing, bool forces_cleared) {
   all_pair_forces(particles, neighbours, model, time_step, forces_cleared, scratch);  // ends in a barrier
   // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
-  // then every sphere's walls (a sphere takes its walls after its pairs), then the kick.
+  // then every sphere's walls (a sphere takes its walls after its pairs), then the closing.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
   bool moved_too_far = false;
 #pragma omp for schedule(static, 1) nowait

@@ -60,7 +60,8 @@ struct StageOutcome {
 bool stress_target_reached(const Measurement& m, const StageSettings& stage);
 
 // `steps` steps under fixed wall controls, the servo acting before each step, nothing measured
-// or recorded (`start_time`: the time the controls' ramps count from).
+// or recorded (`start_time`: the time the controls' ramps count from). All but the last open
+// the next step (System::step_opening_next); the last ends as a plain step, ready to be read.
 void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
                           long steps, double start_time);
 
