@@ -176,6 +176,10 @@ TEST(StepOpeningNext, ChangesNoBitOfPlainSteps) {
   EXPECT_THROW(measure(ahead, StrainReference::of(ahead.walls.box)), std::logic_error);
   ahead.step();
   EXPECT_NO_THROW(measure(ahead, StrainReference::of(ahead.walls.box)));
+  // The drift into the next step used this time step: changing it in between is refused.
+  ahead.step_opening_next();
+  ahead.time_step *= 0.5;
+  EXPECT_THROW(ahead.step(), std::logic_error);
 }
 
 INSTANTIATE_TEST_SUITE_P(

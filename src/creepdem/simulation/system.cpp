@@ -1,6 +1,7 @@
 #include "creepdem/simulation/system.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/simulation/memory.hpp"
@@ -51,14 +52,18 @@ void System::advance(bool open_next) {
   const double half_step = 0.5 * time_step;
   const std::size_t n = particles.size();
   const bool opened = next_step_opened_;
-  if (!opened && !neighbours.has_reference(n)) update_neighbours();  // never built, or the skin changed
+  if (opened && time_step != opened_time_step_)
+    throw std::logic_error("System: the time step changed while the spheres were half a step ahead");
+  const bool no_reference = !neighbours.has_reference(n);  // never built, or the skin changed
+  if (no_reference && !opened) update_neighbours();
   const int team = thread_team_size(static_cast<std::int64_t>(n));
   walls.move(time_step);
   const bool walls_moved = near_walls.walls_moved(walls.box);
   begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
   // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
   const SphereBlocks blocks = force_blocks(pair_scratch);
-  int moved_too_far = opened ? next_moved_too_far_ : 0;
+  // Opened, the spheres have drifted already: a list without a reference is rebuilt where they are now.
+  int moved_too_far = opened ? (no_reference ? 1 : next_moved_too_far_) : 0;
   int next_moved_too_far = 0;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
@@ -66,7 +71,7 @@ void System::advance(bool open_next) {
       kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
 #pragma omp barrier
     }
-    if (walls_moved || moved_too_far != 0) {  // read after the barrier: the same for every thread
+    if (walls_moved || moved_too_far != 0) {  // known before the region or read after the barrier
 #pragma omp single
       {
         build_lists();
@@ -83,6 +88,7 @@ void System::advance(bool open_next) {
   finish_wall_loads(walls, pair_scratch);
   next_step_opened_ = open_next;
   next_moved_too_far_ = next_moved_too_far;
+  opened_time_step_ = time_step;
   time += time_step;
   ++step_count;
 }

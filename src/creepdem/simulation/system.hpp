@@ -31,10 +31,11 @@ struct System {
 
   // Advances one time step and opens the next: each sphere's closing half kick, then the next
   // step's half kick and drift, in one pass while its data are in cache (at large sizes, the
-  // opening otherwise streams every sphere from memory once more). The same operations in the
-  // same order as step() then step(): the same bits. Until step() or step_opening_next()
-  // follows, the spheres are half a step ahead of `time`: set the walls' velocities, nothing
-  // else, and read no sphere (measure() refuses). The time step must stay the same.
+  // opening otherwise streams every sphere from memory once more), and its force cleared for
+  // the next sums. The same operations in the same order as step() then step(): the same
+  // bits. Until step() or step_opening_next() follows, the spheres are half a step ahead of
+  // `time`: set the walls' velocities, nothing else, and read no sphere (measure() refuses).
+  // The time step must stay the same (the next step throws std::logic_error otherwise).
   void step_opening_next();
 
   // True between step_opening_next() and the step that follows it.
@@ -60,6 +61,7 @@ struct System {
 
   bool next_step_opened_ = false;  // the last step kicked and drifted the spheres into this one
   int next_moved_too_far_ = 0;     // ... and some sphere broke the list's rule doing so
+  double opened_time_step_ = 0.0;  // s, the time step it drifted them over
 };
 
 }  // namespace creepdem
