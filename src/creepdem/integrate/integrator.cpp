@@ -47,9 +47,11 @@ void kick_and_drift(Particles& particles, double half_step, double damping, doub
   }
 }
 
-// Spheres per chunk when the next step opens at once: 512 spheres' kinematics, forces and
-// masses (~80 KB) stay in the L2 cache from one pass to the next.
-constexpr std::uint32_t opening_chunk = 512;
+// Spheres per chunk when the next step opens at once: 2048 spheres' kinematics, forces,
+// masses and list references (~360 KB) stay in the L2 cache from one pass to the next, and
+// the passes' streams run longer (at 219k, 2048 over 512 read 1.18 and 1.13 side by side,
+// 1.18 and 0.85 one run at a time).
+constexpr std::uint32_t opening_chunk = 2048;
 
 bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing) {
   if (closing.next_reference == nullptr) {
