@@ -54,16 +54,17 @@ void kick_and_drift(Particles& particles, double half_step, double damping, doub
 constexpr std::uint32_t opening_chunk = 2048;
 
 bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing) {
+  const double half_step = 0.5 * closing.time_step;
   if (closing.next_reference == nullptr) {
-    kick_spheres(particles, first, last, closing.half_step, closing.damping);
+    kick_spheres(particles, first, last, half_step, closing.damping);
     return false;
   }
   bool exceeded = false;
   for (std::uint32_t begin = first; begin < last; begin += opening_chunk) {
     const std::uint32_t end = std::min(begin + opening_chunk, last);
-    kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // this step's close
-    kick_spheres(particles, begin, end, closing.half_step, closing.damping);  // the next one's open
-    exceeded = drift_spheres(particles, begin, end, closing.next_time_step, *closing.next_reference) || exceeded;
+    kick_spheres(particles, begin, end, half_step, closing.damping);  // this step's close
+    kick_spheres(particles, begin, end, half_step, closing.damping);  // the next one's open
+    exceeded = drift_spheres(particles, begin, end, closing.time_step, *closing.next_reference) || exceeded;
     // Nothing reads these forces again: cleared now for the next step's sums, while in cache.
     std::fill(particles.force.begin() + begin, particles.force.begin() + end, Vec3{});
     std::fill(particles.torque.begin() + begin, particles.torque.begin() + end, Vec3{});

@@ -62,10 +62,10 @@ bool drift_spheres(Particles& particles, std::uint32_t first, std::uint32_t last
 // How a step ends for the spheres a thread has just finished: the closing half kick and, where
 // the next step follows at once (System::step_opening_next), that step's opening too (its half
 // kick with the same forces, its drift, the list's rule as it stands after this step).
+// Both steps have the same time step (System::step_opening_next refuses a change).
 struct StepClosing {
-  double half_step, damping;
+  double time_step, damping;  // s, -
   const ListReference* next_reference = nullptr;  // null: the step ends here
-  double next_time_step = 0.0;                    // s
   int* next_moved_too_far = nullptr;  // shared by the team: set to 1 if a sphere broke the rule
 };
 

@@ -62,8 +62,10 @@ void System::advance(bool open_next) {
   begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
   // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
   const SphereBlocks blocks = force_blocks(pair_scratch);
-  // Opened, the spheres have drifted already: a list without a reference is rebuilt where they are now.
-  int moved_too_far = opened ? (no_reference ? 1 : next_moved_too_far_) : 0;
+  // Opened, the last step's drift has given the rule's verdict; a list that lost its
+  // reference since is rebuilt where the spheres are now.
+  int moved_too_far = 0;
+  if (opened) moved_too_far = no_reference ? 1 : next_moved_too_far_;
   int next_moved_too_far = 0;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
@@ -80,8 +82,7 @@ void System::advance(bool open_next) {
     }
     // The rule of the list as it stands now, rebuilt or not, for the next step's drift.
     const ListReference next_reference = neighbours.reference();
-    const StepClosing closing{half_step, damping, open_next ? &next_reference : nullptr, time_step,
-                              &next_moved_too_far};
+    const StepClosing closing{time_step, damping, open_next ? &next_reference : nullptr, &next_moved_too_far};
     contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
                            &closing, opened);
   }
