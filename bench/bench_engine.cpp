@@ -9,6 +9,9 @@
 #include <cstdlib>
 #include <map>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -220,36 +223,69 @@ BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
 // falls on both alike. Each count steps a system of its own, so that the two threads' blocks
 // keep the shares their balancing found (every 200 steps, from their measured times); the two
 // systems go through the same states, bit for bit. Reports the median over rounds of
-// (one-thread time / two-thread time), and whether both ended in the same positions.
+// (one-thread time / two-thread time), whether both ended in the same positions, and where
+// the steps' time goes: medians of the phases each block's thread times (BlockPhaseSeconds),
+// in microseconds a step. "rest" is the step outside the slowest pair loop and the slowest
+// finishing: the serial parts, and the team's start, barrier and end.
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   const System packing = dense_packing();
   System on_one = packing, on_two = packing;
   const long burst = state.range(0);
   const int threads_before = omp_get_max_threads();
-  const auto steps_on = [](System& s, int threads, long steps) {
+  // The burst's time a step, and each block's phases a step.
+  const auto burst_on = [](System& s, int threads, long steps) {
     omp_set_num_threads(threads);
+    const std::vector<BlockPhaseSeconds> before = s.pair_scratch.phase_seconds;
     const auto start = std::chrono::steady_clock::now();
     compress_by_platens(s, steps);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<BlockPhaseSeconds> phases = s.pair_scratch.phase_seconds;
+    const double per_step = 1e6 / static_cast<double>(steps);
+    for (std::size_t b = 0; b < phases.size(); ++b) {
+      const BlockPhaseSeconds was = b < before.size() ? before[b] : BlockPhaseSeconds{};
+      phases[b] = {(phases[b].pair_loop - was.pair_loop) * per_step, (phases[b].cross_pairs - was.cross_pairs) * per_step,
+                   (phases[b].finishing - was.finishing) * per_step};
+    }
+    return std::pair{seconds * per_step, phases};
   };
-  steps_on(on_one, 1, 400);  // untimed: two balancings of the two threads' blocks
-  steps_on(on_two, 2, 400);
-  std::vector<double> ratios;
+  burst_on(on_one, 1, 400);  // untimed: two balancings of the two threads' blocks
+  burst_on(on_two, 2, 400);
+  std::map<std::string, std::vector<double>> rounds;
   for (auto _ : state) {
-    const double one = steps_on(on_one, 1, burst);
-    const double two = steps_on(on_two, 2, burst);
-    ratios.push_back(one / two);
+    const auto [one_step, one] = burst_on(on_one, 1, burst);
+    const auto [two_step, two] = burst_on(on_two, 2, burst);
+    if (one.size() != 1 || two.size() != 2) {
+      state.SkipWithError("expected one block on one thread and two on two");
+      return;
+    }
+    rounds["two_over_one"].push_back(one_step / two_step);
+    rounds["one_step_us"].push_back(one_step);
+    rounds["one_pair_loop_us"].push_back(one[0].pair_loop);
+    rounds["one_finishing_us"].push_back(one[0].finishing);
+    rounds["one_rest_us"].push_back(one_step - one[0].pair_loop - one[0].finishing);
+    rounds["two_step_us"].push_back(two_step);
+    rounds["two_pair_loop_0_us"].push_back(two[0].pair_loop);
+    rounds["two_pair_loop_1_us"].push_back(two[1].pair_loop);
+    rounds["two_cross_pairs_1_us"].push_back(two[1].cross_pairs);
+    rounds["two_finishing_0_us"].push_back(two[0].finishing);
+    rounds["two_finishing_1_us"].push_back(two[1].finishing);
+    rounds["two_rest_us"].push_back(two_step - std::max(two[0].pair_loop, two[1].pair_loop) -
+                                    std::max(two[0].finishing, two[1].finishing));
   }
   omp_set_num_threads(threads_before);
-  std::nth_element(ratios.begin(), ratios.begin() + static_cast<std::ptrdiff_t>(ratios.size() / 2), ratios.end());
-  state.counters["two_over_one"] = ratios[ratios.size() / 2];
+  for (auto& [name, values] : rounds) {
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    state.counters[name] = values[values.size() / 2];
+  }
+  state.counters["cross_pairs"] = static_cast<double>(on_two.pair_scratch.cross_pair.size());
   state.counters["same_positions"] = on_one.particles.position == on_two.particles.position ? 1.0 : 0.0;
 #else
   state.SkipWithError("built without OpenMP");
 #endif
 }
 BENCHMARK(BM_TwoThreadsOverOne)->Arg(100)->Iterations(200)->Unit(benchmark::kMillisecond);
+
 
 void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
 void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }

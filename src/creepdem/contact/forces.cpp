@@ -301,10 +301,13 @@ void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neigh
 // its thread moves on.
 template <bool fetch_ahead, typename FrictionLaw>
 void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::size_t block) {
-  const PairContributions& out = sweep.out;
-  if (!out.cross_pair.empty())
+  PairContributions& out = sweep.out;
+  if (!out.cross_pair.empty()) {
+    const double began = wall_seconds();
     sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
                                    out.cross_start[block + 1] - out.cross_start[block]);
+    out.phase_seconds[block].cross_pairs += wall_seconds() - began;
+  }
   note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
   resolve_lanes<false>(sweep);
   end_separated<false>(sweep);
@@ -332,7 +335,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   PairSweep<FrictionLaw> sweep(particles, neighbours.state().data(), model, friction, time_step, out);
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
-    const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    const double block_began = wall_seconds();
     const std::uint32_t first = block_start[block], end = block_start[block + 1];
     // Only this block's thread adds onto its spheres: it clears them, in cache for the sums
     // (unless the last step's opening did, when it had them in cache).
@@ -342,7 +345,9 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
     }
     const auto b = static_cast<std::size_t>(block);
     fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
-    if (blocks > 1) out.block_seconds[b] += wall_seconds() - block_began;
+    const double block_seconds = wall_seconds() - block_began;
+    out.phase_seconds[b].pair_loop += block_seconds;
+    if (blocks > 1) out.block_seconds[b] += block_seconds;
   }
 }
 
@@ -453,6 +458,7 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   out.cross_lever_moment.assign(slots, Vec3{});
   set_finishing_blocks(out, spheres);
   out.block_seconds.assign(static_cast<std::size_t>(blocks) > 1 ? static_cast<std::size_t>(blocks) : 0, 0.0);
+  if (out.phase_seconds.size() != block_count) out.phase_seconds.assign(block_count, BlockPhaseSeconds{});
   out.finish_seconds.assign(out.block_seconds.size(), 0.0);
   out.steps_timed = 0;
   out.partitioned_list = neighbours.build_count();
@@ -622,14 +628,16 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
   bool moved_too_far = false;
 #pragma omp for schedule(static, 1) nowait
   for (std::int64_t block = 0; block < blocks; ++block) {
-    const double block_began = blocks > 1 ? wall_seconds() : 0.0;
+    const double block_began = wall_seconds();
     const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
     const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
     add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
     if (closing != nullptr) moved_too_far = close_step(particles, first, last, *closing) || moved_too_far;
-    if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += wall_seconds() - block_began;
+    const double block_seconds = wall_seconds() - block_began;
+    scratch.phase_seconds[static_cast<std::size_t>(block)].finishing += block_seconds;
+    if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += block_seconds;
   }
   if (moved_too_far) {
 #pragma omp atomic write

@@ -27,6 +27,15 @@ struct alignas(64) WallGroupLoad {
   int contacts = 0;
 };
 
+// Where one block's thread spent its steps (s, summed over every step since the number of
+// blocks last changed; the balancing does not reset it): its pair loop, the cross pairs within
+// it, and the finishing. On a cache line of its own, as each is written by its block's thread.
+struct alignas(64) BlockPhaseSeconds {
+  double pair_loop = 0.0;    // the block's cross pairs and rows, to the end of its last lanes
+  double cross_pairs = 0.0;  // the cross pairs into the block (part of pair_loop)
+  double finishing = 0.0;    // cross shares, walls, closing kick (and the next step's opening)
+};
+
 // How the pair loop's rows are shared among threads, and what crosses between them. Each
 // thread takes a contiguous block of rows. A "cross" pair joins a row of an earlier block to a
 // sphere of a later one: the later block's thread solves it, before its own rows, and adds it
@@ -60,6 +69,8 @@ struct PairContributions {
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<WallGroupLoad> wall_group_loads;
+  // Per block: where its thread's time went (bench/: BM_TwoThreadPhases).
+  std::vector<BlockPhaseSeconds> phase_seconds;
 };
 
 // Refills particles.force, particles.torque and walls.loads for the current positions (sphere-
