@@ -1,10 +1,12 @@
 // Whole runs through the command line: a run folder with every file, the same seed giving the
-// same output bit for bit, and a final state that a later run loads.
+// same output bit for bit, a final state that a later run loads, and a log that says where
+// each stage's time went.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -61,6 +63,25 @@ TEST(CliRuns, FinalStateLoadsIntoALaterRun) {
   EXPECT_NE(stages.find("target_reached"), std::string::npos) << stages;
   fs::remove_all(first);
   fs::remove_all(second);
+}
+
+TEST(CliRuns, LogSaysWhereEachStagesTimeWent) {
+  const fs::path out = scratch("creepdem_run_log");
+  ASSERT_EQ(run_cli("run " + small_example + " --out " + out.string() + " -j 1"), 0);
+  const std::string log = read(out / "run.log");
+  const std::regex breakdown(
+      R"(stage 0 'isotropic' time: pair loop (\d+)% \(cross pairs (\d+)%\), finishing (\d+)%; outside them (\d+)% of [0-9.]+ s)");
+  std::smatch shares;
+  ASSERT_TRUE(std::regex_search(log, shares, breakdown)) << log;
+  const int pair_loop = std::stoi(shares[1]), cross_pairs = std::stoi(shares[2]), finishing = std::stoi(shares[3]),
+            outside = std::stoi(shares[4]);
+  EXPECT_GT(pair_loop, 0);   // the steps' main work was timed
+  EXPECT_EQ(cross_pairs, 0);  // one thread: one block, no pair crosses between blocks
+  EXPECT_GT(finishing, 0);
+  // The three shares are of one wall time and add up to it; each is rounded to a whole percent.
+  EXPECT_GE(pair_loop + finishing + outside, 99);
+  EXPECT_LE(pair_loop + finishing + outside, 101);
+  fs::remove_all(out);
 }
 
 }  // namespace

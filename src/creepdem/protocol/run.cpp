@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <sstream>
+#include <vector>
 #include <ostream>
 
 #include "creepdem/integrate/integrator.hpp"
@@ -133,6 +135,35 @@ std::string stage_summary(std::size_t k, const StageSettings& stage, const Stage
       m.porosity, m.coordination_number);
 }
 
+// Where a stage's wall time went, thread by thread (each block's thread: its pair loop, the
+// cross pairs within it, its finishing) and outside them all (the serial parts, measurements,
+// outputs): one line, as LAMMPS closes a run with its loop time's breakdown. Empty where the
+// phases were not timed (no OpenMP) or the number of threads changed within the stage.
+std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, const std::vector<BlockPhaseSeconds>& before,
+                                 const std::vector<BlockPhaseSeconds>& after, double wall_seconds) {
+  if (before.size() != after.size() || after.empty() || !(wall_seconds > 0.0)) return {};
+  std::vector<BlockPhaseSeconds> spent(after.size());
+  double busiest = 0.0;
+  for (std::size_t b = 0; b < after.size(); ++b) {
+    spent[b] = {after[b].pair_loop - before[b].pair_loop, after[b].cross_pairs - before[b].cross_pairs,
+                after[b].finishing - before[b].finishing};
+    busiest = std::max(busiest, spent[b].pair_loop + spent[b].finishing);
+  }
+  if (!(busiest > 0.0)) return {};
+  const auto percent = [&](auto phase) {
+    std::string shares;
+    for (std::size_t b = 0; b < spent.size(); ++b)
+      shares += fmt::format("{}{:.0f}%", b == 0 ? "" : " / ", 100.0 * phase(spent[b]) / wall_seconds);
+    return shares;
+  };
+  return fmt::format("stage {} '{}' time{}: pair loop {} (cross pairs {}), finishing {}; outside them {:.0f}% of {:.1f} s\n",
+                     k, stage.name, spent.size() > 1 ? fmt::format(" by thread (0-{})", spent.size() - 1) : "",
+                     percent([](const BlockPhaseSeconds& t) { return t.pair_loop; }),
+                     percent([](const BlockPhaseSeconds& t) { return t.cross_pairs; }),
+                     percent([](const BlockPhaseSeconds& t) { return t.finishing; }),
+                     100.0 * std::max(0.0, 1.0 - busiest / wall_seconds), wall_seconds);
+}
+
 }  // namespace
 
 std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory,
@@ -167,6 +198,7 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
                         previous = m;
                       }};
     const auto started = std::chrono::steady_clock::now();
+    const std::vector<BlockPhaseSeconds> phases_before = system.pair_scratch.phase_seconds;
     const laws::RateProcessInputs rate_before = system.model.rate_inputs;
     const StageOutcome outcome = run_stage(system, stage, servo, reference, recorder, progress);
     if (system.model.friction != laws::FrictionLawKind::coulomb &&
@@ -182,6 +214,7 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
       rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     log.write(stage_summary(k, stage, outcome, wall, system.particles.size()));
+    log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
   timeseries.commit();
