@@ -286,7 +286,6 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
 }
 BENCHMARK(BM_TwoThreadsOverOne)->Arg(100)->Iterations(200)->Unit(benchmark::kMillisecond);
 
-
 void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
 void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }
 void BM_RateProcessPaper(benchmark::State& state) {

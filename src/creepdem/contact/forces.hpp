@@ -69,7 +69,7 @@ struct PairContributions {
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<WallGroupLoad> wall_group_loads;
-  // Per block: where its thread's time went (bench/: BM_TwoThreadPhases).
+  // Per block: where its thread's time went (run.log's stage lines, BM_TwoThreadsOverOne).
   std::vector<BlockPhaseSeconds> phase_seconds;
 };
 

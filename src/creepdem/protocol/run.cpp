@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <vector>
-#include <ostream>
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
