@@ -85,7 +85,7 @@ double quantile(std::vector<double>& values, double q) {
   return *nth;
 }
 
-Measurement measure(const System& s, const StrainReference& reference, const MeasureSettings& settings) {
+Measurement measure_walls(const System& s, const StrainReference& reference) {
   if (s.spheres_ahead())
     throw std::logic_error("measure: the spheres are half a step ahead (System::step_opening_next); end with step()");
   Measurement m;
@@ -98,12 +98,17 @@ Measurement measure(const System& s, const StrainReference& reference, const Mea
     m.strain[a] = (reference.length[a] - m.box_length[a]) / reference.length[a];
   }
   m.volume = box.volume();
-  m.porosity = 1.0 - s.particles.solid_volume() / m.volume;
   m.axial_strain = m.strain.z;
   m.volumetric_strain = (reference.volume - m.volume) / reference.volume;
   const double sigma1 = m.wall_stress.z, sigma3 = 0.5 * (m.wall_stress.x + m.wall_stress.y);
   m.mean_stress = (sigma1 + 2.0 * sigma3) / 3.0;
   m.deviator_stress = sigma1 - sigma3;
+  return m;
+}
+
+Measurement measure(const System& s, const StrainReference& reference, const MeasureSettings& settings) {
+  Measurement m = measure_walls(s, reference);
+  m.porosity = 1.0 - s.particles.solid_volume() / m.volume;
 
   ContactSums sums;
   sum_sphere_contacts(s, settings.sliding_speed_threshold, sums);

@@ -48,4 +48,10 @@ struct MeasureSettings {
 
 Measurement measure(const System& system, const StrainReference& reference, const MeasureSettings& settings = {});
 
+// The walls' share of a measurement alone: time, step, wall stresses, p and q, the box's
+// lengths, strains and volume; every other field left at zero. No sweep over spheres or
+// contacts, so a stage's stop checks cost nothing beside its steps. The same values, bit for
+// bit, as measure() gives those fields.
+Measurement measure_walls(const System& system, const StrainReference& reference);
+
 }  // namespace creepdem

@@ -15,7 +15,8 @@ WallControl control_from(const std::string& name) {
 // Stop conditions are checked this often: cheap against the run, fine against any stage.
 constexpr long check_every_steps = 100;
 
-// The first stop condition the measurement meets, if any.
+// The first stop condition the measurement meets, if any. All but the stress target read the
+// walls' fields alone (measure_walls): checks between outputs measure nothing else.
 std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& stage,
                                     const analysis::LogTimeRate& rate) {
   if (stage.stop_at_target_stress && stress_target_reached(m, stage)) return StageEnd::target_reached;
@@ -123,17 +124,21 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
     const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;
     if (!output_due && !check_due) continue;
-    const Measurement m = take_measurement();
+    // A check that writes nothing reads the walls alone, unless the stop asks for the spheres'
+    // balance too (the stress target); a stop found so is then measured in full, for its row.
+    const bool walls_tell = !output_due && !stage.stop_at_target_stress;
+    Measurement m = walls_tell ? measure_walls(system, reference) : take_measurement();
     if (check_due) {
       rate.add(system.time - start_time, m.axial_strain);
       progress.update(system.time - start_time, step);
       if (const auto reason = stop_reason(m, stage, rate)) {
         outcome.end = *reason;
         stopped = true;
+        if (walls_tell) m = take_measurement();
       }
     }
     if (output_due || stopped) recorder.sink(m);
-    outcome.last = m;
+    if (!walls_tell || stopped) outcome.last = m;
   }
   if (!stopped) {
     outcome.last = take_measurement();
