@@ -240,13 +240,9 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     const auto start = std::chrono::steady_clock::now();
     compress_by_platens(s, steps);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::vector<BlockPhaseSeconds> phases = s.pair_scratch.phase_seconds;
+    std::vector<BlockPhaseSeconds> phases = phase_seconds_since(before, s.pair_scratch.phase_seconds);
     const double per_step = 1e6 / static_cast<double>(steps);
-    for (std::size_t b = 0; b < phases.size(); ++b) {
-      const BlockPhaseSeconds was = b < before.size() ? before[b] : BlockPhaseSeconds{};
-      phases[b] = {(phases[b].pair_loop - was.pair_loop) * per_step, (phases[b].cross_pairs - was.cross_pairs) * per_step,
-                   (phases[b].finishing - was.finishing) * per_step};
-    }
+    for (BlockPhaseSeconds& t : phases) t = {t.pair_loop * per_step, t.cross_pairs * per_step, t.finishing * per_step};
     return std::pair{seconds * per_step, phases};
   };
   burst_on(on_one, 1, 400);  // untimed: two balancings of the two threads' blocks

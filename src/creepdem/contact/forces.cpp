@@ -645,6 +645,16 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
   }
 }
 
+std::vector<BlockPhaseSeconds> phase_seconds_since(const std::vector<BlockPhaseSeconds>& before,
+                                                   const std::vector<BlockPhaseSeconds>& now) {
+  if (before.size() != now.size()) return {};
+  std::vector<BlockPhaseSeconds> spent(now.size());
+  for (std::size_t b = 0; b < now.size(); ++b)
+    spent[b] = {now[b].pair_loop - before[b].pair_loop, now[b].cross_pairs - before[b].cross_pairs,
+                now[b].finishing - before[b].finishing};
+  return spent;
+}
+
 void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
   if (walls.enabled) sum_wall_groups(scratch, walls.loads);
 }

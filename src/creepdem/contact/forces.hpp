@@ -96,6 +96,11 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
                             const laws::ContactModel& model, double time_step, PairContributions& scratch,
                             const StepClosing* closing, bool forces_cleared);
 
+// Each block's phase times between two copies of PairContributions::phase_seconds, the earlier
+// first; empty where the number of blocks changed between them.
+std::vector<BlockPhaseSeconds> phase_seconds_since(const std::vector<BlockPhaseSeconds>& before,
+                                                   const std::vector<BlockPhaseSeconds>& now);
+
 // Last, after the team has met: the walls' loads from their groups' sums.
 void finish_wall_loads(Walls& walls, const PairContributions& scratch);
 

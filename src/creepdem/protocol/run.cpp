@@ -141,26 +141,20 @@ std::string stage_summary(std::size_t k, const StageSettings& stage, const Stage
 // phases were not timed (no OpenMP) or the number of threads changed within the stage.
 std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, const std::vector<BlockPhaseSeconds>& before,
                                  const std::vector<BlockPhaseSeconds>& after, double wall_seconds) {
-  if (before.size() != after.size() || after.empty() || !(wall_seconds > 0.0)) return {};
-  std::vector<BlockPhaseSeconds> spent(after.size());
+  const std::vector<BlockPhaseSeconds> spent = phase_seconds_since(before, after);
   double busiest = 0.0;
-  for (std::size_t b = 0; b < after.size(); ++b) {
-    spent[b] = {after[b].pair_loop - before[b].pair_loop, after[b].cross_pairs - before[b].cross_pairs,
-                after[b].finishing - before[b].finishing};
-    busiest = std::max(busiest, spent[b].pair_loop + spent[b].finishing);
-  }
-  if (!(busiest > 0.0)) return {};
-  const auto percent = [&](auto phase) {
+  for (const BlockPhaseSeconds& t : spent) busiest = std::max(busiest, t.pair_loop + t.finishing);
+  if (!(busiest > 0.0) || !(wall_seconds > 0.0)) return {};
+  const auto percent = [&](double BlockPhaseSeconds::*phase) {
     std::string shares;
     for (std::size_t b = 0; b < spent.size(); ++b)
-      shares += fmt::format("{}{:.0f}%", b == 0 ? "" : " / ", 100.0 * phase(spent[b]) / wall_seconds);
+      shares += fmt::format("{}{:.0f}%", b == 0 ? "" : " / ", 100.0 * (spent[b].*phase) / wall_seconds);
     return shares;
   };
   return fmt::format("stage {} '{}' time{}: pair loop {} (cross pairs {}), finishing {}; outside them {:.0f}% of {:.1f} s\n",
                      k, stage.name, spent.size() > 1 ? fmt::format(" by thread (0-{})", spent.size() - 1) : "",
-                     percent([](const BlockPhaseSeconds& t) { return t.pair_loop; }),
-                     percent([](const BlockPhaseSeconds& t) { return t.cross_pairs; }),
-                     percent([](const BlockPhaseSeconds& t) { return t.finishing; }),
+                     percent(&BlockPhaseSeconds::pair_loop), percent(&BlockPhaseSeconds::cross_pairs),
+                     percent(&BlockPhaseSeconds::finishing),
                      100.0 * std::max(0.0, 1.0 - busiest / wall_seconds), wall_seconds);
 }
 

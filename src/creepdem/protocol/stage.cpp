@@ -126,19 +126,19 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
     if (!output_due && !check_due) continue;
     // A check that writes nothing reads the walls alone, unless the stop asks for the spheres'
     // balance too (the stress target); a stop found so is then measured in full, for its row.
-    const bool walls_tell = !output_due && !stage.stop_at_target_stress;
-    Measurement m = walls_tell ? measure_walls(system, reference) : take_measurement();
+    const bool walls_alone = !output_due && !stage.stop_at_target_stress;
+    Measurement m = walls_alone ? measure_walls(system, reference) : take_measurement();
     if (check_due) {
       rate.add(system.time - start_time, m.axial_strain);
       progress.update(system.time - start_time, step);
       if (const auto reason = stop_reason(m, stage, rate)) {
         outcome.end = *reason;
         stopped = true;
-        if (walls_tell) m = take_measurement();
+        if (walls_alone) m = take_measurement();
+        outcome.last = m;  // without a stop, the stage's end is measured after the loop
       }
     }
     if (output_due || stopped) recorder.sink(m);
-    if (!walls_tell || stopped) outcome.last = m;
   }
   if (!stopped) {
     outcome.last = take_measurement();
