@@ -2,6 +2,8 @@
 // slow platen compression (1 mm/s) with servo lateral walls, single thread.
 // Reports particle-steps per second (spheres x steps / wall seconds).
 #include <benchmark/benchmark.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -218,19 +221,61 @@ void BM_SliderBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
 
-// Two threads against one on the Coulomb platen compression, in one process: the thread
-// count alternates every `burst` steps, so the VM's drift (20-30% from minute to minute here)
-// falls on both alike. Each count steps a system of its own, so that the two threads' blocks
-// keep the shares their balancing found (every 200 steps, from their measured times); the two
-// systems go through the same states, bit for bit. Reports the median over rounds of
-// (one-thread time / two-thread time), whether both ended in the same positions, and where
-// the steps' time goes: medians of the phases each block's thread times (BlockPhaseSeconds),
-// in microseconds a step. "rest" is the step outside the slowest pair loop and the slowest
-// finishing: the serial parts, and the team's start, barrier and end.
+// Runs the calling thread on one CPU while it lives, then restores where it was allowed to run.
+class PinnedTo {
+ public:
+  explicit PinnedTo(int cpu) {
+    pthread_getaffinity_np(pthread_self(), sizeof(allowed_), &allowed_);
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+  }
+  ~PinnedTo() { pthread_setaffinity_np(pthread_self(), sizeof(allowed_), &allowed_); }
+  PinnedTo(const PinnedTo&) = delete;
+  PinnedTo& operator=(const PinnedTo&) = delete;
+
+ private:
+  cpu_set_t allowed_{};
+};
+
+// The first two CPUs this process may run on (none where it may run on fewer).
+std::vector<int> two_cpus() {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  pthread_getaffinity_np(pthread_self(), sizeof(allowed), &allowed);
+  std::vector<int> cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE && cpus.size() < 2; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) cpus.push_back(cpu);
+  return cpus.size() == 2 ? cpus : std::vector<int>{};
+}
+
+// Two threads against one on the Coulomb platen compression, in one process: each round steps
+// `burst` steps on one thread pinned to the first CPU, then on one pinned to the second, then
+// on two threads, so that the VM's drift (20-30% from minute to minute here) falls on all
+// alike. Its two vCPUs also run at different speeds, by up to 30%: the single-thread figure is
+// the mean of the two pinned times. Each count steps a system of its own, so that the two
+// threads' blocks keep the shares their balancing found (every 200 steps, from their measured
+// times); the systems go through the same states, bit for bit. Reports medians over rounds:
+// - two_over_one: the single-thread time a step over the two-thread time;
+// - two_copies_balanced: the ceiling. Two more copies step at once, one pinned to each CPU,
+//   with nothing in common but the machine (its caches, memory, host). The sum of their speeds
+//   over the single-thread speed is what two threads could reach with the work split in
+//   proportion to the cores' speeds, as the balancing does; two_over_copies is the ratio over it;
+// - where the steps' time goes: medians of the phases each block's thread times
+//   (BlockPhaseSeconds), in microseconds a step, one thread on the first CPU. "rest" is the
+//   step outside the slowest pair loop and the slowest finishing: the serial parts, and the
+//   team's start, barrier and end.
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
+  const std::vector<int> cpus = two_cpus();
+  if (cpus.empty()) {
+    state.SkipWithError("needs two CPUs");
+    return;
+  }
   const System packing = dense_packing();
-  System on_one = packing, on_two = packing;
+  std::array<System, 2> alone{packing, packing}, copies{packing, packing};
+  System on_two = packing;
   const long burst = state.range(0);
   const int threads_before = omp_get_max_threads();
   // The burst's time a step, and each block's phases a step.
@@ -245,21 +290,49 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     for (BlockPhaseSeconds& t : phases) t = {t.pair_loop * per_step, t.cross_pairs * per_step, t.finishing * per_step};
     return std::pair{seconds * per_step, phases};
   };
-  burst_on(on_one, 1, 400);  // untimed: two balancings of the two threads' blocks
+  const auto alone_on = [&](int k, long steps) {
+    const PinnedTo pinned(cpus[k]);
+    return burst_on(alone[k], 1, steps);
+  };
+  // Both copies at once, copy k on CPU k: each one's time a step.
+  const auto copies_at_once = [&](long steps) {
+    const auto copy_on = [&](int k) {
+      const PinnedTo pinned(cpus[k]);
+      return burst_on(copies[k], 1, steps).first;
+    };
+    std::array<double, 2> step{};
+    std::thread second([&] { step[1] = copy_on(1); });
+    step[0] = copy_on(0);
+    second.join();
+    return step;
+  };
+  alone_on(0, 400);  // untimed: two balancings of the two threads' blocks, warm caches
+  alone_on(1, 400);
   burst_on(on_two, 2, 400);
+  copies_at_once(400);
   std::map<std::string, std::vector<double>> rounds;
   for (auto _ : state) {
-    const auto [one_step, one] = burst_on(on_one, 1, burst);
+    const auto [one_step_0, one] = alone_on(0, burst);
+    const double one_step_1 = alone_on(1, burst).first;
     const auto [two_step, two] = burst_on(on_two, 2, burst);
+    const std::array<double, 2> copy_step = copies_at_once(burst);
     if (one.size() != 1 || two.size() != 2) {
       state.SkipWithError("expected one block on one thread and two on two");
       return;
     }
+    const double one_step = 0.5 * (one_step_0 + one_step_1);
+    const double ceiling = one_step / copy_step[0] + one_step / copy_step[1];
     rounds["two_over_one"].push_back(one_step / two_step);
+    rounds["two_copies_balanced"].push_back(ceiling);
+    rounds["two_over_copies"].push_back(one_step / two_step / ceiling);
     rounds["one_step_us"].push_back(one_step);
+    rounds["one_step_cpu_0_us"].push_back(one_step_0);
+    rounds["one_step_cpu_1_us"].push_back(one_step_1);
+    rounds["copy_step_cpu_0_us"].push_back(copy_step[0]);
+    rounds["copy_step_cpu_1_us"].push_back(copy_step[1]);
     rounds["one_pair_loop_us"].push_back(one[0].pair_loop);
     rounds["one_finishing_us"].push_back(one[0].finishing);
-    rounds["one_rest_us"].push_back(one_step - one[0].pair_loop - one[0].finishing);
+    rounds["one_rest_us"].push_back(one_step_0 - one[0].pair_loop - one[0].finishing);
     rounds["two_step_us"].push_back(two_step);
     rounds["two_pair_loop_0_us"].push_back(two[0].pair_loop);
     rounds["two_pair_loop_1_us"].push_back(two[1].pair_loop);
@@ -275,7 +348,10 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     state.counters[name] = values[values.size() / 2];
   }
   state.counters["cross_pairs"] = static_cast<double>(on_two.pair_scratch.cross_pair.size());
-  state.counters["same_positions"] = on_one.particles.position == on_two.particles.position ? 1.0 : 0.0;
+  state.counters["same_positions"] = alone[0].particles.position == on_two.particles.position &&
+                                             alone[1].particles.position == on_two.particles.position
+                                         ? 1.0
+                                         : 0.0;
 #else
   state.SkipWithError("built without OpenMP");
 #endif
