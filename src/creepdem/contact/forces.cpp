@@ -64,9 +64,11 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
 // the pair loop asks for the partner's data of the pair this many listed pairs ahead (at
 // 219k spheres, side by side: 128 ahead 1.13x 64 ahead, 256 ahead 1.02x 128).
 constexpr std::uint32_t partner_prefetch_distance = 128;
-// Below this many spheres their data stay in cache, and fetching ahead gains nothing (measured
-// side by side: 0.96x at 27,368 spheres, ~4 MB of sphere data; 1.27x at 218,944, ~33 MB).
-constexpr std::size_t prefetch_from_spheres = 65536;
+// Below this many spheres their data and histories stay near the 1 MB L2, and fetching ahead
+// costs more than it saves (session 14, one thread, one run at a time: 0.96x at 3421 spheres,
+// ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
+// 218,944 in session 5).
+constexpr std::size_t prefetch_from_spheres = 16384;
 // The cross pairs' row spheres are fetched this many cross pairs ahead (large samples).
 constexpr std::uint32_t cross_prefetch_distance = 16;
 
