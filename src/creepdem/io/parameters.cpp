@@ -49,6 +49,9 @@ std::vector<KeySpec> make_registry() {
                  "generate spheres by radius expansion, or read them from sample.file"),
       text_key("sample.file", "",
                "sphere file (x y z radius per line, m; '# box x0 x1 y0 y1 z0 z1' sets walls), relative to the scenario"),
+      choice_key("sample.numbering", "spatial", {"spatial", "file"},
+                 "spheres of sample.file renumbered along a Morton curve, neighbours near in memory (spatial: "
+                 "faster for large samples), or kept in the file's order (file: output rows match input rows)"),
       real_key("sample.length_x", "m", 0.02, positive, "box width along x for generation"),
       real_key("sample.length_y", "m", 0.02, positive, "box width along y for generation"),
       real_key("sample.length_z", "m", 0.04, positive, "box height along z (platens) for generation"),

@@ -15,6 +15,7 @@
 #include "creepdem/io/contact_file.hpp"
 #include "creepdem/io/sphere_file.hpp"
 #include "creepdem/io/timeseries.hpp"
+#include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 
 namespace creepdem {
@@ -81,10 +82,18 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     for (std::size_t i = 0; i < packing.centre.size(); ++i)
       system.particles.add_sphere(packing.centre[i], packing.radius[i], g.real("sample.density"));
     system.walls.box = packing.walls();
+    // As generated samples are: a file from another code may list its spheres in any order
+    // (in random order, one thread: 1.17x slower at 27,368 spheres, 2.4x at 218,944).
+    const bool renumbered = g.text("sample.numbering") == "spatial";
+    if (renumbered) {
+      const double largest = 2.0 * *std::max_element(packing.radius.begin(), packing.radius.end());
+      renumber(system.particles, morton_order(system.particles, system.walls.box, largest));
+    }
     const double smallest = 2.0 * *std::min_element(packing.radius.begin(), packing.radius.end());
     set_time_step_and_skin(system, g, smallest);
     system.prepare();
-    fmt::print(log, "sample: {} spheres read from {}\n", system.particles.size(), path.string());
+    fmt::print(log, "sample: {} spheres read from {}{}\n", system.particles.size(), path.string(),
+               renumbered ? ", renumbered along a Morton curve" : "");
   } else {
     const GenerationSettings settings = generation_from(g);
     const auto full_radii = place_spheres(system, settings);
