@@ -22,6 +22,7 @@
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
+#include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
 
@@ -148,6 +149,8 @@ System tiled_packing(int tiles) {
           s.particles.add_sphere(one.particles.position[i] + shift, one.particles.radius[i], 2650.0);
       }
   s.walls.box = {box.lower, box.lower + Vec3{tiles * box.length(0), tiles * box.length(1), tiles * box.length(2)}};
+  // Numbered along one Morton curve over the whole box, as a sample read from a file is.
+  renumber(s.particles, morton_order(s.particles, s.walls.box, paper_generation().diameter_max));
   s.prepare();
   if (tiles > 1) {
     const std::array<AxisControl, 3> hold = {AxisControl{WallControl::stress, 1e6, 0, 0},
