@@ -80,7 +80,9 @@ struct PairSweep {
   // say how much of them holds anything.
   PairSweep(Particles& particles_, ContactState* state_, const laws::ContactModel& model_,
             const FrictionLaw& friction_, double time_step_, PairContributions& out_)
-      : particles(particles_), state(state_), model(model_), friction(friction_), time_step(time_step_), out(out_) {}
+      : particles(particles_), state(state_), model(model_), friction(friction_), time_step(time_step_), out(out_) {
+    clear_overflow(lanes);
+  }
 
   Particles& particles;
   ContactState* state;
@@ -167,7 +169,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
       lanes.friction.count = full;
       resolve_lanes<false>(sweep);
       notes.contacts -= full;
-      for (int c = 0; c < notes.contacts; ++c) move_noted(lanes, full + c, c);
+      carry_over(lanes);
     }
     lanes.friction.count = notes.contacts;
     if (notes.separations >= full) {

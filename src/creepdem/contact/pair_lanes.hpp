@@ -53,6 +53,22 @@ inline void move_noted(PairLanes& p, int from, int c) {
   p.radius_second[c] = p.radius_second[from];
 }
 
+// The lanes past a full set, where the contact test's last eight may overflow, zeroed, so
+// that carry_over reads values that have been written (once, when the lanes are made).
+inline void clear_overflow(PairLanes& p) {
+  for (int c = PairLanes::size; c < PairLanes::size + PairLanes::overflow; ++c) {
+    p.pair[c] = p.first[c] = p.second[c] = 0;
+    p.branch_x[c] = p.branch_y[c] = p.branch_z[c] = p.radius_first[c] = p.radius_second[c] = 0.0;
+  }
+}
+
+// The contacts noted past a full set moved to its start, all `overflow` lanes whatever their
+// count (which says how many hold contacts): a copy of fixed size stays inline, where the
+// counted one was eight calls to memcpy per set (1% of a step).
+inline void carry_over(PairLanes& p) {
+  for (int c = 0; c < PairLanes::overflow; ++c) move_noted(p, PairLanes::size + c, c);
+}
+
 // Both spheres' velocities and spins, and the pairs' shear histories and slips, copied into
 // the lanes.
 inline void copy_into_lanes(PairLanes& p, const Vec3* velocity, const Vec3* spin, const ContactState* state) {
