@@ -61,9 +61,10 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
 }
 
 // A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
-// the pair loop asks for the partner's data of the pair this many listed pairs ahead (at
-// 219k spheres, side by side: 128 ahead 1.13x 64 ahead, 256 ahead 1.02x 128).
-constexpr std::uint32_t partner_prefetch_distance = 128;
+// the pair loop asks for the partner's data of the pair this many listed pairs ahead (~260
+// spheres). At 218,944 spheres, one thread, one run at a time (session 14, three rounds): 512
+// ahead 1.05x 128, 1024 ahead 1.07x, 2048 ahead 1.05x; at 27,368 spheres 1024 and 128 read alike.
+constexpr std::uint32_t partner_prefetch_distance = 1024;
 // Below this many spheres their data and histories stay near the 1 MB L2, and fetching ahead
 // costs more than it saves (session 14, one thread, one run at a time: 0.96x at 3421 spheres,
 // ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
