@@ -65,6 +65,10 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particle
 // spheres). At 218,944 spheres, one thread, one run at a time (session 14, three rounds): 512
 // ahead 1.05x 128, 1024 ahead 1.07x, 2048 ahead 1.05x; at 27,368 spheres 1024 and 128 read alike.
 constexpr std::uint32_t partner_prefetch_distance = 1024;
+// The histories are read in list order, so they need less lead; fetched 1024 pairs (48 KB,
+// the L1's size) ahead they would leave it before use. 128 ahead: 1.03x at 218,944 spheres
+// (median of 10 pairs, one run at a time, 7 faster).
+constexpr std::uint32_t history_prefetch_distance = 128;
 // Below this many spheres their data and histories stay near the 1 MB L2, and fetching ahead
 // costs more than it saves (session 14, one thread, one run at a time: 0.96x at 3421 spheres,
 // ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
@@ -251,6 +255,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
                          particles.torque.data(),
                          sweep.state,
                          partner_prefetch_distance,
+                         history_prefetch_distance,
                          last_pair};
   std::uint32_t k = row_start[first_row];
   if (sweep.by_eight)

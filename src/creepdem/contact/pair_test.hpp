@@ -30,12 +30,13 @@ struct FetchAhead {
   const Vec3* force;
   const Vec3* torque;
   const ContactState* state;  // by pair
-  std::uint32_t distance;
+  std::uint32_t distance;          // listed pairs ahead, for the partner's data
+  std::uint32_t history_distance;  // listed pairs ahead, for the pair's history
   std::uint32_t last_pair;
 };
 
-// Pair p + distance's partner and history, fetched into the cache (both forms of the test call
-// it). Always inlined: as a function of its own g++ deemed it free of side effects (a prefetch
+// Pair p + distance's partner and pair p + history_distance's history, fetched into the cache
+// (both forms of the test call it). Always inlined: as a function of its own g++ deemed it free of side effects (a prefetch
 // has none it counts) and dropped its calls; none were left in the binary, and 219k spheres ran
 // at 6.1 M particle-steps/s against 10.5 M.
 [[gnu::always_inline]] inline void fetch_pair_ahead(const FetchAhead& ahead, const std::uint32_t* partner,
@@ -48,7 +49,9 @@ struct FetchAhead {
   __builtin_prefetch(ahead.spin + sphere);
   __builtin_prefetch(ahead.force + sphere, 1);
   __builtin_prefetch(ahead.torque + sphere, 1);
-  __builtin_prefetch(ahead.state + later_pair, 1);
+  const std::uint32_t history_pair =
+      p + ahead.history_distance < ahead.last_pair ? p + ahead.history_distance : ahead.last_pair;
+  __builtin_prefetch(ahead.state + history_pair, 1);
 }
 
 // Tests pairs k = begin, begin + 8, ... while eight remain before `end` and both lists hold
