@@ -273,7 +273,7 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   const std::vector<int> cpus = two_cpus();
   if (cpus.empty()) {
-    state.SkipWithError("needs two CPUs");
+    state.SkipWithError("needs two CPUs to run on (OMP_PROC_BIND would pin this thread to one)");
     return;
   }
   const System packing = dense_packing();

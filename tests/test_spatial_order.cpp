@@ -11,10 +11,9 @@
 #include <unistd.h>
 
 #include "creepdem/io/scenario.hpp"
-#include "creepdem/protocol/run.hpp"
-
 #include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/random.hpp"
+#include "creepdem/protocol/run.hpp"
 
 namespace creepdem {
 namespace {
@@ -103,12 +102,15 @@ TEST(SpatialOrder, SpheresReadFromAFileAreRenumberedAlongTheCurveUnlessAskedNot)
   ASSERT_EQ(kept.particles.size(), 768u);
   ASSERT_EQ(renumbered.particles.size(), 768u);
   // Renumbered: already in the curve's order (a stable sort leaves it as it is), and the same
-  // spheres; kept: in the file's random order, which the curve would reorder.
+  // spheres; kept: in the file's random order, which the curve would reorder. Cells one
+  // largest diameter wide, as for generated samples.
   const Box& box = renumbered.walls.box;
+  const auto& radii = kept.particles.radius;
+  const double cell = 2.0 * *std::max_element(radii.begin(), radii.end());
   std::vector<std::uint32_t> identity(768);
   std::iota(identity.begin(), identity.end(), 0u);
-  EXPECT_EQ(morton_order(renumbered.particles, box, 2e-3), identity);
-  const std::vector<std::uint32_t> order = morton_order(kept.particles, box, 2e-3);
+  EXPECT_EQ(morton_order(renumbered.particles, box, cell), identity);
+  const std::vector<std::uint32_t> order = morton_order(kept.particles, box, cell);
   ASSERT_NE(order, identity);
   EXPECT_EQ(permuted(kept.particles.position, order), renumbered.particles.position);
   EXPECT_LT(mean_index_gap(renumbered.particles, 2.1e-3), mean_index_gap(kept.particles, 2.1e-3) / 5.0);
