@@ -293,19 +293,17 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     for (BlockPhaseSeconds& t : phases) t = {t.pair_loop * per_step, t.cross_pairs * per_step, t.finishing * per_step};
     return std::pair{seconds * per_step, phases};
   };
-  const auto alone_on = [&](int k, long steps) {
+  // One thread on CPU k stepping s: its burst_on.
+  const auto on_cpu = [&](System& s, int k, long steps) {
     const PinnedTo pinned(cpus[k]);
-    return burst_on(alone[k], 1, steps);
+    return burst_on(s, 1, steps);
   };
+  const auto alone_on = [&](int k, long steps) { return on_cpu(alone[k], k, steps); };
   // Both copies at once, copy k on CPU k: each one's time a step.
   const auto copies_at_once = [&](long steps) {
-    const auto copy_on = [&](int k) {
-      const PinnedTo pinned(cpus[k]);
-      return burst_on(copies[k], 1, steps).first;
-    };
     std::array<double, 2> step{};
-    std::thread second([&] { step[1] = copy_on(1); });
-    step[0] = copy_on(0);
+    std::thread second([&] { step[1] = on_cpu(copies[1], 1, steps).first; });
+    step[0] = on_cpu(copies[0], 0, steps).first;
     second.join();
     return step;
   };
