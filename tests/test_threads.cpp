@@ -97,7 +97,7 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), std::mt19937(5));
   renumber(start.particles, order);
-  start.wall_states.clear();  // per-sphere wall histories would need the same renumbering
+  start.near_walls.clear();  // its histories are listed by the old numbers
   start.prepare();
   const System one = compress(start, 1, 300);
   const System two = compress(start, 2, 300);

@@ -61,5 +61,48 @@ TEST(WallNeighbours, AWallMovingAloneTriggersARebuild) {
   EXPECT_EQ(s.near_walls.spheres_near(wall_index(0, 1)).size(), 1u);
 }
 
+// The sphere-wall histories lie beside the spheres listed near each wall, so a rebuild must
+// carry each history to its sphere's new place in the list. A sphere slides along a frictional
+// wall with the lists rebuilt every step; half way, a sphere of lower index joins the same wall,
+// which moves the first one's place in the list. Both shears must be the elastic closed form
+// |Fs| = ks v dt n over their own n steps in contact (far below mu Fn, so no slip).
+TEST(WallNeighbours, HistoriesFollowTheirSpheresThroughRebuilds) {
+  System s;
+  s.damping = 0.0;
+  s.model.wall_friction.friction_coefficient = 0.5;
+  const double side = 0.01, r = 1e-3, overlap = 1e-5, speed = 1e-3, dt = 1e-6;
+  s.walls.box = {{0, 0, 0}, {side, side, side}};
+  s.neighbours.set_skin(1e-4);
+  s.particles.add_sphere({0.004, 0.005, 0.0075}, r, testing::density);             // joins later
+  s.particles.add_sphere({side - r + overlap, 0.005, 0.0025}, r, testing::density);  // slides from the start
+  const int wall = wall_index(0, 1);
+  const double increment = s.model.tangential.stiffness * speed * dt;  // N of shear a step
+  const double normal_force = s.model.wall_normal.stiffness * overlap;
+  ASSERT_LT(300 * increment, 0.1 * s.model.wall_friction.friction_coefficient * normal_force);
+  s.particles.velocity[1] = {0, speed, 0};
+  for (int step = 1; step <= 300; ++step) {
+    if (step == 151) {
+      s.particles.position[0].x = side - r + overlap;
+      s.particles.velocity[0] = {0, speed, 0};
+    }
+    // Positions moved by hand (the test sees the contact law alone), lists rebuilt every step.
+    for (std::size_t i = 0; i < 2; ++i) s.particles.position[i].y += s.particles.velocity[i].y * dt;
+    s.build_lists();
+    ASSERT_EQ(s.near_walls.states_near(wall).size(), s.near_walls.spheres_near(wall).size());
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, dt, s.pair_scratch);
+    // Round-off: n additions of one increment, each rounding by at most half an ulp.
+    const double tolerance = 1e-12 * step * increment;
+    EXPECT_NEAR(std::abs(s.particles.force[1].y), step * increment, tolerance) << "step " << step;
+    EXPECT_NEAR(std::abs(s.particles.force[0].y), step > 150 ? (step - 150) * increment : 0.0, tolerance)
+        << "step " << step;
+    EXPECT_NEAR(s.particles.force[1].x, -normal_force, 1e-9 * normal_force);
+  }
+  EXPECT_EQ(s.near_walls.spheres_near(wall).size(), 2u);
+  const ContactState* history = s.near_walls.state_of(wall, 1);
+  ASSERT_NE(history, nullptr);
+  EXPECT_NEAR(norm(history->shear_force), 300 * increment, 300e-12 * increment);
+  EXPECT_EQ(s.near_walls.state_of(wall_index(0, 0), 1), nullptr);  // not near the other x wall
+}
+
 }  // namespace
 }  // namespace creepdem

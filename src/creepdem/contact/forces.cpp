@@ -478,9 +478,9 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
 
 // Sphere-wall contacts of the spheres in [first, last) near each wall, wall by wall: each sphere
 // takes its walls in ascending order, after its pairs. Each group's loads go to its slots.
-void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeighbours& near_walls,
-                        WallContactStates& wall_states, const laws::ContactModel& model, double time_step,
-                        std::uint32_t first, std::uint32_t last, PairContributions& groups) {
+void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours& near_walls,
+                        const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
+                        PairContributions& groups) {
   const bool frictional = model.wall_friction.friction_coefficient > 0.0;
   const Box box = walls.box;
   const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
@@ -501,9 +501,11 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, const WallNeig
         contacts = 0;
       };
       const std::vector<std::uint32_t>& near = near_walls.spheres_near(w);
-      for (auto it = std::lower_bound(near.begin(), near.end(), first); it != near.end() && *it < last; ++it) {
-        const std::uint32_t i = *it;
-        ContactState& state = wall_states[6 * i + wall];
+      ContactState* const states = near_walls.states_near(w).data();
+      const auto begin = static_cast<std::size_t>(std::lower_bound(near.begin(), near.end(), first) - near.begin());
+      for (std::size_t n = begin; n < near.size() && near[n] < last; ++n) {
+        const std::uint32_t i = near[n];
+        ContactState& state = states[n];
         const WallContact contact = wall_contact(box, particles.position[i], particles.radius[i], axis, side);
         if (contact.normal_overlap <= 0.0) {
           state = ContactState{};  // apart: the history ends
@@ -612,8 +614,8 @@ bool rebalance_blocks(const NeighbourList& neighbours, PairContributions& scratc
 
 }  // namespace
 
-void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
-                          WallContactStates& wall_states, int blocks, PairContributions& scratch) {
+void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls, int blocks,
+                          PairContributions& scratch) {
   const std::size_t spheres = particles.size();
   if (rebalance_blocks(neighbours, scratch) || scratch.partitioned_list != neighbours.build_count() ||
       scratch.partitioned_spheres != spheres || scratch.partitioned_pairs != neighbours.pair_count() ||
@@ -621,16 +623,14 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
     partition_rows(neighbours, spheres, blocks, scratch);
   walls.loads.clear();
   if (walls.enabled) {
-    wall_states.resize(6 * spheres);
     const std::size_t groups = wall_count * ((spheres + wall_group - 1) / wall_group);
     scratch.wall_group_loads.resize(groups);
   }
 }
 
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const StepClosing* closing, bool forces_cleared) {
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
+                            PairContributions& scratch, const StepClosing* closing, bool forces_cleared) {
   all_pair_forces(particles, neighbours, model, time_step, forces_cleared, scratch);  // ends in a barrier
   // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
   // then every sphere's walls (a sphere takes its walls after its pairs), then the closing.
@@ -643,7 +643,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
     add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
-      sphere_wall_forces(particles, walls, near_walls, wall_states, model, time_step, first, last, scratch);
+      sphere_wall_forces(particles, walls, near_walls, model, time_step, first, last, scratch);
     if (closing != nullptr) moved_too_far = close_step(particles, first, last, *closing) || moved_too_far;
     const double block_seconds = wall_seconds() - block_began;
     scratch.phase_seconds[static_cast<std::size_t>(block)].finishing += block_seconds;
@@ -670,13 +670,12 @@ void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
 }
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch) {
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
+                            PairContributions& scratch) {
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
-  begin_contact_forces(particles, neighbours, walls, wall_states, team, scratch);
+  begin_contact_forces(particles, neighbours, walls, team, scratch);
 #pragma omp parallel num_threads(team) if (team > 1)
-  contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, scratch, nullptr,
-                         false);
+  contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, scratch, nullptr, false);
   finish_wall_loads(walls, scratch);
 }
 

@@ -12,9 +12,6 @@
 
 namespace creepdem {
 
-// Per sphere, one state per wall (index 6*i + w): the shear history of sphere-wall contacts.
-using WallContactStates = std::vector<ContactState>;
-
 // PairContributions::cross_slot of a pair within one block.
 inline constexpr std::uint32_t no_cross_slot = ~std::uint32_t{0};
 
@@ -78,13 +75,13 @@ struct PairContributions {
 // tangential increments use the current (mid-step) velocities over `time_step`. Runs on the
 // OpenMP threads available; results do not depend on their number.
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch);
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
+                            PairContributions& scratch);
 
 // compute_contact_forces in two parts, for a step that runs in one parallel region. First, on
 // one thread: the rows shared in `blocks` (when the list has changed) and the loads cleared.
-void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls,
-                          WallContactStates& wall_states, int blocks, PairContributions& scratch);
+void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls, int blocks,
+                          PairContributions& scratch);
 
 // Then the forces, called by every thread of the team (or by one thread outside a parallel
 // region), and the step's closing (integrate/integrator.hpp) if one is given: each thread
@@ -92,9 +89,8 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 // sphere's force and torque at zero (it opened this step). No barrier at the end: the team must
 // meet (the region's end) before anyone reads the forces.
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            const WallNeighbours& near_walls, WallContactStates& wall_states,
-                            const laws::ContactModel& model, double time_step, PairContributions& scratch,
-                            const StepClosing* closing, bool forces_cleared);
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
+                            PairContributions& scratch, const StepClosing* closing, bool forces_cleared);
 
 // Each block's phase times between two copies of PairContributions::phase_seconds, the earlier
 // first; empty where the number of blocks changed between them.

@@ -1,12 +1,30 @@
 #include "creepdem/contact/wall_neighbours.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "creepdem/simulation/memory.hpp"
 
 namespace creepdem {
+namespace {
+
+// The histories of the spheres in `near` (ascending), taken from the last build's list and
+// histories (ascending) where the sphere was there, empty where it was not.
+void carry_histories(const std::vector<std::uint32_t>& old_near, const std::vector<ContactState>& old_state,
+                     const std::vector<std::uint32_t>& near, std::vector<ContactState>& state) {
+  state.assign(near.size(), ContactState{});
+  std::size_t old = 0;
+  for (std::size_t n = 0; n < near.size(); ++n) {
+    while (old < old_near.size() && old_near[old] < near[n]) ++old;
+    if (old < old_near.size() && old_near[old] == near[n]) state[n] = old_state[old];
+  }
+}
+
+}  // namespace
 
 void WallNeighbours::build(const Particles& particles, const Box& box, double skin) {
+  std::swap(near_, old_near_);
+  std::swap(state_, old_state_);
   for (auto& list : near_) list.clear();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const double reach = particles.radius[i] + skin;
@@ -18,6 +36,7 @@ void WallNeighbours::build(const Particles& particles, const Box& box, double sk
         near_[static_cast<std::size_t>(wall_index(axis, 1))].push_back(static_cast<std::uint32_t>(i));
     }
   }
+  for (std::size_t w = 0; w < near_.size(); ++w) carry_histories(old_near_[w], old_state_[w], near_[w], state_[w]);
   reference_box_ = box;
   half_skin_ = 0.5 * skin;
 }
@@ -31,9 +50,20 @@ bool WallNeighbours::walls_moved(const Box& box) const {
   return false;
 }
 
+const ContactState* WallNeighbours::state_of(int wall, std::uint32_t sphere) const {
+  const auto w = static_cast<std::size_t>(wall);
+  const auto it = std::lower_bound(near_[w].begin(), near_[w].end(), sphere);
+  if (it == near_[w].end() || *it != sphere) return nullptr;
+  return &state_[w][static_cast<std::size_t>(it - near_[w].begin())];
+}
+
+void WallNeighbours::clear() { *this = WallNeighbours{}; }
+
 std::size_t WallNeighbours::memory_bytes() const {
   std::size_t bytes = 0;
-  for (const auto& list : near_) bytes += capacity_bytes(list);
+  for (std::size_t w = 0; w < near_.size(); ++w)
+    bytes += capacity_bytes(near_[w]) + capacity_bytes(state_[w]) + capacity_bytes(old_near_[w]) +
+             capacity_bytes(old_state_[w]);
   return bytes;
 }
 

@@ -60,7 +60,9 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
         if (contact.normal_overlap <= 0.0) continue;
         const double gap = contact.gap, normal_overlap = contact.normal_overlap;
         const Vec3& unit_normal = contact.unit_normal;
-        const Vec3& shear = s.wall_states[6 * i + static_cast<std::size_t>(wall_index(axis, side))].shear_force;
+        // Touching implies listed near the wall; unlisted (lists never built), it has no history.
+        const ContactState* history = s.near_walls.state_of(wall_index(axis, side), static_cast<std::uint32_t>(i));
+        const Vec3 shear = history != nullptr ? history->shear_force : Vec3{};
         const double normal_force = laws::normal_force(s.model.wall_normal, normal_overlap);
         // The wall is the "second body": branch from the centre to the contact point on the wall plane.
         const Vec3 force_on_wall = normal_force * unit_normal + shear;

@@ -21,7 +21,7 @@ SphereBlocks force_blocks(const PairContributions& partition) {
 void System::prepare() {
   build_lists();
   // The initial forces are evaluated with zero tangential increment (the past is unknown).
-  compute_contact_forces(particles, neighbours, walls, near_walls, wall_states, model, 0.0, pair_scratch);
+  compute_contact_forces(particles, neighbours, walls, near_walls, model, 0.0, pair_scratch);
 }
 
 void System::update_neighbours() {
@@ -59,7 +59,7 @@ void System::advance(bool open_next) {
   const int team = thread_team_size(static_cast<std::int64_t>(n));
   walls.move(time_step);
   const bool walls_moved = near_walls.walls_moved(walls.box);
-  begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+  begin_contact_forces(particles, neighbours, walls, team, pair_scratch);
   // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
   const SphereBlocks blocks = force_blocks(pair_scratch);
   // Opened, the last step's drift has given the rule's verdict; a list that lost its
@@ -77,14 +77,14 @@ void System::advance(bool open_next) {
 #pragma omp single
       {
         build_lists();
-        begin_contact_forces(particles, neighbours, walls, wall_states, team, pair_scratch);
+        begin_contact_forces(particles, neighbours, walls, team, pair_scratch);
       }
     }
     // The rule of the list as it stands now, rebuilt or not, for the next step's drift.
     const ListReference next_reference = neighbours.reference();
     const StepClosing closing{time_step, damping, open_next ? &next_reference : nullptr, &next_moved_too_far};
-    contact_forces_in_team(particles, neighbours, walls, near_walls, wall_states, model, time_step, pair_scratch,
-                           &closing, opened);
+    contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, pair_scratch, &closing,
+                           opened);
   }
   finish_wall_loads(walls, pair_scratch);
   next_step_opened_ = open_next;
@@ -99,7 +99,7 @@ std::size_t System::memory_bytes() const {
   const PairContributions& c = pair_scratch;
   return capacity_bytes(p.position) + capacity_bytes(p.velocity) + capacity_bytes(p.angular_velocity) +
          capacity_bytes(p.force) + capacity_bytes(p.torque) + capacity_bytes(p.radius) + capacity_bytes(p.mass) +
-         capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) + capacity_bytes(wall_states) +
+         capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) +
          capacity_bytes(c.cross_pair) + capacity_bytes(c.cross_slot) + capacity_bytes(c.spheres_with_cross_pairs) +
          capacity_bytes(c.cross_force_on_second) + capacity_bytes(c.cross_lever_moment) +
          neighbours.memory_bytes() + near_walls.memory_bytes();

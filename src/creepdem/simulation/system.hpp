@@ -14,8 +14,7 @@ struct System {
   Walls walls;
   laws::ContactModel model;
   NeighbourList neighbours;
-  WallNeighbours near_walls;  // per wall, the spheres within a skin of it
-  WallContactStates wall_states;
+  WallNeighbours near_walls;  // per wall, the spheres within a skin of it, and their histories
   PairContributions pair_scratch;  // per-pair force workspace, reused every step
   double time_step = 0.0;  // s
   double damping = 0.7;    // local damping coefficient alpha
