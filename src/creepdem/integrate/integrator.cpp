@@ -11,6 +11,12 @@ void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last,
   for (std::uint32_t i = first; i < last; ++i) kick_sphere(particles, i, half_step, damping);
 }
 
+CREEPDEM_VECTOR_CLONES
+void kick_spheres_twice(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step,
+                        double damping) {
+  for (std::uint32_t i = first; i < last; ++i) kick_sphere_twice(particles, i, half_step, damping);
+}
+
 void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks) {
 #pragma omp for schedule(static, 1) nowait  // each thread's blocks are its own in the next loop too
   for (std::int64_t b = 0; b < blocks.count; ++b)
@@ -62,8 +68,9 @@ bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, c
   bool exceeded = false;
   for (std::uint32_t begin = first; begin < last; begin += opening_chunk) {
     const std::uint32_t end = std::min(begin + opening_chunk, last);
-    kick_spheres(particles, begin, end, half_step, closing.damping);  // this step's close
-    kick_spheres(particles, begin, end, half_step, closing.damping);  // the next one's open
+    // This step's close and the next one's open in one pass. The drift and the clearing stay
+    // loops of their own: fused into it, each ran at 0.64-0.65x the speed (BM_Coulomb).
+    kick_spheres_twice(particles, begin, end, half_step, closing.damping);
     exceeded = drift_spheres(particles, begin, end, closing.time_step, *closing.next_reference) || exceeded;
     // Nothing reads these forces again: cleared now for the next step's sums, while in cache.
     std::fill(particles.force.begin() + begin, particles.force.begin() + end, Vec3{});

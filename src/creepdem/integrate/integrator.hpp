@@ -36,6 +36,28 @@ inline void kick_sphere(Particles& particles, std::size_t i, double half_step, d
   w.z += b * damped(t.z, w.z, damping);
 }
 
+// Two half kicks with the same forces, this step's close and the next one's open: each
+// component kicked twice in registers, stored once (the same operations, in the same order, as
+// two calls of kick_sphere).
+inline void kick_sphere_twice(Particles& particles, std::size_t i, double half_step, double damping) {
+  const double a = half_step * particles.inverse_mass[i];
+  const double b = half_step * particles.inverse_inertia[i];
+  Vec3& v = particles.velocity[i];
+  Vec3& w = particles.angular_velocity[i];
+  const Vec3& f = particles.force[i];
+  const Vec3& t = particles.torque[i];
+  const auto twice = [damping](double load, double speed, double factor) {
+    const double once = speed + factor * damped(load, speed, damping);
+    return once + factor * damped(load, once, damping);
+  };
+  v.x = twice(f.x, v.x, a);
+  v.y = twice(f.y, v.y, a);
+  v.z = twice(f.z, v.z, a);
+  w.x = twice(t.x, w.x, b);
+  w.y = twice(t.y, w.y, b);
+  w.z = twice(t.z, w.z, b);
+}
+
 // The spheres in contiguous blocks, [start[b], start[b+1]) for b < count, one block per
 // `omp for` iteration: the force loop's blocks, so that each thread drifts the spheres whose
 // pairs it then computes, in its own cache (moving a cache line between cores costs more than
@@ -48,6 +70,10 @@ struct SphereBlocks {
 // The half kick of spheres [first, last), on the calling thread. Defined in integrator.cpp,
 // compiled for several vector widths (same bits on each).
 void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step, double damping);
+
+// kick_sphere_twice for spheres [first, last), on the calling thread (vector clones too).
+void kick_spheres_twice(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step,
+                        double damping);
 
 // The half kick, for all spheres, shared by the team in `blocks`. No barrier at its end: a
 // thread's blocks are the same in every such loop over the same blocks, so only a loop over
