@@ -14,7 +14,7 @@ void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last,
 CREEPDEM_VECTOR_CLONES
 void kick_spheres_twice(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step,
                         double damping) {
-  for (std::uint32_t i = first; i < last; ++i) kick_sphere_twice(particles, i, half_step, damping);
+  for (std::uint32_t i = first; i < last; ++i) kick_sphere_repeatedly<2>(particles, i, half_step, damping);
 }
 
 void kick(Particles& particles, double half_step, double damping, const SphereBlocks& blocks) {

@@ -20,42 +20,31 @@ inline double damped(double load, double speed, double damping) {
   return load - damping * std::abs(load) * sign;
 }
 
-// v += dt_half * F_damped / m for translations and rotations.
-inline void kick_sphere(Particles& particles, std::size_t i, double half_step, double damping) {
+// `kicks` half kicks v += dt_half * F_damped / m, for translations and rotations, with the same
+// forces: each component kicked in registers, stored once. Two are this step's close and the
+// next one's open (close_step): the same operations, in the same order, as two single kicks.
+template <int kicks>
+inline void kick_sphere_repeatedly(Particles& particles, std::size_t i, double half_step, double damping) {
   const double a = half_step * particles.inverse_mass[i];
   const double b = half_step * particles.inverse_inertia[i];
   Vec3& v = particles.velocity[i];
   Vec3& w = particles.angular_velocity[i];
   const Vec3& f = particles.force[i];
   const Vec3& t = particles.torque[i];
-  v.x += a * damped(f.x, v.x, damping);
-  v.y += a * damped(f.y, v.y, damping);
-  v.z += a * damped(f.z, v.z, damping);
-  w.x += b * damped(t.x, w.x, damping);
-  w.y += b * damped(t.y, w.y, damping);
-  w.z += b * damped(t.z, w.z, damping);
+  const auto kicked = [damping](double load, double speed, double factor) {
+    for (int k = 0; k < kicks; ++k) speed = speed + factor * damped(load, speed, damping);
+    return speed;
+  };
+  v.x = kicked(f.x, v.x, a);
+  v.y = kicked(f.y, v.y, a);
+  v.z = kicked(f.z, v.z, a);
+  w.x = kicked(t.x, w.x, b);
+  w.y = kicked(t.y, w.y, b);
+  w.z = kicked(t.z, w.z, b);
 }
 
-// Two half kicks with the same forces, this step's close and the next one's open: each
-// component kicked twice in registers, stored once (the same operations, in the same order, as
-// two calls of kick_sphere).
-inline void kick_sphere_twice(Particles& particles, std::size_t i, double half_step, double damping) {
-  const double a = half_step * particles.inverse_mass[i];
-  const double b = half_step * particles.inverse_inertia[i];
-  Vec3& v = particles.velocity[i];
-  Vec3& w = particles.angular_velocity[i];
-  const Vec3& f = particles.force[i];
-  const Vec3& t = particles.torque[i];
-  const auto twice = [damping](double load, double speed, double factor) {
-    const double once = speed + factor * damped(load, speed, damping);
-    return once + factor * damped(load, once, damping);
-  };
-  v.x = twice(f.x, v.x, a);
-  v.y = twice(f.y, v.y, a);
-  v.z = twice(f.z, v.z, a);
-  w.x = twice(t.x, w.x, b);
-  w.y = twice(t.y, w.y, b);
-  w.z = twice(t.z, w.z, b);
+inline void kick_sphere(Particles& particles, std::size_t i, double half_step, double damping) {
+  kick_sphere_repeatedly<1>(particles, i, half_step, damping);
 }
 
 // The spheres in contiguous blocks, [start[b], start[b+1]) for b < count, one block per
@@ -71,7 +60,7 @@ struct SphereBlocks {
 // compiled for several vector widths (same bits on each).
 void kick_spheres(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step, double damping);
 
-// kick_sphere_twice for spheres [first, last), on the calling thread (vector clones too).
+// Two half kicks (kick_sphere_repeatedly<2>) of spheres [first, last), on the calling thread.
 void kick_spheres_twice(Particles& particles, std::uint32_t first, std::uint32_t last, double half_step,
                         double damping);
 
