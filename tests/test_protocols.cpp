@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -24,16 +25,23 @@ struct SmallRun {
   fs::path folder;
 };
 
-SmallRun run_small(const std::string& name) {
-  const fs::path scenario = fs::path(CREEPDEM_SOURCE_DIR) / "examples/kwok2010/small" / (name + ".toml");
-  const fs::path out = fs::temp_directory_path() / ("creepdem_" + name + "_" + std::to_string(getpid()));
+// The scenario as written, or with another sample seed.
+SmallRun run_small(const std::string& name, std::optional<long> seed = std::nullopt) {
+  const fs::path file = fs::path(CREEPDEM_SOURCE_DIR) / "examples/kwok2010/small" / (name + ".toml");
+  io::Scenario scenario = io::load_scenario(file);
+  if (seed) scenario.global.set("sample.seed", *seed);
+  const std::string tag = name + (seed ? "_seed" + std::to_string(*seed) : "") + "_" + std::to_string(getpid());
+  const fs::path out = fs::temp_directory_path() / ("creepdem_" + tag);
   std::ostringstream log;
-  auto stages = run_scenario(io::load_scenario(scenario), out, log);
+  auto stages = run_scenario(scenario, out, log);
   return {std::move(stages), testing::CsvTable(out / "timeseries.csv"), out};
 }
 
 double relative(double value, double target) { return std::abs(value - target) / std::abs(target); }
 
+// Its sample fails in creep for 2 seeds in 10 (see the scenario's comments): a change in the
+// order of a sum (a new numbering, a new loop) may leave seed 10 creeping to the stage's end
+// instead, and this test's step 3 then fails for want of a failure, not of a bug.
 TEST(Protocols, WorkflowToCreepFailureHoldsEveryTarget) {
   const SmallRun run = run_small("creep_high_rate_process");
   ASSERT_EQ(run.stages.size(), 3u);
@@ -146,28 +154,42 @@ TEST(Protocols, HigherActivationEnergyCreepsLess) {
   }
 }
 
-TEST(Protocols, RateIndependentStrengthRisesWithFrictionAndDenseSamplesDilate) {
-  double peak[3];
-  const char* names[3] = {"triaxial_coulomb_mu0", "triaxial_coulomb_mu05", "triaxial_coulomb_mu09"};
-  for (int k = 0; k < 3; ++k) {
-    const SmallRun run = run_small(names[k]);
-    const auto rows = run.series.stage_rows(1);
-    peak[k] = 0.0;
-    double ev_max = -INFINITY;
-    for (std::size_t r : rows) {
-      peak[k] = std::max(peak[k], run.series.at(r, "q_Pa"));
-      ev_max = std::max(ev_max, run.series.at(r, "volumetric_strain"));
-    }
-    const double ev_end = run.series.at(rows.back(), "volumetric_strain");
-    if (k > 0) {
-      // Frictional samples contract first, then dilate past their starting volume.
-      EXPECT_GT(ev_max, 0.0) << names[k];
-      EXPECT_LT(ev_end, 0.0) << names[k];
-    }
-    fs::remove_all(run.folder);
+// The peak deviator of a triaxial run (Pa); frictional samples must also contract first, then
+// dilate past their starting volume (all 40 runs of the seed study below did).
+double triaxial_peak(const std::string& name, std::optional<long> seed, bool frictional) {
+  const SmallRun run = run_small(name, seed);
+  const auto rows = run.series.stage_rows(1);
+  double peak = 0.0, ev_max = -INFINITY;
+  for (std::size_t r : rows) {
+    peak = std::max(peak, run.series.at(r, "q_Pa"));
+    ev_max = std::max(ev_max, run.series.at(r, "volumetric_strain"));
   }
-  EXPECT_LT(peak[0], 0.5 * peak[1]);  // mu = 0: a much lower peak
-  EXPECT_LT(peak[1], peak[2]);
+  const double ev_end = run.series.at(rows.back(), "volumetric_strain");
+  if (frictional) {
+    EXPECT_GT(ev_max, 0.0) << name << " seed " << seed.value_or(-1);
+    EXPECT_LT(ev_end, 0.0) << name << " seed " << seed.value_or(-1);
+  }
+  fs::remove_all(run.folder);
+  return peak;
+}
+
+TEST(Protocols, RateIndependentStrengthRisesWithFrictionAndDenseSamplesDilate) {
+  const double peak_mu0 = triaxial_peak("triaxial_coulomb_mu0", std::nullopt, false);
+  // mu 0.9 over mu 0.5 on the same sample, for three seeds. On ~215 spheres the packing moves
+  // the peak by +-20%, as much as the friction does: over seeds 1-10, twice (with spheres
+  // numbered along the Morton curve, and along a Hilbert curve as a change of round-off), the
+  // peaks read 0.96-1.67 MPa (mu 0.5) and 0.98-1.81 MPa (mu 0.9), and the ratio 0.94-1.59
+  // (mean 1.215, standard deviation 0.144; below 1 for 2 of 20). The mean of three seeds has a
+  // standard error of 0.083, so it falls below 1 for about 1 packing in 200 (the 16 triples
+  // of consecutive seeds read 1.10-1.34), while a friction coefficient that did not act reads 1.
+  double ratio_sum = 0.0, peak_mu05 = 0.0;
+  for (long seed : {7L, 8L, 9L}) {
+    const double low = triaxial_peak("triaxial_coulomb_mu05", seed, true);
+    ratio_sum += triaxial_peak("triaxial_coulomb_mu09", seed, true) / low;
+    if (seed == 7) peak_mu05 = low;
+  }
+  EXPECT_LT(peak_mu0, 0.5 * peak_mu05);  // mu = 0: a much lower peak, on the same sample (seed 7)
+  EXPECT_GT(ratio_sum / 3.0, 1.0);
 }
 
 }  // namespace
