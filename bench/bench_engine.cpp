@@ -269,6 +269,11 @@ std::vector<int> two_cpus() {
 //   (BlockPhaseSeconds), in microseconds a step, one thread on the first CPU. "rest" is the
 //   step outside the slowest pair loop and the slowest finishing: the serial parts, and the
 //   team's start, barrier and end.
+// Longer than libgomp's default spin after a parallel region (300,000 turns of a pause loop):
+// after 20 ms the copy on the first CPU ran as fast as one thread alone there (182 and 223 us a
+// step, against 176 and 223).
+constexpr std::chrono::milliseconds team_falls_asleep{20};
+
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   const std::vector<int> cpus = two_cpus();
@@ -299,8 +304,13 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     return burst_on(s, 1, steps);
   };
   const auto alone_on = [&](int k, long steps) { return on_cpu(alone[k], k, steps); };
-  // Both copies at once, copy k on CPU k: each one's time a step.
+  // Both copies at once, copy k on CPU k: each one's time a step. First the team's idle thread
+  // is let fall asleep: after a parallel region it spins for a while (libgomp's GOMP_SPINCOUNT,
+  // by default milliseconds), and spinning beside the copies it slowed the one on the first CPU
+  // by 30-40% (session 16: 233-279 us a step against 168-212 alone; with GOMP_SPINCOUNT=10000,
+  // 170-223 against 165-221), which made the ceiling read 1.7 where it was 2.0.
   const auto copies_at_once = [&](long steps) {
+    std::this_thread::sleep_for(team_falls_asleep);
     std::array<double, 2> step{};
     std::thread second([&] { step[1] = on_cpu(copies[1], 1, steps).first; });
     step[0] = on_cpu(copies[0], 0, steps).first;
