@@ -253,6 +253,11 @@ std::vector<int> two_cpus() {
   return cpus.size() == 2 ? cpus : std::vector<int>{};
 }
 
+// Longer than libgomp's default spin after a parallel region (300,000 turns of a pause loop):
+// after 20 ms the copy on the first CPU ran as fast as one thread alone there (182 and 223 us a
+// step, against 176 and 223).
+constexpr std::chrono::milliseconds team_falls_asleep{20};
+
 // Two threads against one on the Coulomb platen compression, in one process: each round steps
 // `burst` steps on one thread pinned to the first CPU, then on one pinned to the second, then
 // on two threads, so that the VM's drift (20-30% from minute to minute here) falls on all
@@ -269,11 +274,6 @@ std::vector<int> two_cpus() {
 //   (BlockPhaseSeconds), in microseconds a step, one thread on the first CPU. "rest" is the
 //   step outside the slowest pair loop and the slowest finishing: the serial parts, and the
 //   team's start, barrier and end.
-// Longer than libgomp's default spin after a parallel region (300,000 turns of a pause loop):
-// after 20 ms the copy on the first CPU ran as fast as one thread alone there (182 and 223 us a
-// step, against 176 and 223).
-constexpr std::chrono::milliseconds team_falls_asleep{20};
-
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   const std::vector<int> cpus = two_cpus();

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <utility>
 
+#include "creepdem/contact/history_carry.hpp"
 #include "creepdem/simulation/memory.hpp"
 #include "creepdem/simulation/parallel.hpp"
 
@@ -124,16 +127,15 @@ void NeighbourList::build(const Particles& particles) {
     }
   }
 
-  // Carry history over: both old and new rows are sorted, so a merge finds survivors.
+  // Carry history over, row by row: both old and new rows are sorted.
   new_state_.assign(new_partner_.size(), ContactState{});
   if (row_start_.size() == n + 1) {
     for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t old_k = row_start_[i];
-      const std::uint32_t old_end = row_start_[i + 1];
-      for (std::uint32_t k = new_row_start_[i]; k < new_row_start_[i + 1] && old_k < old_end; ++k) {
-        while (old_k < old_end && partner_[old_k] < new_partner_[k]) ++old_k;
-        if (old_k < old_end && partner_[old_k] == new_partner_[k]) new_state_[k] = state_[old_k];
-      }
+      const std::size_t old_begin = row_start_[i], old_count = row_start_[i + 1] - row_start_[i];
+      const std::size_t begin = new_row_start_[i], count = new_row_start_[i + 1] - new_row_start_[i];
+      carry_histories(std::span(partner_).subspan(old_begin, old_count),
+                      std::span(std::as_const(state_)).subspan(old_begin, old_count),
+                      std::span(new_partner_).subspan(begin, count), std::span(new_state_).subspan(begin, count));
     }
   }
   row_start_.swap(new_row_start_);

@@ -3,24 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "creepdem/contact/history_carry.hpp"
 #include "creepdem/simulation/memory.hpp"
 
 namespace creepdem {
-namespace {
-
-// The histories of the spheres in `near` (ascending), taken from the last build's list and
-// histories (ascending) where the sphere was there, empty where it was not.
-void carry_histories(const std::vector<std::uint32_t>& old_near, const std::vector<ContactState>& old_state,
-                     const std::vector<std::uint32_t>& near, std::vector<ContactState>& state) {
-  state.assign(near.size(), ContactState{});
-  std::size_t old = 0;
-  for (std::size_t n = 0; n < near.size(); ++n) {
-    while (old < old_near.size() && old_near[old] < near[n]) ++old;
-    if (old < old_near.size() && old_near[old] == near[n]) state[n] = old_state[old];
-  }
-}
-
-}  // namespace
 
 void WallNeighbours::build(const Particles& particles, const Box& box, double skin) {
   std::swap(near_, old_near_);
@@ -36,7 +22,10 @@ void WallNeighbours::build(const Particles& particles, const Box& box, double sk
         near_[static_cast<std::size_t>(wall_index(axis, 1))].push_back(static_cast<std::uint32_t>(i));
     }
   }
-  for (std::size_t w = 0; w < near_.size(); ++w) carry_histories(old_near_[w], old_state_[w], near_[w], state_[w]);
+  for (std::size_t w = 0; w < near_.size(); ++w) {  // a sphere listed last time keeps its history
+    state_[w].assign(near_[w].size(), ContactState{});
+    carry_histories(old_near_[w], old_state_[w], near_[w], state_[w]);
+  }
   reference_box_ = box;
   half_skin_ = 0.5 * skin;
 }

@@ -87,8 +87,9 @@ struct StepClosing {
 // The closing of spheres [first, last), on the calling thread. Opening the next step, it runs
 // the closing and the next kick in one pass (kick_spheres_twice), then the drift, chunk by
 // chunk, so that each pass finds its chunk in cache: the same operations on each sphere, in
-// the same order, as a closing kick now and an opening (kick_and_drift) at the next step. It then clears their forces and
-// torques for the next step's sums. True if some sphere broke the rule.
+// the same order, as a closing kick now and an opening (kick_and_drift) at the next step. It
+// then clears their forces and torques for the next step's sums. True if some sphere broke
+// the rule.
 bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing);
 
 // The step's opening for all spheres: half kick with the last forces, drift over the full
