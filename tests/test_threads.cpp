@@ -73,17 +73,21 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
 }
 
 // The AVX-512 paths (lane copies, contact test by eight) only move data and make the same
-// decisions: with them off, on one thread, and on, on two, the same bits.
+// decisions: with them off, on one thread and on two (where every pair goes through the
+// portable test, cross pairs' stand-in reads too), and on, on two, the same bits.
 TEST_P(ThreadCount, PortableAndAvx512PathsAgreeBitForBit) {
   if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable paths run";
   const System start = dense_sample(GetParam());
   allow_avx512(false);
   const System portable = compress(start, 1, 1000);
+  const System portable_two = compress(start, 2, 1000);
   allow_avx512(true);
   const System vector = compress(start, 2, 1000);
-  EXPECT_TRUE(same_bits(portable.particles.position, vector.particles.position));
-  EXPECT_TRUE(same_bits(portable.particles.velocity, vector.particles.velocity));
-  EXPECT_TRUE(same_bits(portable.particles.angular_velocity, vector.particles.angular_velocity));
+  for (const System* other : {&portable_two, &vector}) {
+    EXPECT_TRUE(same_bits(portable.particles.position, other->particles.position));
+    EXPECT_TRUE(same_bits(portable.particles.velocity, other->particles.velocity));
+    EXPECT_TRUE(same_bits(portable.particles.angular_velocity, other->particles.angular_velocity));
+  }
   EXPECT_NE(portable.walls.box.upper.z, start.walls.box.upper.z);
 }
 

@@ -192,8 +192,11 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
                                                  int& separations, std::uint32_t k, std::uint32_t i,
                                                  std::uint32_t j, const Vec3* __restrict position,
                                                  const double* __restrict radius, bool own) {
-  const Vec3 branch = position[j] - position[i];
-  const double touch = radius[i] + radius[j];
+  // A cross pair's partner is another thread's, which writes it this step: read in its place
+  // the row's own sphere (the pair is noted nowhere), so that the other's lines stay in its cache.
+  const std::uint32_t read_at = own ? j : i;
+  const Vec3 branch = position[read_at] - position[i];
+  const double touch = radius[i] + radius[read_at];
   const bool in_contact = !(norm_squared(branch) >= touch * touch);
   lanes.pair[contacts] = k;
   lanes.first[contacts] = i;
@@ -202,7 +205,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
   lanes.branch_y[contacts] = branch.y;
   lanes.branch_z[contacts] = branch.z;
   lanes.radius_first[contacts] = radius[i];
-  lanes.radius_second[contacts] = radius[j];
+  lanes.radius_second[contacts] = radius[read_at];
   contacts += in_contact & own;
   separated[separations] = k;
   separations += !in_contact & own;
@@ -244,9 +247,9 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
   // end_separated (no __restrict), through the sweep's one address: as four pointers of their
   // own, three went to the stack and were reloaded at every listed pair.
   PairLanes& lanes = sweep.lanes;
-  const std::uint32_t last_pair =
-      neighbours.pair_count() > 0 ? static_cast<std::uint32_t>(neighbours.pair_count() - 1) : 0;
   const std::uint32_t end_pair = row_start[end_row];
+  // Nothing is fetched past the block's last pair: the next block's are another thread's.
+  const std::uint32_t last_pair = end_pair > 0 ? end_pair - 1 : 0;
   const FetchAhead ahead{position,
                          radius,
                          particles.velocity.data(),
@@ -256,7 +259,9 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
                          sweep.state,
                          partner_prefetch_distance,
                          history_prefetch_distance,
-                         last_pair};
+                         last_pair,
+                         pair_first,
+                         end_row};
   std::uint32_t k = row_start[first_row];
   if (sweep.by_eight)
     k = note_contacts_by_eight(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);

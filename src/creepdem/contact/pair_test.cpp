@@ -42,18 +42,28 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     }
     const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + k));
     const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
+    const __mmask8 own = _mm256_cmplt_epu32_mask(j, partners_end);  // not a cross pair
+    // A cross pair's partner is another thread's, which writes it this step: read in its
+    // place the row's own sphere (the lane is dropped), so that its lines stay where they are.
+    // Rare (the rows that end a block), hence a branch, and the partners read in place otherwise.
+    alignas(32) std::uint32_t read_at[8];
+    const __m256i j_read = _mm256_mask_blend_epi32(own, i, j);
+    const std::uint32_t* rows_j = partner + k;
+    if (own != 0xFF) [[unlikely]] {
+      _mm256_store_si256(reinterpret_cast<__m256i*>(read_at), j_read);
+      rows_j = read_at;
+    }
     const EightRows at_i = load_eight_rows<3, 3>(coordinates, first + k);
-    const EightRows at_j = load_eight_rows<3, 3>(coordinates, partner + k);
+    const EightRows at_j = load_eight_rows<3, 3>(coordinates, rows_j);
     // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
     const __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y),
                   bz = _mm512_sub_pd(at_j.z, at_i.z);
     const __m512d distance_squared =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(bx, bx), _mm512_mul_pd(by, by)), _mm512_mul_pd(bz, bz));
-    const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j, radius, 8);
+    const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j_read, radius, 8);
     const __m512d touch = _mm512_add_pd(radius_i, radius_j);
     // in contact = !(|branch|^2 >= touch^2): not greater or equal, true if unordered (NaN)
     const __mmask8 touching = _mm512_cmp_pd_mask(distance_squared, _mm512_mul_pd(touch, touch), _CMP_NGE_UQ);
-    const __mmask8 own = _mm256_cmplt_epu32_mask(j, partners_end);  // not a cross pair
     const __mmask8 in_contact = touching & own;
     const __mmask8 apart = static_cast<__mmask8>(~touching & own);
     const __m256i pair = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);

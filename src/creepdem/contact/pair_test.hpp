@@ -33,6 +33,8 @@ struct FetchAhead {
   std::uint32_t distance;          // listed pairs ahead, for the partner's data
   std::uint32_t history_distance;  // listed pairs ahead, for the pair's history
   std::uint32_t last_pair;
+  const std::uint32_t* first;  // by pair, its row's sphere
+  std::uint32_t partner_end;   // partners from here on are another thread's (cross pairs)
 };
 
 // Pair p + distance's partner and pair p + history_distance's history, fetched into the cache
@@ -42,7 +44,9 @@ struct FetchAhead {
 [[gnu::always_inline]] inline void fetch_pair_ahead(const FetchAhead& ahead, const std::uint32_t* partner,
                                                     std::uint32_t p) {
   const std::uint32_t later_pair = p + ahead.distance < ahead.last_pair ? p + ahead.distance : ahead.last_pair;
-  const std::uint32_t sphere = partner[later_pair];
+  // A cross pair's partner is another thread's, which writes it this step: its row's sphere,
+  // already this thread's, is fetched instead (the other thread's lines stay in its cache).
+  const std::uint32_t sphere = partner[later_pair] < ahead.partner_end ? partner[later_pair] : ahead.first[later_pair];
   __builtin_prefetch(ahead.position + sphere);
   __builtin_prefetch(ahead.radius + sphere);
   __builtin_prefetch(ahead.velocity + sphere);
@@ -58,7 +62,7 @@ struct FetchAhead {
 // fewer than `full` (their arrays have room for full + 7, PairLanes::overflow); returns the
 // first pair not tested. `first` and `partner` give each listed pair's spheres; a pair whose
 // partner is `partner_end` or past it is left out of both lists (a cross pair, another
-// block's); `ahead` (or nullptr) what to fetch meanwhile.
+// block's), and its partner's data are not read; `ahead` (or nullptr) what to fetch meanwhile.
 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius, const std::uint32_t* first,
                                          const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
                                          std::uint32_t partner_end, int full, PairNotes& notes,
