@@ -192,9 +192,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
                                                  int& separations, std::uint32_t k, std::uint32_t i,
                                                  std::uint32_t j, const Vec3* __restrict position,
                                                  const double* __restrict radius, bool own) {
-  // A cross pair's partner is another thread's, which writes it this step: read in its place
-  // the row's own sphere (the pair is noted nowhere), so that the other's lines stay in its cache.
-  const std::uint32_t read_at = own ? j : i;
+  const std::uint32_t read_at = sphere_read_for(own, i, j);
   const Vec3 branch = position[read_at] - position[i];
   const double touch = radius[i] + radius[read_at];
   const bool in_contact = !(norm_squared(branch) >= touch * touch);

@@ -43,9 +43,8 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + k));
     const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
     const __mmask8 own = _mm256_cmplt_epu32_mask(j, partners_end);  // not a cross pair
-    // A cross pair's partner is another thread's, which writes it this step: read in its
-    // place the row's own sphere (the lane is dropped), so that its lines stay where they are.
-    // Rare (the rows that end a block), hence a branch, and the partners read in place otherwise.
+    // sphere_read_for, eight at a time: a cross pair's lane reads its row's sphere. Cross pairs
+    // are rare (the rows that end a block), hence a branch, and the partners read in place otherwise.
     alignas(32) std::uint32_t read_at[8];
     const __m256i j_read = _mm256_mask_blend_epi32(own, i, j);
     const std::uint32_t* rows_j = partner + k;

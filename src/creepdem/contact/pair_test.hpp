@@ -37,6 +37,14 @@ struct FetchAhead {
   std::uint32_t partner_end;   // partners from here on are another thread's (cross pairs)
 };
 
+// The sphere whose data a row's thread reads for its pair (i, j): the partner j, unless the
+// pair is a cross pair (not `own`: j is another thread's, which writes it this step), when the
+// row's own sphere i stands in, so that the other thread's lines stay in its cache. The pair
+// itself is then noted nowhere. The test by eight does the same with a blend of its indices.
+[[gnu::always_inline]] inline std::uint32_t sphere_read_for(bool own, std::uint32_t i, std::uint32_t j) {
+  return own ? j : i;
+}
+
 // Pair p + distance's partner and pair p + history_distance's history, fetched into the cache
 // (both forms of the test call it). Always inlined: as a function of its own g++ deemed it
 // free of side effects (a prefetch has none it counts) and dropped its calls; none were left
@@ -44,9 +52,9 @@ struct FetchAhead {
 [[gnu::always_inline]] inline void fetch_pair_ahead(const FetchAhead& ahead, const std::uint32_t* partner,
                                                     std::uint32_t p) {
   const std::uint32_t later_pair = p + ahead.distance < ahead.last_pair ? p + ahead.distance : ahead.last_pair;
-  // A cross pair's partner is another thread's, which writes it this step: its row's sphere,
-  // already this thread's, is fetched instead (the other thread's lines stay in its cache).
-  const std::uint32_t sphere = partner[later_pair] < ahead.partner_end ? partner[later_pair] : ahead.first[later_pair];
+  const std::uint32_t later_partner = partner[later_pair];
+  const std::uint32_t sphere =
+      sphere_read_for(later_partner < ahead.partner_end, ahead.first[later_pair], later_partner);
   __builtin_prefetch(ahead.position + sphere);
   __builtin_prefetch(ahead.radius + sphere);
   __builtin_prefetch(ahead.velocity + sphere);
