@@ -72,6 +72,39 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   EXPECT_LT(static_cast<double>(two.memory_bytes()) / spheres, 1024.0);
 }
 
+// From 16,384 spheres the pair loop fetches data ahead and the cross pairs read their row
+// spheres from the copies that the other thread writes as it moves them (PairContributions::
+// ghost_*): the Table 1 sample tiled 2 x 2 x 2 (26,824 spheres) takes that path, on one thread
+// and on two, with the same bits. The tiles' seams are not in equilibrium: 60 steps are enough
+// to move every sphere without letting the seams' overlaps grow.
+TEST(ThreadCount, LargeSampleAgreesOnOneAndTwoThreads) {
+  const System tile = dense_sample(laws::FrictionLawKind::rate_process);
+  System start;
+  start.model = tile.model;
+  start.time_step = tile.time_step;
+  start.neighbours.set_skin(tile.neighbours.skin());
+  const Box& box = tile.walls.box;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int c = 0; c < 2; ++c) {
+        const Vec3 shift{a * box.length(0), b * box.length(1), c * box.length(2)};
+        for (std::size_t i = 0; i < tile.particles.size(); ++i)
+          start.particles.add_sphere(tile.particles.position[i] + shift, tile.particles.radius[i], 2650.0);
+      }
+  start.walls.box = {box.lower, box.lower + 2.0 * (box.upper - box.lower)};
+  renumber(start.particles, morton_order(start.particles, start.walls.box, 2e-3));
+  start.prepare();
+  ASSERT_GE(start.particles.size(), 16384u);  // forces.cpp's prefetch_from_spheres
+  const System one = compress(start, 1, 60);
+  const System two = compress(start, 2, 60);
+  ASSERT_FALSE(two.pair_scratch.cross_pair.empty());
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.velocity, two.particles.velocity));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
+  for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
+  EXPECT_FALSE(same_bits(one.particles.position, start.particles.position));
+}
+
 // The AVX-512 paths (lane copies, contact test by eight) only move data and make the same
 // decisions: with them off, on one thread and on two (where every pair goes through the
 // portable test, cross pairs' stand-in reads too), and on, on two, the same bits.

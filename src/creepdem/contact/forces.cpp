@@ -51,10 +51,12 @@ inline constexpr bool uses_tangential_speed = std::is_same_v<FrictionLaw, laws::
 // data itself), friction and loads over the lanes. A function of its own, not a lambda, so
 // that it is compiled as vector clones too.
 template <typename FrictionLaw>
-CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Particles& particles,
-                                                const ContactState* state, const laws::ContactModel& model,
-                                                const FrictionLaw& friction, double time_step) {
-  copy_into_lanes(lanes, particles.velocity.data(), particles.angular_velocity.data(), state);
+CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* first_velocity, const Vec3* first_spin,
+                                                const Particles& particles, const ContactState* state,
+                                                const laws::ContactModel& model, const FrictionLaw& friction,
+                                                double time_step) {
+  copy_into_lanes(lanes, first_velocity, first_spin, particles.velocity.data(), particles.angular_velocity.data(),
+                  state);
   contact_kinematics(lanes, state, model, time_step, uses_tangential_speed<FrictionLaw>);
   apply_friction_lanes(friction, lanes.friction, model.tangential.stiffness, time_step);
   contact_loads(lanes);
@@ -74,7 +76,8 @@ constexpr std::uint32_t history_prefetch_distance = 128;
 // ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
 // 218,944 in session 5).
 constexpr std::size_t prefetch_from_spheres = 16384;
-// The cross pairs' row spheres are fetched this many cross pairs ahead (large samples).
+// The cross pairs' histories are fetched this many cross pairs ahead (large samples); their row
+// spheres are read from the copies (PairContributions::ghost_*), in order.
 constexpr std::uint32_t cross_prefetch_distance = 16;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
@@ -110,8 +113,12 @@ template <bool cross, typename FrictionLaw>
 CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLaw>& sweep) {
   PairLanes& lanes = sweep.lanes;
   const laws::FrictionLanes& f = lanes.friction;
-  solve_contact_lanes(lanes, sweep.particles, sweep.state, sweep.model, sweep.friction, sweep.time_step);
   PairContributions& out = sweep.out;
+  // A cross pair's first sphere is noted by its place in the copies (ghost_*).
+  const Vec3* first_velocity = cross ? out.ghost_velocity.data() : sweep.particles.velocity.data();
+  const Vec3* first_spin = cross ? out.ghost_spin.data() : sweep.particles.angular_velocity.data();
+  solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.model, sweep.friction,
+                      sweep.time_step);
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
@@ -185,28 +192,52 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
   return k;
 }
 
-// Listed pair k (spheres i < j) tested as one pair: noted in the next lane if in contact, in the
-// separated list if not, each without a branch on the test (the pair is written to both; the
-// count that advances keeps it); in neither if not `own` (a cross pair, another block's).
+// Pair k tested as one pair, from the two spheres' positions and radii (first, second): noted in
+// the next lane if in contact, in the separated list if not, each without a branch on the test
+// (the pair is written to both; the count that advances keeps it); in neither if not `counted`.
+// `first_noted` is how the lanes find the first sphere's velocity and spin again.
+[[gnu::always_inline]] inline void note_tested_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
+                                                    int& separations, std::uint32_t k, std::uint32_t first_noted,
+                                                    std::uint32_t j, const Vec3& first_position,
+                                                    const Vec3& second_position, double radius_first,
+                                                    double radius_second, bool counted) {
+  const Vec3 branch = second_position - first_position;
+  const double touch = radius_first + radius_second;
+  const bool in_contact = !(norm_squared(branch) >= touch * touch);
+  lanes.pair[contacts] = k;
+  lanes.first[contacts] = first_noted;
+  lanes.second[contacts] = j;
+  lanes.branch_x[contacts] = branch.x;
+  lanes.branch_y[contacts] = branch.y;
+  lanes.branch_z[contacts] = branch.z;
+  lanes.radius_first[contacts] = radius_first;
+  lanes.radius_second[contacts] = radius_second;
+  contacts += in_contact & counted;
+  separated[separations] = k;
+  separations += !in_contact & counted;
+}
+
+// Listed pair k (spheres i < j) of the block's rows: noted unless not `own` (a cross pair,
+// another block's), when the row's sphere is read in the partner's place (sphere_read_for).
 [[gnu::always_inline]] inline void note_one_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
                                                  int& separations, std::uint32_t k, std::uint32_t i,
                                                  std::uint32_t j, const Vec3* __restrict position,
                                                  const double* __restrict radius, bool own) {
   const std::uint32_t read_at = sphere_read_for(own, i, j);
-  const Vec3 branch = position[read_at] - position[i];
-  const double touch = radius[i] + radius[read_at];
-  const bool in_contact = !(norm_squared(branch) >= touch * touch);
-  lanes.pair[contacts] = k;
-  lanes.first[contacts] = i;
-  lanes.second[contacts] = j;
-  lanes.branch_x[contacts] = branch.x;
-  lanes.branch_y[contacts] = branch.y;
-  lanes.branch_z[contacts] = branch.z;
-  lanes.radius_first[contacts] = radius[i];
-  lanes.radius_second[contacts] = radius[read_at];
-  contacts += in_contact & own;
-  separated[separations] = k;
-  separations += !in_contact & own;
+  note_tested_pair(lanes, separated, contacts, separations, k, i, j, position[i], position[read_at], radius[i],
+                   radius[read_at], own);
+}
+
+// Cross pair k into this block: its row's sphere read from the copies (PairContributions::
+// ghost_*, at `ghost`) and noted by its place there.
+[[gnu::always_inline]] inline void note_cross_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
+                                                   int& separations, std::uint32_t k, std::uint32_t ghost,
+                                                   std::uint32_t j, const Vec3* __restrict position,
+                                                   const double* __restrict radius,
+                                                   const Vec3* __restrict ghost_position,
+                                                   const double* __restrict ghost_radius) {
+  note_tested_pair(lanes, separated, contacts, separations, k, ghost, j, ghost_position[ghost], position[j],
+                   ghost_radius[ghost], radius[j], true);
 }
 
 // Full lanes resolved, a full separated list cleared, by the one-pair tests' loops (their
@@ -280,27 +311,23 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
 // and after.
 template <bool fetch_ahead, typename FrictionLaw>
 void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
-                       const std::uint32_t* cross_pair, std::uint32_t count) {
+                       const std::uint32_t* cross_pair, const std::uint32_t* cross_ghost, std::uint32_t count) {
   const std::uint32_t* __restrict partner = neighbours.partner().data();
-  const std::uint32_t* __restrict pair_first = neighbours.first().data();
   const Particles& particles = sweep.particles;
   const Vec3* __restrict position = particles.position.data();
   const double* __restrict radius = particles.radius.data();
+  const Vec3* __restrict ghost_position = sweep.out.ghost_position.data();
+  const double* __restrict ghost_radius = sweep.out.ghost_radius.data();
   PairLanes& lanes = sweep.lanes;
   int contacts = 0, separations = 0;
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::uint32_t k = cross_pair[c];
-    if constexpr (fetch_ahead) {  // a later cross pair's row sphere (in another block) and history
+    if constexpr (fetch_ahead) {  // a later cross pair's history (in another block's rows)
       const std::uint32_t ahead = c + cross_prefetch_distance;
-      const std::uint32_t later = cross_pair[ahead < count ? ahead : count - 1];
-      const std::uint32_t i = pair_first[later];
-      __builtin_prefetch(position + i);
-      __builtin_prefetch(radius + i);
-      __builtin_prefetch(particles.velocity.data() + i);
-      __builtin_prefetch(particles.angular_velocity.data() + i);
-      __builtin_prefetch(sweep.state + later, 1);
+      __builtin_prefetch(sweep.state + cross_pair[ahead < count ? ahead : count - 1], 1);
     }
-    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], partner[k], position, radius, true);
+    note_cross_pair(lanes, sweep.separated, contacts, separations, k, cross_ghost[c], partner[k], position, radius,
+                    ghost_position, ghost_radius);
     empty_full_lists<true>(sweep, contacts, separations);
   }
   lanes.friction.count = contacts;
@@ -318,6 +345,7 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
   if (!out.cross_pair.empty()) {
     const double began = wall_seconds();
     sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
+                                   out.cross_ghost.data() + out.cross_start[block],
                                    out.cross_start[block + 1] - out.cross_start[block]);
     out.phase_seconds[block].cross_pairs += wall_seconds() - began;
   }
@@ -454,6 +482,7 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
   for (std::size_t b = 0; b < block_count; ++b) out.cross_start[b + 1] += out.cross_start[b];
   const std::uint32_t slots = out.cross_start.back();
   out.cross_pair.resize(slots);
+  out.cross_ghost.resize(slots);
   out.cross_slot.assign(slots == 0 ? 0 : pairs, no_cross_slot);
   out.spheres_with_cross_pairs.clear();
   std::vector<std::uint32_t> fill(out.cross_start.begin(), out.cross_start.end() - 1);
@@ -465,8 +494,14 @@ void partition_rows(const NeighbourList& neighbours, std::size_t spheres, int bl
         out.cross_pair[slot] = k;
         out.cross_slot[k] = slot;
         if (out.spheres_with_cross_pairs.size() == listed_before) out.spheres_with_cross_pairs.push_back(i);
+        out.cross_ghost[slot] = static_cast<std::uint32_t>(out.spheres_with_cross_pairs.size() - 1);
       }
   }
+  const std::size_t ghosts = out.spheres_with_cross_pairs.size();
+  out.ghost_position.resize(ghosts);
+  out.ghost_velocity.resize(ghosts);
+  out.ghost_spin.resize(ghosts);
+  out.ghost_radius.resize(ghosts);
   out.cross_force_on_second.assign(slots, Vec3{});
   out.cross_lever_moment.assign(slots, Vec3{});
   set_finishing_blocks(out, spheres);
@@ -617,13 +652,28 @@ bool rebalance_blocks(const NeighbourList& neighbours, PairContributions& scratc
 
 }  // namespace
 
+void copy_ghosts(const Particles& particles, PairContributions& out, std::uint32_t first, std::uint32_t last) {
+  const std::vector<std::uint32_t>& spheres = out.spheres_with_cross_pairs;
+  const auto begin = std::lower_bound(spheres.begin(), spheres.end(), first);
+  for (auto it = begin; it != spheres.end() && *it < last; ++it) {
+    const auto g = static_cast<std::size_t>(it - spheres.begin());
+    const std::uint32_t i = *it;
+    out.ghost_position[g] = particles.position[i];
+    out.ghost_velocity[g] = particles.velocity[i];
+    out.ghost_spin[g] = particles.angular_velocity[i];
+    out.ghost_radius[g] = particles.radius[i];
+  }
+}
+
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls, int blocks,
                           PairContributions& scratch) {
   const std::size_t spheres = particles.size();
   if (rebalance_blocks(neighbours, scratch) || scratch.partitioned_list != neighbours.build_count() ||
       scratch.partitioned_spheres != spheres || scratch.partitioned_pairs != neighbours.pair_count() ||
-      scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1)
+      scratch.block_start.size() != static_cast<std::size_t>(blocks) + 1) {
     partition_rows(neighbours, spheres, blocks, scratch);
+    copy_ghosts(particles, scratch, 0, static_cast<std::uint32_t>(spheres));
+  }
   walls.loads.clear();
   if (walls.enabled) {
     const std::size_t groups = wall_count * ((spheres + wall_group - 1) / wall_group);
@@ -647,7 +697,13 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, model, time_step, first, last, scratch);
-    if (closing != nullptr) moved_too_far = close_step(particles, first, last, *closing) || moved_too_far;
+    if (closing != nullptr)
+      for (std::uint32_t begin = first; begin < last; begin += closing_chunk) {
+        const std::uint32_t end = std::min(begin + closing_chunk, last);
+        moved_too_far = close_step(particles, begin, end, *closing) || moved_too_far;
+        // The next step opened: the cross pairs' copies of the spheres just moved, in cache.
+        if (closing->next_reference != nullptr) copy_ghosts(particles, scratch, begin, end);
+      }
     const double block_seconds = wall_seconds() - block_began;
     scratch.phase_seconds[static_cast<std::size_t>(block)].finishing += block_seconds;
     if (blocks > 1) scratch.finish_seconds[static_cast<std::size_t>(block)] += block_seconds;
@@ -677,6 +733,7 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
                             PairContributions& scratch) {
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, team, scratch);
+  copy_ghosts(particles, scratch, 0, static_cast<std::uint32_t>(particles.size()));
 #pragma omp parallel num_threads(team) if (team > 1)
   contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, scratch, nullptr, false);
   finish_wall_loads(walls, scratch);

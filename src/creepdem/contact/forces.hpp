@@ -60,6 +60,13 @@ struct PairContributions {
   std::vector<double> finish_share, finish_seconds;
   int steps_timed = 0;
   std::size_t partitioned_spheres = 0, partitioned_pairs = 0;
+  // Per sphere of spheres_with_cross_pairs: a copy of its position, radius, velocity and spin
+  // (copy_ghosts), written by the thread that has just moved it, which the cross pairs' thread
+  // reads in place of the sphere's own arrays: a few contiguous lines from the other core instead
+  // of three scattered ones a sphere (a line travels between these cores in ~220 ns).
+  std::vector<Vec3> ghost_position, ghost_velocity, ghost_spin;
+  std::vector<double> ghost_radius;
+  std::vector<std::uint32_t> cross_ghost;  // per slot: its row sphere's place in the copies
   // Per slot: what the cross pair gives its row's sphere, to be subtracted from its sums.
   std::vector<Vec3> cross_force_on_second;  // N; the row's sphere feels the opposite
   std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs); the row's sphere's moment is minus this
@@ -82,6 +89,10 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
 // one thread: the rows shared in `blocks` (when the list has changed) and the loads cleared.
 void begin_contact_forces(const Particles& particles, const NeighbourList& neighbours, Walls& walls, int blocks,
                           PairContributions& scratch);
+
+// The copies (PairContributions::ghost_*) of the spheres in [first, last) that have cross
+// pairs, from their present data: by the thread that has just moved them.
+void copy_ghosts(const Particles& particles, PairContributions& out, std::uint32_t first, std::uint32_t last);
 
 // Then the forces, called by every thread of the team (or by one thread outside a parallel
 // region), and the step's closing (integrate/integrator.hpp) if one is given: each thread

@@ -71,16 +71,17 @@ inline void carry_over(PairLanes& p) {
 
 // Both spheres' velocities and spins, and the pairs' shear histories and slips, copied into
 // the lanes.
-inline void copy_into_lanes(PairLanes& p, const Vec3* velocity, const Vec3* spin, const ContactState* state) {
+inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3* first_spin, const Vec3* velocity,
+                            const Vec3* spin, const ContactState* state) {
   const int count = p.friction.count;
   laws::FrictionLanes& f = p.friction;
   static_assert(sizeof(ContactState) == 6 * sizeof(double) &&
                 offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
   double* const history[4] = {f.shear_x, f.shear_y, f.shear_z, f.accumulated_slip};
   copy_rows_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
-  copy_into_lanes(velocity, p.first, count, p.first_velocity);
+  copy_into_lanes(first_velocity, p.first, count, p.first_velocity);
   copy_into_lanes(velocity, p.second, count, p.second_velocity);
-  copy_into_lanes(spin, p.first, count, p.first_spin);
+  copy_into_lanes(first_spin, p.first, count, p.first_spin);
   copy_into_lanes(spin, p.second, count, p.second_spin);
 }
 

@@ -53,12 +53,6 @@ void kick_and_drift(Particles& particles, double half_step, double damping, doub
   }
 }
 
-// Spheres per chunk when the next step opens at once: 2048 spheres' kinematics, forces,
-// masses and list references (~360 KB) stay in the L2 cache from one pass to the next, and
-// the passes' streams run longer (at 219k, 2048 over 512 read 1.18 and 1.13 side by side,
-// 1.18 and 0.85 one run at a time).
-constexpr std::uint32_t opening_chunk = 2048;
-
 bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing) {
   const double half_step = 0.5 * closing.time_step;
   if (closing.next_reference == nullptr) {
@@ -66,8 +60,8 @@ bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, c
     return false;
   }
   bool exceeded = false;
-  for (std::uint32_t begin = first; begin < last; begin += opening_chunk) {
-    const std::uint32_t end = std::min(begin + opening_chunk, last);
+  for (std::uint32_t begin = first; begin < last; begin += closing_chunk) {
+    const std::uint32_t end = std::min(begin + closing_chunk, last);
     // This step's close and the next one's open in one pass. The drift and the clearing stay
     // loops of their own: fused into it, each ran at 0.64-0.65x the speed (BM_Coulomb).
     kick_spheres_twice(particles, begin, end, half_step, closing.damping);

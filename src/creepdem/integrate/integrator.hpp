@@ -84,6 +84,13 @@ struct StepClosing {
   int* next_moved_too_far = nullptr;  // shared by the team: set to 1 if a sphere broke the rule
 };
 
+// Spheres per chunk when the next step opens at once: 2048 spheres' kinematics, forces,
+// masses and list references (~360 KB) stay in the L2 cache from one pass to the next, and
+// the passes' streams run longer (at 219k, 2048 over 512 read 1.18 and 1.13 side by side,
+// 1.18 and 0.85 one run at a time). A caller may close chunk by chunk too, to read each chunk
+// again while it is in cache.
+inline constexpr std::uint32_t closing_chunk = 2048;
+
 // The closing of spheres [first, last), on the calling thread. Opening the next step, it runs
 // the closing and the next kick in one pass (kick_spheres_twice), then the drift, chunk by
 // chunk, so that each pass finds its chunk in cache: the same operations on each sphere, in

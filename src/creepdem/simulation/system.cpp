@@ -71,6 +71,11 @@ void System::advance(bool open_next) {
   {
     if (!opened) {
       kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
+      // The cross pairs' copies of the spheres just drifted, by their drifting thread (the same
+      // schedule over the same blocks).
+#pragma omp for schedule(static, 1) nowait
+      for (std::int64_t b = 0; b < blocks.count; ++b)
+        copy_ghosts(particles, pair_scratch, blocks.start[b], blocks.start[b + 1]);
 #pragma omp barrier
     }
     if (walls_moved || moved_too_far != 0) {  // known before the region or read after the barrier
@@ -102,6 +107,8 @@ std::size_t System::memory_bytes() const {
          capacity_bytes(p.inverse_mass) + capacity_bytes(p.inverse_inertia) +
          capacity_bytes(c.cross_pair) + capacity_bytes(c.cross_slot) + capacity_bytes(c.spheres_with_cross_pairs) +
          capacity_bytes(c.cross_force_on_second) + capacity_bytes(c.cross_lever_moment) +
+         capacity_bytes(c.cross_ghost) + capacity_bytes(c.ghost_position) + capacity_bytes(c.ghost_velocity) +
+         capacity_bytes(c.ghost_spin) + capacity_bytes(c.ghost_radius) +
          neighbours.memory_bytes() + near_walls.memory_bytes();
 }
 
