@@ -76,8 +76,11 @@ constexpr std::uint32_t history_prefetch_distance = 128;
 // ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
 // 218,944 in session 5).
 constexpr std::size_t prefetch_from_spheres = 16384;
-// The cross pairs' histories are fetched this many cross pairs ahead (large samples); their row
-// spheres are read from the copies (PairContributions::ghost_*), in order.
+// The cross pairs' histories are fetched this many cross pairs ahead, at any size: they lie among
+// the other thread's rows, whose histories it has just written, and a line comes over from its
+// core in ~220 ns. With the fetches, at 3421 spheres on two threads, the cross pairs took 8.4-8.9
+// us a step against 16-31 without (session 18). Their row spheres are read from the copies
+// (PairContributions::ghost_*), in order.
 constexpr std::uint32_t cross_prefetch_distance = 16;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
@@ -309,7 +312,7 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
 // solved before the block's rows: each adds onto its second sphere, of this block, the first
 // share of its sum, and leaves its first sphere's share in its slot. The lanes are empty before
 // and after.
-template <bool fetch_ahead, typename FrictionLaw>
+template <typename FrictionLaw>
 void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
                        const std::uint32_t* cross_pair, const std::uint32_t* cross_ghost, std::uint32_t count) {
   const std::uint32_t* __restrict partner = neighbours.partner().data();
@@ -322,10 +325,8 @@ void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neigh
   int contacts = 0, separations = 0;
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::uint32_t k = cross_pair[c];
-    if constexpr (fetch_ahead) {  // a later cross pair's history (in another block's rows)
-      const std::uint32_t ahead = c + cross_prefetch_distance;
-      __builtin_prefetch(sweep.state + cross_pair[ahead < count ? ahead : count - 1], 1);
-    }
+    const std::uint32_t ahead = c + cross_prefetch_distance;  // a later cross pair's history
+    __builtin_prefetch(sweep.state + cross_pair[ahead < count ? ahead : count - 1], 1);
     note_cross_pair(lanes, sweep.separated, contacts, separations, k, cross_ghost[c], partner[k], position, radius,
                     ghost_position, ghost_radius);
     empty_full_lists<true>(sweep, contacts, separations);
@@ -344,7 +345,7 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
   PairContributions& out = sweep.out;
   if (!out.cross_pair.empty()) {
     const double began = wall_seconds();
-    sweep_cross_pairs<fetch_ahead>(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
+    sweep_cross_pairs(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
                                    out.cross_ghost.data() + out.cross_start[block],
                                    out.cross_start[block + 1] - out.cross_start[block]);
     out.phase_seconds[block].cross_pairs += wall_seconds() - began;
