@@ -346,8 +346,8 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
   if (!out.cross_pair.empty()) {
     const double began = wall_seconds();
     sweep_cross_pairs(sweep, neighbours, out.cross_pair.data() + out.cross_start[block],
-                                   out.cross_ghost.data() + out.cross_start[block],
-                                   out.cross_start[block + 1] - out.cross_start[block]);
+                      out.cross_ghost.data() + out.cross_start[block],
+                      out.cross_start[block + 1] - out.cross_start[block]);
     out.phase_seconds[block].cross_pairs += wall_seconds() - began;
   }
   note_contacts_of_rows<fetch_ahead>(sweep, neighbours, out.block_start[block], out.block_start[block + 1]);
@@ -734,6 +734,7 @@ void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Wal
                             PairContributions& scratch) {
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, team, scratch);
+  // Called between steps, after whatever the caller changed: the copies afresh, rows shared anew or not.
   copy_ghosts(particles, scratch, 0, static_cast<std::uint32_t>(particles.size()));
 #pragma omp parallel num_threads(team) if (team > 1)
   contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, scratch, nullptr, false);
