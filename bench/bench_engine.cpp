@@ -6,6 +6,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -253,6 +254,38 @@ std::vector<int> two_cpus() {
   return cpus.size() == 2 ? cpus : std::vector<int>{};
 }
 
+// How long a cache line takes to go from cpus[0] to cpus[1] and back (ns): a counter handed
+// back and forth between two threads pinned there, `exchanges` times after 100 to start. The
+// two threads' speed follows it, as the VM places its two vCPUs nearer or farther apart from
+// minute to minute (session 18: round trips of 186-192 ns while two threads read 1.84-1.86 of
+// one, 436-498 ns in phases where they read 1.3-1.5).
+double line_round_trip_ns(const std::vector<int>& cpus, long exchanges) {
+  constexpr long warm_up = 100;
+  alignas(64) std::atomic<long> turn{0};
+  const auto wait_for = [&turn](long value) {
+    while (turn.load(std::memory_order_acquire) != value) {
+    }
+  };
+  std::thread other([&] {
+    const PinnedTo pinned(cpus[1]);
+    for (long t = 1; t < 2 * (warm_up + exchanges); t += 2) {
+      wait_for(t);
+      turn.store(t + 1, std::memory_order_release);
+    }
+  });
+  const PinnedTo pinned(cpus[0]);
+  std::chrono::steady_clock::time_point start;
+  for (long t = 0; t < 2 * (warm_up + exchanges); t += 2) {
+    wait_for(t);
+    if (t == 2 * warm_up) start = std::chrono::steady_clock::now();
+    turn.store(t + 1, std::memory_order_release);
+  }
+  wait_for(2 * (warm_up + exchanges));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  other.join();
+  return 1e9 * seconds / static_cast<double>(exchanges);
+}
+
 // Longer than libgomp's default spin after a parallel region (300,000 turns of a pause loop):
 // after 20 ms the copy on the first CPU ran as fast as one thread alone there (182 and 223 us a
 // step, against 176 and 223).
@@ -273,7 +306,8 @@ constexpr std::chrono::milliseconds team_falls_asleep{20};
 // - where the steps' time goes: medians of the phases each block's thread times
 //   (BlockPhaseSeconds), in microseconds a step, one thread on the first CPU. "rest" is the
 //   step outside the slowest pair loop and the slowest finishing: the serial parts, and the
-//   team's start, barrier and end.
+//   team's start, barrier and end;
+// - line_round_trip_ns: a cache line's trip between the two CPUs and back (line_round_trip_ns).
 void BM_TwoThreadsOverOne(benchmark::State& state) {
 #ifdef _OPENMP
   const std::vector<int> cpus = two_cpus();
@@ -327,6 +361,7 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
     const double one_step_1 = alone_on(1, burst).first;
     const auto [two_step, two] = burst_on(on_two, 2, burst);
     const std::array<double, 2> copy_step = copies_at_once(burst);
+    rounds["line_round_trip_ns"].push_back(line_round_trip_ns(cpus, 2000));
     if (one.size() != 1 || two.size() != 2) {
       state.SkipWithError("expected one block on one thread and two on two");
       return;
