@@ -23,7 +23,6 @@
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
-#include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
 
@@ -135,24 +134,8 @@ constexpr long settling_steps = 4000;
 System tiled_packing(int tiles) {
   static std::map<int, System> settled;
   if (const auto found = settled.find(tiles); found != settled.end()) return found->second;
-  const System& one = dense_packing();
-  System s;
-  s.model = one.model;
-  s.damping = one.damping;
-  s.time_step = one.time_step;
-  s.neighbours.set_skin(one.neighbours.skin());
-  const Box& box = one.walls.box;
-  for (int a = 0; a < tiles; ++a)
-    for (int b = 0; b < tiles; ++b)
-      for (int c = 0; c < tiles; ++c) {
-        const Vec3 shift{a * box.length(0), b * box.length(1), c * box.length(2)};
-        for (std::size_t i = 0; i < one.particles.size(); ++i)
-          s.particles.add_sphere(one.particles.position[i] + shift, one.particles.radius[i], 2650.0);
-      }
-  s.walls.box = {box.lower, box.lower + Vec3{tiles * box.length(0), tiles * box.length(1), tiles * box.length(2)}};
   // Numbered along one Morton curve over the whole box, as a sample read from a file is.
-  renumber(s.particles, morton_order(s.particles, s.walls.box, paper_generation().diameter_max));
-  s.prepare();
+  System s = tiled_sample(dense_packing(), tiles, 2650.0, paper_generation().diameter_max);
   if (tiles > 1) {
     const std::array<AxisControl, 3> hold = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                              AxisControl{WallControl::stress, 1e6, 0, 0},

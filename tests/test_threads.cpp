@@ -78,22 +78,7 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
 // and on two, with the same bits. The tiles' seams are not in equilibrium: 60 steps are enough
 // to move every sphere without letting the seams' overlaps grow.
 TEST(ThreadCount, LargeSampleAgreesOnOneAndTwoThreads) {
-  const System tile = dense_sample(laws::FrictionLawKind::rate_process);
-  System start;
-  start.model = tile.model;
-  start.time_step = tile.time_step;
-  start.neighbours.set_skin(tile.neighbours.skin());
-  const Box& box = tile.walls.box;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) {
-        const Vec3 shift{a * box.length(0), b * box.length(1), c * box.length(2)};
-        for (std::size_t i = 0; i < tile.particles.size(); ++i)
-          start.particles.add_sphere(tile.particles.position[i] + shift, tile.particles.radius[i], 2650.0);
-      }
-  start.walls.box = {box.lower, box.lower + 2.0 * (box.upper - box.lower)};
-  renumber(start.particles, morton_order(start.particles, start.walls.box, 2e-3));
-  start.prepare();
+  const System start = tiled_sample(dense_sample(laws::FrictionLawKind::rate_process), 2, 2650.0, 2e-3);
   ASSERT_GE(start.particles.size(), 16384u);  // forces.cpp's prefetch_from_spheres
   const System one = compress(start, 1, 60);
   const System two = compress(start, 2, 60);

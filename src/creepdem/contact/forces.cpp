@@ -78,8 +78,9 @@ constexpr std::uint32_t history_prefetch_distance = 128;
 constexpr std::size_t prefetch_from_spheres = 16384;
 // The cross pairs' histories are fetched this many cross pairs ahead, at any size: they lie among
 // the other thread's rows, whose histories it has just written, and a line comes over from its
-// core in ~220 ns. With the fetches, at 3421 spheres on two threads, the cross pairs took 8.4-8.9
-// us a step against 16-31 without (session 18). Their row spheres are read from the copies
+// core in ~95-225 ns. At 3421 spheres on two threads, in a phase with the cores far apart, the
+// cross pairs took 8.4-8.9 us a step with the fetches against 16-31 without (session 18; with
+// the cores near, both read 8-9 us). Their row spheres are read from the copies
 // (PairContributions::ghost_*), in order.
 constexpr std::uint32_t cross_prefetch_distance = 16;
 

@@ -105,4 +105,24 @@ void grow_to_full_size(System& system, const GenerationSettings& s, const std::v
   system.step_count = 0;
 }
 
+System tiled_sample(const System& one, int tiles, double density, double cell) {
+  System s;
+  s.model = one.model;
+  s.damping = one.damping;
+  s.time_step = one.time_step;
+  s.neighbours.set_skin(one.neighbours.skin());
+  const Box& box = one.walls.box;
+  for (int a = 0; a < tiles; ++a)
+    for (int b = 0; b < tiles; ++b)
+      for (int c = 0; c < tiles; ++c) {
+        const Vec3 shift{a * box.length(0), b * box.length(1), c * box.length(2)};
+        for (std::size_t i = 0; i < one.particles.size(); ++i)
+          s.particles.add_sphere(one.particles.position[i] + shift, one.particles.radius[i], density);
+      }
+  s.walls.box = {box.lower, box.lower + Vec3{tiles * box.length(0), tiles * box.length(1), tiles * box.length(2)}};
+  renumber(s.particles, morton_order(s.particles, s.walls.box, cell));
+  s.prepare();
+  return s;
+}
+
 }  // namespace creepdem

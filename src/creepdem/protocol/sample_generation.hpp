@@ -32,4 +32,10 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& sett
 // sample rest for settle_steps. Friction is growth_friction_coefficient meanwhile.
 void grow_to_full_size(System& system, const GenerationSettings& settings, const std::vector<double>& full_radii);
 
+// A larger sample from one: `tiles`^3 copies of `one`'s spheres at rest (solids of `density`),
+// copy (a, b, c) shifted by a, b and c of its box's lengths along x, y and z, inside walls
+// around them all, numbered along a Morton curve of cells `cell` (m) and prepared. The contact
+// model, damping, time step and skin are `one`'s. The tiles' seams are not in equilibrium.
+System tiled_sample(const System& one, int tiles, double density, double cell);
+
 }  // namespace creepdem
