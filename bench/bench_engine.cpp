@@ -170,6 +170,31 @@ BENCHMARK(BM_Growth)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 
+// The machine's side of growth: one read-modify-write pass over as many bytes as the engine
+// holds for the packing tiled n x n x n (`System::memory_bytes`, lists built, not settled),
+// once a "step". It is the least memory traffic a step can cause when every sphere and contact
+// changes every step; the pass's cost a sphere at each size, beside BM_Growth's, shows which
+// part of the growth the memory hierarchy alone would cause (docs/performance.md, session 19).
+void BM_StateStream(benchmark::State& state) {
+  const System s = tiled_sample(dense_packing(), static_cast<int>(state.range(0)), 2650.0,
+                                paper_generation().diameter_max);
+  const std::size_t spheres = s.particles.size();
+  std::vector<double> bytes_held(s.memory_bytes() / sizeof(double), 1.0);
+  for (auto _ : state) {
+    for (double& x : bytes_held) x = x * 0.999999 + 1e-9;
+    benchmark::DoNotOptimize(bytes_held.data());
+    benchmark::ClobberMemory();
+  }
+  const double bytes = static_cast<double>(bytes_held.size() * sizeof(double));
+  state.counters["spheres"] = static_cast<double>(spheres);
+  state.counters["bytes_per_sphere"] = bytes / static_cast<double>(spheres);
+  // Read and written once each: twice the bytes held move a pass.
+  state.counters["bytes_moved_per_s"] = benchmark::Counter(2.0 * bytes, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["sphere_passes_per_s"] =
+      benchmark::Counter(static_cast<double>(spheres), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_StateStream)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
 // The slider's friction step alone, over the contacts of the platen-compression packing
 // (their normal forces and mobilised friction after 200 steps), in lanes of
 // laws::contact_lanes as the force loop calls it. Reports nanoseconds per contact.
