@@ -10,10 +10,12 @@ add_library(creepdem
   creepdem/walls/servo.cpp
   creepdem/integrate/integrator.cpp
   creepdem/simulation/system.cpp
+  creepdem/simulation/system_state.cpp
   creepdem/measure/measurements.cpp
   creepdem/protocol/sample_generation.cpp
   creepdem/protocol/stage.cpp
   creepdem/protocol/run.cpp
+  creepdem/protocol/checkpoint.cpp
   creepdem/io/parameters.cpp
   creepdem/io/scenario.cpp
   creepdem/io/atomic_file.cpp

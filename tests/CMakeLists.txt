@@ -18,6 +18,7 @@ add_executable(creepdem_tests
   test_creep_rate.cpp
   test_spatial_order.cpp
   test_lane_copy.cpp
+  test_checkpoint.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -48,6 +49,31 @@ TEST(CliRuns, SameSeedSameOutputBitForBit) {
   EXPECT_NE(read(a / "timeseries.csv").find("time_s,time_in_stage_s,step,axial_strain"), std::string::npos);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// --stop-after ends a run at a checkpoint with exit code 75 (EX_TEMPFAIL: try again), and
+// --resume goes on from it: the same files as one run that never stopped.
+TEST(CliRuns, StopAfterAndResumeGiveTheUninterruptedFiles) {
+  const fs::path dir = scratch("creepdem_run_resume");
+  fs::create_directories(dir);
+  std::string scenario = read(small_example);
+  const std::string every = "every_steps = 200";
+  ASSERT_NE(scenario.find(every), std::string::npos);
+  scenario.replace(scenario.find(every), every.size(), every + "\ncheckpoint_every_steps = 2000");
+  std::ofstream(dir / "scenario.toml") << scenario;
+  const std::string file = (dir / "scenario.toml").string();
+  ASSERT_EQ(run_cli("run " + file + " --out " + (dir / "whole").string()), 0);
+  const std::string pieces = (dir / "pieces").string();
+  int status = run_cli("run " + file + " --out " + pieces + " --stop-after 0");
+  int stops = 0;
+  for (; WIFEXITED(status) && WEXITSTATUS(status) == 75 && stops < 20; ++stops)
+    status = run_cli("run " + file + " --out " + pieces + " --resume --stop-after 0");
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_GE(stops, 2);  // its 7400 steps hold three checkpoints
+  for (const char* name : {"timeseries.csv", "stages.csv", "final_state.csv", "final_contacts.csv", "creep_rates.csv"})
+    EXPECT_EQ(read(dir / "whole" / name), read(fs::path(pieces) / name)) << name;
+  EXPECT_NE(run_cli("run " + file + " --out " + pieces + " --resume 2> /dev/null"), 0);  // finished: nothing to resume
+  fs::remove_all(dir);
 }
 
 TEST(CliRuns, FinalStateLoadsIntoALaterRun) {

@@ -33,7 +33,7 @@ SmallRun run_small(const std::string& name, std::optional<long> seed = std::null
   const std::string tag = name + (seed ? "_seed" + std::to_string(*seed) : "") + "_" + std::to_string(getpid());
   const fs::path out = fs::temp_directory_path() / ("creepdem_" + tag);
   std::ostringstream log;
-  auto stages = run_scenario(scenario, out, log);
+  auto stages = run_scenario(scenario, out, log).stages;
   return {std::move(stages), testing::CsvTable(out / "timeseries.csv"), out};
 }
 

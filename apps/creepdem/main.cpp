@@ -27,6 +27,15 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-j", threads,
                   "OpenMP threads (default: OMP_NUM_THREADS, else 1); results do not depend on it")
       ->check(CLI::Range(1, 1024));
+  creepdem::RunOptions run_options;
+  run->add_flag("--resume", run_options.resume,
+                "Go on from the checkpoint in the output folder (same scenario): the outputs are those of a run "
+                "that never stopped");
+  double stop_after = 0.0;
+  auto* stop_option =
+      run->add_option("--stop-after", stop_after,
+                      "Stop at the first checkpoint after this many seconds of wall time (exit code 75), to resume later")
+          ->check(CLI::NonNegativeNumber);
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
 
@@ -54,7 +63,9 @@ int main(int argc, char** argv) {
         scenario_file.empty()
             ? creepdem::io::parse_scenario(creepdem::io::default_scenario_text(), "built-in default", ".")
             : creepdem::io::load_scenario(scenario_file);
-    creepdem::run_scenario(scenario, output_directory, std::cout);
+    if (*stop_option) run_options.stop_after_seconds = stop_after;
+    if (!creepdem::run_scenario(scenario, output_directory, std::cout, run_options).finished)
+      return 75;  // EX_TEMPFAIL: stopped on purpose, to be resumed
     fmt::print("results in {}\n", output_directory);
   } catch (const creepdem::io::ScenarioError& e) {
     fmt::print(stderr, "creepdem: invalid scenario: {}\n", e.what());

@@ -27,6 +27,15 @@ bool LogTimeRate::add(double time, double strain) {
   return true;
 }
 
+void LogTimeRate::restore(const State& s) {
+  next_end_ = s.next_end;
+  window_start_time_ = s.window_start_time;
+  window_start_strain_ = s.window_start_strain;
+  started_ = s.started;
+  minimum_rate_ = s.minimum_rate;
+  samples_ = s.samples;
+}
+
 bool LogTimeRate::accelerating(double factor) const {
   const std::size_t n = samples_.size();
   if (n < 3 || !(minimum_rate_ > 0.0)) return false;

@@ -28,6 +28,17 @@ class LogTimeRate {
   // windows in a row: accelerating (tertiary) creep.
   bool accelerating(double factor) const;
 
+  // Everything it has gathered, to go on from later exactly (checkpoints).
+  struct State {
+    double next_end = 0.0;
+    double window_start_time = 0.0, window_start_strain = 0.0;
+    bool started = false;
+    double minimum_rate = 0.0;
+    std::vector<RateSample> samples;
+  };
+  State state() const { return {next_end_, window_start_time_, window_start_strain_, started_, minimum_rate_, samples_}; }
+  void restore(const State& s);
+
  private:
   double ratio_;
   double next_end_;

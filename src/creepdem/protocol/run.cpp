@@ -125,21 +125,24 @@ class RunLog {
     kept_ += text;
   }
   const std::string& text() const { return kept_; }
+  // Takes up a log written before a checkpoint, without printing it again.
+  void continue_from(std::string text) { kept_ = std::move(text); }
 
  private:
   std::ostream& out_;
   std::string kept_;
 };
 
+// `steps_timed`: the steps `wall_seconds` covers (fewer than the stage's where it was resumed).
 std::string stage_summary(std::size_t k, const StageSettings& stage, const StageOutcome& outcome, double wall_seconds,
-                          std::size_t spheres) {
+                          long steps_timed, std::size_t spheres) {
   const Measurement& m = outcome.last;
   return fmt::format(
       "stage {} '{}': {} after {:.6g} s ({} steps, {:.1f} s wall, {:.3g} particle-steps/s); "
       "sigma = ({:.6g}, {:.6g}, {:.6g}) Pa, p = {:.6g} Pa, q = {:.6g} Pa, e1 = {:.5g}, ev = {:.5g}, "
       "porosity {:.4f}, Z = {:.3f}\n",
       k, stage.name, to_string(outcome.end), outcome.duration, outcome.steps, wall_seconds,
-      static_cast<double>(outcome.steps) * static_cast<double>(spheres) / std::max(wall_seconds, 1e-9), m.wall_stress.x,
+      static_cast<double>(steps_timed) * static_cast<double>(spheres) / std::max(wall_seconds, 1e-9), m.wall_stress.x,
       m.wall_stress.y, m.wall_stress.z, m.mean_stress, m.deviator_stress, m.axial_strain, m.volumetric_strain,
       m.porosity, m.coordination_number);
 }
@@ -169,43 +172,123 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 }  // namespace
 
-std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory,
-                                      std::ostream& out) {
+namespace {
+
+// The first line where two scenario texts differ, for the error of a resume that does not match.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream in_a(a), in_b(b);
+  std::string line_a, line_b;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(in_a, line_a));
+    const bool more_b = static_cast<bool>(std::getline(in_b, line_b));
+    if (!more_a && !more_b) return "none";
+    if (!more_a || !more_b || line_a != line_b)
+      return fmt::format("line {}: '{}' against '{}'", line, more_a ? line_a : "(end)", more_b ? line_b : "(end)");
+  }
+}
+
+// The system and what the run had done, from the checkpoint in `output_directory`.
+System resumed_system(const io::Scenario& scenario, const std::string& scenario_toml,
+                      const std::filesystem::path& output_directory, RunProgress& saved) {
+  System system;
+  system.model = contact_model_from(scenario.global);
+  read_checkpoint(checkpoint_path(output_directory), saved, system);
+  if (saved.scenario_toml != scenario_toml)
+    throw std::runtime_error(fmt::format(
+        "cannot resume in '{}': its checkpoint is of another scenario (resolved, first difference at {}); "
+        "resume with the scenario it was started with",
+        output_directory.string(), first_difference(saved.scenario_toml, scenario_toml)));
+  if (saved.stage >= scenario.stages.size())
+    throw std::runtime_error(fmt::format("checkpoint in '{}': stage {} of {}", output_directory.string(), saved.stage,
+                                         scenario.stages.size()));
+  return system;
+}
+
+}  // namespace
+
+RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory, std::ostream& out,
+                       const RunOptions& options) {
   const io::ParameterSet& g = scenario.global;
+  const long checkpoint_every = g.integer("output.checkpoint_every_steps");
+  if (options.stop_after_seconds && checkpoint_every == 0)
+    throw std::runtime_error("stopping after a wall time needs checkpoints: output.checkpoint_every_steps is 0");
   RunLog log(out);
-  std::ostringstream setup;
-  System system = make_system(scenario, setup);
-  log.write(setup.str());
-  std::filesystem::create_directories(output_directory);
-  io::write_file_atomically(output_directory / "config.toml", io::resolved_scenario_toml(scenario));
+  const std::string scenario_toml = io::resolved_scenario_toml(scenario);
+  RunProgress saved;
+  System system;
+  if (options.resume) {
+    system = resumed_system(scenario, scenario_toml, output_directory, saved);
+    log.continue_from(saved.log);
+    log.write(fmt::format("resumed from {} in stage {} '{}' after {} of its steps, t = {:.6g} s\n",
+                          checkpoint_path(output_directory).string(), saved.stage,
+                          StageSettings::from(scenario.stages[saved.stage]).name, saved.within_stage.step, system.time));
+  } else {
+    std::ostringstream setup;
+    system = make_system(scenario, setup);
+    log.write(setup.str());
+    std::filesystem::create_directories(output_directory);
+    io::write_file_atomically(output_directory / "config.toml", scenario_toml);
+  }
 
   ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
-  StrainReference reference = StrainReference::of(system.walls.box);
+  StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);
   io::Progress progress(g.text("output.progress"));
+  // Each file's text so far is kept too, for the checkpoints.
   io::AtomicFile timeseries(output_directory / "timeseries.csv");
-  timeseries.write(io::timeseries_header());
   io::AtomicFile rates(output_directory / "creep_rates.csv");
-  rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
+  std::string timeseries_text, rates_text;
+  const auto add_to = [](io::AtomicFile& file, std::string& kept, std::string_view text) {
+    file.write(text);
+    kept += text;
+  };
+  add_to(timeseries, timeseries_text, options.resume ? saved.timeseries : io::timeseries_header());
+  add_to(rates, rates_text,
+         options.resume ? saved.creep_rates : "stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
 
-  std::vector<StageReport> reports;
-  for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+  std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
+  const auto run_started = std::chrono::steady_clock::now();
+  for (std::size_t k = options.resume ? saved.stage : 0; k < scenario.stages.size(); ++k) {
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
-    io::RowContext row{static_cast<int>(k), system.time, g.real("output.reference_pressure"), 0.0};
-    std::optional<Measurement> previous;
+    const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
+    io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system.time,
+                       g.real("output.reference_pressure"), 0.0};
+    std::optional<Measurement> previous = resume_from ? saved.previous_row : std::nullopt;
     Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
                       [&](const Measurement& m) {
                         row.axial_strain_rate = previous && m.time > previous->time
                                                     ? (m.axial_strain - previous->axial_strain) / (m.time - previous->time)
                                                     : 0.0;
-                        timeseries.write(io::timeseries_row(m, row));
+                        add_to(timeseries, timeseries_text, io::timeseries_row(m, row));
                         previous = m;
                       }};
+    const CheckpointHook checkpoints{checkpoint_every, [&](const StageProgress& now) {
+                                       write_checkpoint(checkpoint_path(output_directory),
+                                                        {scenario_toml, k, now, reference, previous, reports,
+                                                         timeseries_text, rates_text, log.text()},
+                                                        system);
+                                       const double ran = std::chrono::duration<double>(
+                                                              std::chrono::steady_clock::now() - run_started)
+                                                              .count();
+                                       return !(options.stop_after_seconds && ran >= *options.stop_after_seconds);
+                                     }};
     const auto started = std::chrono::steady_clock::now();
     const std::vector<BlockPhaseSeconds> phases_before = system.pair_scratch.phase_seconds;
     const laws::RateProcessInputs rate_before = system.model.rate_inputs;
-    const StageOutcome outcome = run_stage(system, stage, servo, reference, recorder, progress);
+    const std::optional<StageOutcome> ran =
+        run_stage(system, stage, servo, reference, recorder, progress, checkpoints, resume_from);
+    if (!ran) {
+      log.write(fmt::format("stopped in stage {} '{}' at t = {:.6g} s, after {:.1f} s of wall time, with a checkpoint "
+                            "in {}: go on with `creepdem run SCENARIO --out {} --resume`\n",
+                            k, stage.name, system.time, std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count(),
+                            checkpoint_path(output_directory).string(), output_directory.string()));
+      io::write_file_atomically(output_directory / "run.log", log.text());
+      return {reports, false};
+    }
+    const StageOutcome& outcome = *ran;
+    // A resumed stage set its rate process before the checkpoint: said again here.
+    const bool rate_set_here = resume_from && (stage.temperature || stage.activation_energy);
     if (system.model.friction != laws::FrictionLawKind::coulomb &&
-        (rate_before.temperature != system.model.rate_inputs.temperature ||
+        (rate_set_here || rate_before.temperature != system.model.rate_inputs.temperature ||
          rate_before.activation_energy != system.model.rate_inputs.activation_energy)) {
       std::ostringstream changed;
       fmt::print(changed, "stage {} '{}' set the rate process: ", k, stage.name);
@@ -214,9 +297,11 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
     }
     timeseries.flush();
     for (const analysis::RateSample& r : outcome.rates)
-      rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
+      add_to(rates, rates_text,
+             fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    log.write(stage_summary(k, stage, outcome, wall, system.particles.size()));
+    const long steps_timed = outcome.steps - (resume_from ? resume_from->step : 0);
+    log.write(stage_summary(k, stage, outcome, wall, steps_timed, system.particles.size()));
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
@@ -239,7 +324,10 @@ std::vector<StageReport> run_scenario(const io::Scenario& scenario, const std::f
     io::write_sphere_file(output_directory / "final_state.csv", system.particles, system.walls.box);
   if (g.boolean("output.final_contacts")) io::write_contact_file(output_directory / "final_contacts.csv", system);
   io::write_file_atomically(output_directory / "run.log", log.text());
-  return reports;
+  // Ended: a checkpoint left behind would only invite resuming a finished run.
+  std::error_code ignored;
+  std::filesystem::remove(checkpoint_path(output_directory), ignored);
+  return {reports, true};
 }
 
 }  // namespace creepdem

@@ -90,31 +90,48 @@ void run_controlled_steps(System& system, const std::array<AxisControl, 3>& cont
   }
 }
 
-StageOutcome run_stage(System& system, const StageSettings& requested, const ServoSettings& servo,
-                       StrainReference& reference, const Recorder& recorder, io::Progress& progress) {
-  if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
-  if (requested.temperature) system.model.rate_inputs.temperature = *requested.temperature;
-  if (requested.activation_energy) system.model.rate_inputs.activation_energy = *requested.activation_energy;
+std::optional<StageOutcome> run_stage(System& system, const StageSettings& requested, const ServoSettings& servo,
+                                      StrainReference& reference, const Recorder& recorder, io::Progress& progress,
+                                      const CheckpointHook& checkpoints, const StageProgress* resume) {
   const auto take_measurement = [&] { return measure(system, reference, recorder.settings); };
-
   StageOutcome outcome;
-  outcome.first = take_measurement();
   StageSettings stage = requested;
-  // Holding the stresses of the start: the targets are what the walls carry now.
-  if (stage.hold_lateral_stress) stage.controls[0].target_stress = outcome.first.wall_stress.x;
-  if (stage.hold_lateral_stress) stage.controls[1].target_stress = outcome.first.wall_stress.y;
-  if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
-
-  const double start_time = system.time;
   analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade);
-  rate.add(0.0, outcome.first.axial_strain);
-  progress.start_stage(stage.name, stage.max_duration);
-  recorder.sink(outcome.first);
+  double start_time = system.time;
+  long step = 0;
+  if (resume) {
+    outcome.first = resume->first;
+    outcome.steps = step = resume->step;
+    start_time = resume->start_time;
+    for (int axis = 0; axis < 3; ++axis) stage.controls[axis].target_stress = resume->target_stress[axis];
+    rate.restore(resume->rate);
+    progress.start_stage(stage.name, stage.max_duration);
+  } else {
+    if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
+    if (requested.temperature) system.model.rate_inputs.temperature = *requested.temperature;
+    if (requested.activation_energy) system.model.rate_inputs.activation_energy = *requested.activation_energy;
+    outcome.first = take_measurement();
+    // Holding the stresses of the start: the targets are what the walls carry now.
+    if (stage.hold_lateral_stress) stage.controls[0].target_stress = outcome.first.wall_stress.x;
+    if (stage.hold_lateral_stress) stage.controls[1].target_stress = outcome.first.wall_stress.y;
+    if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
+    rate.add(0.0, outcome.first.axial_strain);
+    progress.start_stage(stage.name, stage.max_duration);
+    recorder.sink(outcome.first);
+  }
+  const auto progress_now = [&] {
+    return StageProgress{step,
+                         start_time,
+                         {stage.controls[0].target_stress, stage.controls[1].target_stress, stage.controls[2].target_stress},
+                         outcome.first,
+                         rate.state()};
+  };
   // A stage ends at the step boundary that first reaches its duration (small slack for round-off).
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
   bool stopped = false;
-  const auto next_multiple = [](long step, long every) { return (step / every + 1) * every; };
-  for (long step = 0; step < steps_for_duration && !stopped;) {
+  const auto next_multiple = [](long at, long every) { return (at / every + 1) * every; };
+  long last_checkpoint = step;
+  while (step < steps_for_duration && !stopped) {
     // Up to the next step whose end is looked at, the steps run without a look in between.
     const long next_looked_at = std::min({next_multiple(step, recorder.every_steps),
                                           next_multiple(step, check_every_steps), steps_for_duration});
@@ -139,6 +156,17 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
       }
     }
     if (output_due || stopped) recorder.sink(m);
+    // Saved after the row it wrote, and only where the stage goes on: a resumed stage starts
+    // with its next step.
+    const bool checkpoint_due = check_due && !stopped && step < steps_for_duration && checkpoints.every_steps > 0 &&
+                                step / checkpoints.every_steps > last_checkpoint / checkpoints.every_steps;
+    if (checkpoint_due) {
+      last_checkpoint = step;
+      if (!checkpoints.save(progress_now())) {
+        progress.finish_stage();
+        return std::nullopt;
+      }
+    }
   }
   if (!stopped) {
     outcome.last = take_measurement();
@@ -148,6 +176,11 @@ StageOutcome run_stage(System& system, const StageSettings& requested, const Ser
   outcome.rates = rate.samples();
   progress.finish_stage();
   return outcome;
+}
+
+StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
+                       StrainReference& reference, const Recorder& recorder, io::Progress& progress) {
+  return *run_stage(system, stage, servo, reference, recorder, progress, CheckpointHook{});
 }
 
 }  // namespace creepdem

@@ -65,9 +65,34 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage);
 void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
                           long steps, double start_time);
 
+// Where a stage stands at one of its checks: with the system's state, enough to go on from
+// there as if it had never stopped (checkpoints).
+struct StageProgress {
+  long step = 0;                          // steps taken in the stage
+  double start_time = 0.0;                // s, the system's time when the stage began
+  std::array<double, 3> target_stress{};  // Pa, per axis, as the stage began (held stresses fixed then)
+  Measurement first;                      // the stage's first measurement
+  analysis::LogTimeRate::State rate;      // its windowed axial strain rate so far
+};
+
+// At the first check on or after every `every_steps` steps of a stage (0: never), the stage
+// hands its progress to `save`, which returns false to end the run there (resumed later).
+struct CheckpointHook {
+  long every_steps = 0;
+  std::function<bool(const StageProgress&)> save;
+};
+
 // Runs one stage, handing a measurement to the recorder's sink every every_steps and at both
 // ends. `reference` is reset at the start when the stage asks for zero_strain; temperature
-// and activation energy, when the stage sets them, stay set for the stages after it.
+// and activation energy, when the stage sets them, stay set for the stages after it. With
+// `resume`, the stage goes on from that progress (the system, `reference` and the recorder's
+// rows restored by the caller) and begins nothing anew. Returns no outcome where the hook's
+// save ended the run.
+std::optional<StageOutcome> run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
+                                      StrainReference& reference, const Recorder& recorder, io::Progress& progress,
+                                      const CheckpointHook& checkpoints, const StageProgress* resume = nullptr);
+
+// The same without checkpoints: always returns the stage's outcome.
 StageOutcome run_stage(System& system, const StageSettings& stage, const ServoSettings& servo,
                        StrainReference& reference, const Recorder& recorder, io::Progress& progress);
 

@@ -1,0 +1,142 @@
+#include "creepdem/protocol/checkpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "creepdem/io/atomic_file.hpp"
+#include "creepdem/io/binary_stream.hpp"
+#include "creepdem/simulation/system_state.hpp"
+
+namespace creepdem {
+namespace {
+
+constexpr std::string_view magic = "creepdem checkpoint\n";
+constexpr std::uint32_t format_version = 1;
+
+// The layout the raw records assume: a file from a machine or build that differs here is refused.
+struct Layout {
+  std::uint32_t version = format_version;
+  std::uint32_t little_endian = std::endian::native == std::endian::little;
+  std::uint32_t sizes[6] = {sizeof(double), sizeof(long), sizeof(Vec3), sizeof(ContactState), sizeof(Measurement),
+                            sizeof(Walls)};
+  bool operator==(const Layout&) const = default;
+};
+
+static_assert(io::BinaryRecord<Measurement> && io::BinaryRecord<StrainReference> &&
+              io::BinaryRecord<analysis::RateSample>);
+
+void write_outcome(io::BinaryWriter& out, const StageReport& report) {
+  out.text(report.name);
+  out.value(report.outcome.end);
+  out.value(report.outcome.first);
+  out.value(report.outcome.last);
+  out.value(report.outcome.steps);
+  out.value(report.outcome.duration);
+  out.vector(report.outcome.rates);
+}
+
+StageReport read_outcome(io::BinaryReader& in) {
+  StageReport r;
+  r.name = in.text("stage name");
+  r.outcome.end = in.value<StageEnd>("stage end");
+  r.outcome.first = in.value<Measurement>("stage's first measurement");
+  r.outcome.last = in.value<Measurement>("stage's last measurement");
+  r.outcome.steps = in.value<long>("stage steps");
+  r.outcome.duration = in.value<double>("stage duration");
+  r.outcome.rates = in.vector<analysis::RateSample>("stage creep rates");
+  return r;
+}
+
+void write_stage_progress(io::BinaryWriter& out, const StageProgress& p) {
+  out.value(p.step);
+  out.value(p.start_time);
+  out.value(p.target_stress);
+  out.value(p.first);
+  out.value(p.rate.next_end);
+  out.value(p.rate.window_start_time);
+  out.value(p.rate.window_start_strain);
+  out.value(p.rate.started);
+  out.value(p.rate.minimum_rate);
+  out.vector(p.rate.samples);
+}
+
+StageProgress read_stage_progress(io::BinaryReader& in) {
+  StageProgress p;
+  p.step = in.value<long>("stage step");
+  p.start_time = in.value<double>("stage start time");
+  p.target_stress = in.value<std::array<double, 3>>("stage targets");
+  p.first = in.value<Measurement>("stage's first measurement");
+  p.rate.next_end = in.value<double>("creep rate window end");
+  p.rate.window_start_time = in.value<double>("creep rate window start");
+  p.rate.window_start_strain = in.value<double>("creep rate window strain");
+  p.rate.started = in.value<bool>("creep rate started");
+  p.rate.minimum_rate = in.value<double>("creep rate minimum");
+  p.rate.samples = in.vector<analysis::RateSample>("creep rate samples");
+  return p;
+}
+
+}  // namespace
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& output_directory) {
+  return output_directory / "checkpoint.bin";
+}
+
+void write_checkpoint(const std::filesystem::path& file, const RunProgress& run, const System& system) {
+  io::BinaryWriter out;
+  out.text(magic);
+  out.value(Layout{});
+  out.text(run.scenario_toml);
+  out.value(static_cast<std::uint64_t>(run.stage));
+  write_stage_progress(out, run.within_stage);
+  out.value(run.reference);
+  out.value(run.previous_row.has_value());
+  out.value(run.previous_row.value_or(Measurement{}));
+  out.value(static_cast<std::uint64_t>(run.finished.size()));
+  for (const StageReport& r : run.finished) write_outcome(out, r);
+  out.text(run.timeseries);
+  out.text(run.creep_rates);
+  out.text(run.log);
+  write_system_state(out, system);
+  io::write_file_atomically(file, out.bytes());
+}
+
+void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream)
+    throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from (a run writes one every "
+                                         "output.checkpoint_every_steps steps, and removes it when it ends)",
+                                         file.string()));
+  std::ostringstream whole;
+  whole << stream.rdbuf();
+  const std::string bytes = whole.str();
+  io::BinaryReader in(bytes, file.string());
+  if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
+  if (const Layout found = in.value<Layout>("its layout"); !(found == Layout{}))
+    throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
+                                         "kind of machine (format {}, this build reads {})",
+                                         file.string(), found.version, format_version));
+  run.scenario_toml = in.text("scenario");
+  run.stage = static_cast<std::size_t>(in.value<std::uint64_t>("stage"));
+  run.within_stage = read_stage_progress(in);
+  run.reference = in.value<StrainReference>("strain reference");
+  const bool has_previous = in.value<bool>("previous row flag");
+  const auto previous = in.value<Measurement>("previous row");
+  run.previous_row = has_previous ? std::optional<Measurement>(previous) : std::nullopt;
+  const auto finished = in.value<std::uint64_t>("finished stages");
+  if (finished != run.stage)
+    throw std::runtime_error(
+        fmt::format("checkpoint '{}': {} stages finished before stage {}", file.string(), finished, run.stage));
+  run.finished.clear();
+  for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in));
+  run.timeseries = in.text("timeseries");
+  run.creep_rates = in.text("creep rates");
+  run.log = in.text("run log");
+  read_system_state(in, system);
+  if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));
+}
+
+}  // namespace creepdem

@@ -1,0 +1,43 @@
+#pragma once
+// A run's checkpoint: everything needed to go on with a scenario from one of its stages'
+// checks as if it had never stopped (the brief's "a resumed run equals an uninterrupted one").
+// One binary file, written whole or not at all, for the machine that wrote it.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "creepdem/protocol/stage.hpp"
+#include "creepdem/simulation/system.hpp"
+
+namespace creepdem {
+
+struct StageReport {
+  std::string name;
+  StageOutcome outcome;
+};
+
+// What the run has done and written so far, beside the system's state.
+struct RunProgress {
+  std::string scenario_toml;          // the resolved scenario it ran (config.toml)
+  std::size_t stage = 0;              // the stage under way
+  StageProgress within_stage;         // where that stage stands
+  StrainReference reference;          // what strains are measured from
+  std::optional<Measurement> previous_row;  // the last row written, for the next row's strain rate
+  std::vector<StageReport> finished;  // the stages before
+  std::string timeseries;             // timeseries.csv so far
+  std::string creep_rates;            // creep_rates.csv so far
+  std::string log;                    // run.log so far
+};
+
+// The checkpoint's place in a run folder.
+std::filesystem::path checkpoint_path(const std::filesystem::path& output_directory);
+
+void write_checkpoint(const std::filesystem::path& file, const RunProgress& run, const System& system);
+
+// Reads a checkpoint into `run` and `system` (whose contact model comes from the scenario).
+// Throws std::runtime_error naming the file if it is missing, from another build's format or
+// machine, or damaged.
+void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system);
+
+}  // namespace creepdem

@@ -1,0 +1,144 @@
+#include "creepdem/simulation/system_state.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace creepdem {
+namespace {
+
+static_assert(io::BinaryRecord<Walls> && io::BinaryRecord<laws::RateProcessInputs> && io::BinaryRecord<ContactState>);
+
+// A history worth keeping: a contact that has touched since it was last apart.
+bool has_history(const ContactState& s) { return !(s == ContactState{}); }
+
+void write_particles(io::BinaryWriter& out, const Particles& p) {
+  out.vector(p.position);
+  out.vector(p.velocity);
+  out.vector(p.angular_velocity);
+  out.vector(p.force);
+  out.vector(p.torque);
+  out.vector(p.radius);
+  out.vector(p.mass);
+  out.vector(p.inverse_mass);
+  out.vector(p.inverse_inertia);
+}
+
+Particles read_particles(io::BinaryReader& in) {
+  Particles p;
+  p.position = in.vector<Vec3>("sphere positions");
+  p.velocity = in.vector<Vec3>("sphere velocities");
+  p.angular_velocity = in.vector<Vec3>("sphere spins");
+  p.force = in.vector<Vec3>("sphere forces");
+  p.torque = in.vector<Vec3>("sphere torques");
+  p.radius = in.vector<double>("sphere radii");
+  p.mass = in.vector<double>("sphere masses");
+  p.inverse_mass = in.vector<double>("sphere inverse masses");
+  p.inverse_inertia = in.vector<double>("sphere inverse inertias");
+  const std::size_t n = p.position.size();
+  for (std::size_t size : {p.velocity.size(), p.angular_velocity.size(), p.force.size(), p.torque.size(),
+                           p.radius.size(), p.mass.size(), p.inverse_mass.size(), p.inverse_inertia.size()})
+    if (size != n)
+      throw std::runtime_error(fmt::format("checkpoint '{}': sphere arrays of {} and {} entries", in.source(), n, size));
+  return p;
+}
+
+// Pair histories by their spheres (first, partner): the list they lay in is not saved.
+void write_pair_histories(io::BinaryWriter& out, const NeighbourList& list) {
+  std::vector<std::uint32_t> first, partner;
+  std::vector<ContactState> state;
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    if (!has_history(list.state()[k])) continue;
+    first.push_back(list.first()[k]);
+    partner.push_back(list.partner()[k]);
+    state.push_back(list.state()[k]);
+  }
+  out.vector(first);
+  out.vector(partner);
+  out.vector(state);
+}
+
+void read_pair_histories(io::BinaryReader& in, NeighbourList& list) {
+  const auto first = in.vector<std::uint32_t>("pair histories' first spheres");
+  const auto partner = in.vector<std::uint32_t>("pair histories' partners");
+  const auto state = in.vector<ContactState>("pair histories");
+  if (first.size() != partner.size() || first.size() != state.size())
+    throw std::runtime_error(fmt::format("checkpoint '{}': pair histories of unequal lengths", in.source()));
+  const auto& row_start = list.row_start();
+  const auto& partners = list.partner();
+  for (std::size_t n = 0; n < first.size(); ++n) {
+    const std::uint32_t i = first[n];
+    // A contact with a history touched at its last step, so it is within the list's reach.
+    const bool in_range = i + 1 < row_start.size();
+    const auto begin = partners.begin() + (in_range ? row_start[i] : 0);
+    const auto end = partners.begin() + (in_range ? row_start[i + 1] : 0);
+    const auto found = std::lower_bound(begin, end, partner[n]);
+    if (found == end || *found != partner[n])
+      throw std::runtime_error(fmt::format(
+          "checkpoint '{}': spheres {} and {} have a contact history but are not neighbours", in.source(), i, partner[n]));
+    list.state()[static_cast<std::size_t>(found - partners.begin())] = state[n];
+  }
+}
+
+void write_wall_histories(io::BinaryWriter& out, const WallNeighbours& near_walls) {
+  for (int wall = 0; wall < wall_count; ++wall) {
+    std::vector<std::uint32_t> sphere;
+    std::vector<ContactState> state;
+    for (std::size_t n = 0; n < near_walls.spheres_near(wall).size(); ++n) {
+      if (!has_history(near_walls.states_near(wall)[n])) continue;
+      sphere.push_back(near_walls.spheres_near(wall)[n]);
+      state.push_back(near_walls.states_near(wall)[n]);
+    }
+    out.vector(sphere);
+    out.vector(state);
+  }
+}
+
+void read_wall_histories(io::BinaryReader& in, WallNeighbours& near_walls) {
+  for (int wall = 0; wall < wall_count; ++wall) {
+    const auto sphere = in.vector<std::uint32_t>("wall histories' spheres");
+    const auto state = in.vector<ContactState>("wall histories");
+    if (sphere.size() != state.size())
+      throw std::runtime_error(fmt::format("checkpoint '{}': wall histories of unequal lengths", in.source()));
+    const auto& near = near_walls.spheres_near(wall);
+    for (std::size_t n = 0; n < sphere.size(); ++n) {
+      const auto found = std::lower_bound(near.begin(), near.end(), sphere[n]);
+      if (found == near.end() || *found != sphere[n])
+        throw std::runtime_error(fmt::format("checkpoint '{}': sphere {} has a history with wall {} but is not near it",
+                                             in.source(), sphere[n], wall));
+      near_walls.states_near(wall)[static_cast<std::size_t>(found - near.begin())] = state[n];
+    }
+  }
+}
+
+}  // namespace
+
+void write_system_state(io::BinaryWriter& out, const System& system) {
+  if (system.spheres_ahead()) throw std::logic_error("write_system_state: the spheres are half a step ahead");
+  out.value(system.time);
+  out.value(system.step_count);
+  out.value(system.time_step);
+  out.value(system.damping);
+  out.value(system.neighbours.skin());
+  out.value(system.model.rate_inputs);
+  write_particles(out, system.particles);
+  out.value(system.walls);
+  write_pair_histories(out, system.neighbours);
+  write_wall_histories(out, system.near_walls);
+}
+
+void read_system_state(io::BinaryReader& in, System& system) {
+  system.time = in.value<double>("time");
+  system.step_count = in.value<long>("step count");
+  system.time_step = in.value<double>("time step");
+  system.damping = in.value<double>("damping");
+  system.neighbours.set_skin(in.value<double>("neighbour skin"));
+  system.model.rate_inputs = in.value<laws::RateProcessInputs>("rate-process inputs");
+  system.particles = read_particles(in);
+  system.walls = in.value<Walls>("walls");
+  system.near_walls.clear();
+  system.build_lists();
+  read_pair_histories(in, system.neighbours);
+  read_wall_histories(in, system.near_walls);
+}
+
+}  // namespace creepdem

@@ -1,0 +1,130 @@
+// Checkpoints: a run stopped at its checkpoints and resumed again and again, on one thread or
+// two, ends with the same files, bit for bit, as the run that never stopped; a checkpoint that
+// does not fit the scenario, or is damaged, is refused with what is wrong.
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/run.hpp"
+
+namespace fs = std::filesystem;
+using namespace creepdem;
+
+namespace {
+
+// A small sample through the paper's three stages with the rate-process slider: isotropic
+// compression, a short drained triaxial (a moving platen, servo lateral walls, zero_strain)
+// and creep at the stress reached (held targets, the windowed rate and its failure check).
+// Frictional walls, so that sphere-wall histories matter too. Checkpoints every 1000 steps of
+// a stage: a dozen in all.
+std::string scenario_text(long seed) {
+  return "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = " + std::to_string(seed) +
+         "\ngrowth_steps = 3000\nsettle_steps = 1000\n"
+         "[contact]\nfriction_law = \"rate_process\"\nwall_friction_coefficient = 0.3\n"
+         "[output]\nevery_steps = 300\ncheckpoint_every_steps = 1000\nprogress = \"never\"\n"
+         "[[stage]]\nname = \"isotropic\"\nstop_at_target_stress = true\nmax_duration = 0.1\n"
+         "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\n"
+         "velocity_ramp_time = 0.001\nzero_strain = true\nmax_duration = 0.0015\n"
+         "[[stage]]\nname = \"creep\"\nhold_axial_stress = true\nmax_duration = 0.002\nstop_at_creep_failure = true\n"
+         "temperature = 320\n";
+}
+
+io::Scenario scenario(long seed = 3) { return io::parse_scenario(scenario_text(seed), "checkpoint test", "."); }
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("creepdem_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+const char* const result_files[] = {"config.toml",     "timeseries.csv",     "creep_rates.csv",
+                                    "stages.csv",      "final_state.csv",    "final_contacts.csv"};
+
+}  // namespace
+
+TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
+  const fs::path whole = scratch("whole"), pieces = scratch("pieces");
+  std::ostringstream log;
+  omp_set_num_threads(1);
+  const RunResult uninterrupted = run_scenario(scenario(), whole, log);
+  ASSERT_TRUE(uninterrupted.finished);
+  ASSERT_EQ(uninterrupted.stages.size(), 3u);
+  EXPECT_FALSE(fs::exists(checkpoint_path(whole)));  // removed when the run ended
+
+  // Stopped at every checkpoint (no wall time allowed), resumed on one thread and two in turn.
+  RunOptions options;
+  options.stop_after_seconds = 0.0;
+  int stops = 0;
+  for (RunResult part = run_scenario(scenario(), pieces, log, options); !part.finished; ++stops) {
+    ASSERT_TRUE(fs::exists(checkpoint_path(pieces)));
+    EXPECT_FALSE(fs::exists(pieces / "timeseries.csv"));  // nothing half-written is left
+    options.resume = true;
+    omp_set_num_threads(stops % 2 == 0 ? 2 : 1);
+    part = run_scenario(scenario(), pieces, log, options);
+    ASSERT_LT(stops, 100);
+  }
+  omp_set_num_threads(1);
+  // Every stage holds at least one checkpoint, so each was cut and resumed at least once.
+  EXPECT_GE(stops, 6);
+  for (const char* file : result_files) EXPECT_EQ(read(whole / file), read(pieces / file)) << file;
+  EXPECT_NE(read(pieces / "run.log").find("resumed from"), std::string::npos);
+  EXPECT_FALSE(fs::exists(checkpoint_path(pieces)));
+  fs::remove_all(whole);
+  fs::remove_all(pieces);
+}
+
+namespace {
+
+// A run of `started` in a fresh folder, stopped at its first checkpoint.
+fs::path stopped_at_first_checkpoint(const std::string& name, const io::Scenario& started) {
+  const fs::path dir = scratch(name);
+  std::ostringstream log;
+  RunOptions stop_at_first;
+  stop_at_first.stop_after_seconds = 0.0;
+  EXPECT_FALSE(run_scenario(started, dir, log, stop_at_first).finished);
+  return dir;
+}
+
+// The message of the error that resuming in `dir` with `scenario` throws ("" if none).
+std::string resume_error(const fs::path& dir, const io::Scenario& resumed) {
+  std::ostringstream log;
+  RunOptions resume;
+  resume.resume = true;
+  try {
+    run_scenario(resumed, dir, log, resume);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Checkpoint, RefusesAnotherScenarioNamingTheDifference) {
+  const fs::path dir = stopped_at_first_checkpoint("another", scenario(3));
+  EXPECT_NE(resume_error(dir, scenario(4)).find("'seed = 3' against 'seed = 4'"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {
+  const fs::path dir = stopped_at_first_checkpoint("damaged", scenario());
+  const std::string bytes = read(checkpoint_path(dir));
+  std::ofstream(checkpoint_path(dir), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_NE(resume_error(dir, scenario()).find("damaged at byte"), std::string::npos);
+  fs::remove(checkpoint_path(dir));
+  EXPECT_NE(resume_error(dir, scenario()).find("no checkpoint"), std::string::npos);
+  fs::remove_all(dir);
+}
