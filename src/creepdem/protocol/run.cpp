@@ -174,6 +174,17 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 namespace {
 
+// An output file written as the run goes, whose text so far is kept too, for the checkpoints.
+struct KeptFile {
+  explicit KeptFile(const std::filesystem::path& target) : file(target) {}
+  void write(std::string_view more) {
+    file.write(more);
+    text += more;
+  }
+  io::AtomicFile file;
+  std::string text;
+};
+
 // The first line where two scenario texts differ, for the error of a resume that does not match.
 std::string first_difference(const std::string& a, const std::string& b) {
   std::istringstream in_a(a), in_b(b);
@@ -211,7 +222,9 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   const io::ParameterSet& g = scenario.global;
   const long checkpoint_every = g.integer("output.checkpoint_every_steps");
   if (options.stop_after_seconds && checkpoint_every == 0)
-    throw std::runtime_error("stopping after a wall time needs checkpoints: output.checkpoint_every_steps is 0");
+    throw std::runtime_error(
+        "stopping after a wall time needs a checkpoint to stop at, but output.checkpoint_every_steps = 0; "
+        "set it to a positive number of steps");
   RunLog log(out);
   const std::string scenario_toml = io::resolved_scenario_toml(scenario);
   RunProgress saved;
@@ -233,17 +246,10 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
   StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);
   io::Progress progress(g.text("output.progress"));
-  // Each file's text so far is kept too, for the checkpoints.
-  io::AtomicFile timeseries(output_directory / "timeseries.csv");
-  io::AtomicFile rates(output_directory / "creep_rates.csv");
-  std::string timeseries_text, rates_text;
-  const auto add_to = [](io::AtomicFile& file, std::string& kept, std::string_view text) {
-    file.write(text);
-    kept += text;
-  };
-  add_to(timeseries, timeseries_text, options.resume ? saved.timeseries : io::timeseries_header());
-  add_to(rates, rates_text,
-         options.resume ? saved.creep_rates : "stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
+  KeptFile timeseries(output_directory / "timeseries.csv");
+  KeptFile rates(output_directory / "creep_rates.csv");
+  timeseries.write(options.resume ? saved.timeseries : io::timeseries_header());
+  rates.write(options.resume ? saved.creep_rates : "stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
 
   std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
   const auto run_started = std::chrono::steady_clock::now();
@@ -258,13 +264,13 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                         row.axial_strain_rate = previous && m.time > previous->time
                                                     ? (m.axial_strain - previous->axial_strain) / (m.time - previous->time)
                                                     : 0.0;
-                        add_to(timeseries, timeseries_text, io::timeseries_row(m, row));
+                        timeseries.write(io::timeseries_row(m, row));
                         previous = m;
                       }};
     const CheckpointHook checkpoints{checkpoint_every, [&](const StageProgress& now) {
                                        write_checkpoint(checkpoint_path(output_directory),
                                                         {scenario_toml, k, now, reference, previous, reports,
-                                                         timeseries_text, rates_text, log.text()},
+                                                         timeseries.text, rates.text, log.text()},
                                                         system);
                                        const double ran = std::chrono::duration<double>(
                                                               std::chrono::steady_clock::now() - run_started)
@@ -295,18 +301,17 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
       log_contact_model(system.model, changed);
       log.write(changed.str());
     }
-    timeseries.flush();
+    timeseries.file.flush();
     for (const analysis::RateSample& r : outcome.rates)
-      add_to(rates, rates_text,
-             fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
+      rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const long steps_timed = outcome.steps - (resume_from ? resume_from->step : 0);
     log.write(stage_summary(k, stage, outcome, wall, steps_timed, system.particles.size()));
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
-  timeseries.commit();
-  rates.commit();
+  timeseries.file.commit();
+  rates.file.commit();
 
   io::AtomicFile stages(output_directory / "stages.csv");
   stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
