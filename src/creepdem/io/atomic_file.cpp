@@ -7,7 +7,7 @@
 namespace creepdem::io {
 
 AtomicFile::AtomicFile(std::filesystem::path target)
-    : target_(std::move(target)), partial_(target_.string() + ".part"), stream_(partial_) {
+    : target_(std::move(target)), partial_(target_.string() + ".part"), stream_(partial_, std::ios::binary) {
   if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
 }
 

@@ -6,7 +6,8 @@
 #include <fmt/format.h>
 
 #include <cstdint>
-#include <cstring>
+#include <istream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -18,70 +19,75 @@ namespace creepdem::io {
 template <typename T>
 concept BinaryRecord = std::is_trivially_copyable_v<T>;
 
+// Writes straight into a stream (a checkpoint of 200,000 spheres is ~60 MB: no copy in memory).
 class BinaryWriter {
  public:
+  explicit BinaryWriter(std::ostream& out) : out_(out) {}
   template <BinaryRecord T>
   void value(const T& v) {
-    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    bytes(&v, sizeof(T));
   }
   template <BinaryRecord T>
   void vector(const std::vector<T>& v) {
     value(static_cast<std::uint64_t>(v.size()));
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    bytes(v.data(), v.size() * sizeof(T));
   }
   void text(std::string_view s) {
     value(static_cast<std::uint64_t>(s.size()));
-    bytes_.append(s);
+    bytes(s.data(), s.size());
   }
-  const std::string& bytes() const { return bytes_; }
 
  private:
-  std::string bytes_;
+  void bytes(const void* data, std::size_t n) { out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(n)); }
+  std::ostream& out_;
 };
 
-// Reads what a BinaryWriter wrote, in the same order; throws std::runtime_error naming the
-// source and the record when the bytes run out or a length cannot be right.
+// Reads what a BinaryWriter wrote, in the same order, from a stream of `size` bytes; throws
+// std::runtime_error naming the source and the record when the bytes run out or a length
+// cannot be right.
 class BinaryReader {
  public:
-  BinaryReader(std::string_view bytes, std::string source) : bytes_(bytes), source_(std::move(source)) {}
+  BinaryReader(std::istream& in, std::uint64_t size, std::string source)
+      : in_(in), size_(size), source_(std::move(source)) {}
 
   template <BinaryRecord T>
   T value(std::string_view what) {
     T v;
-    std::memcpy(&v, take(sizeof(T), what), sizeof(T));
+    take(&v, sizeof(T), what);
     return v;
   }
   template <BinaryRecord T>
   std::vector<T> vector(std::string_view what) {
     const auto count = value<std::uint64_t>(what);
-    if (count > (bytes_.size() - at_) / sizeof(T)) fail(what);
+    if (count > (size_ - at_) / sizeof(T)) fail(what);
     std::vector<T> v(static_cast<std::size_t>(count));
-    std::memcpy(v.data(), take(v.size() * sizeof(T), what), v.size() * sizeof(T));
+    take(v.data(), v.size() * sizeof(T), what);
     return v;
   }
   std::string text(std::string_view what) {
     const auto count = value<std::uint64_t>(what);
-    if (count > bytes_.size() - at_) fail(what);
-    return std::string(take(static_cast<std::size_t>(count), what), static_cast<std::size_t>(count));
+    if (count > size_ - at_) fail(what);
+    std::string s(static_cast<std::size_t>(count), '\0');
+    take(s.data(), s.size(), what);
+    return s;
   }
-  bool at_end() const { return at_ == bytes_.size(); }
+  bool at_end() const { return at_ == size_; }
   const std::string& source() const { return source_; }
 
  private:
-  const char* take(std::size_t n, std::string_view what) {
-    if (n > bytes_.size() - at_) fail(what);
-    const char* p = bytes_.data() + at_;
+  void take(void* data, std::size_t n, std::string_view what) {
+    if (n > size_ - at_ || !in_.read(static_cast<char*>(data), static_cast<std::streamsize>(n))) fail(what);
     at_ += n;
-    return p;
   }
   [[noreturn]] void fail(std::string_view what) const {
     throw std::runtime_error(
         fmt::format("checkpoint '{}': ends or is damaged at byte {} (reading {})", source_, at_, what));
   }
 
-  std::string_view bytes_;
+  std::istream& in_;
+  std::uint64_t size_;
   std::string source_;
-  std::size_t at_ = 0;
+  std::uint64_t at_ = 0;
 };
 
 }  // namespace creepdem::io

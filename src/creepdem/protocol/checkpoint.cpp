@@ -4,7 +4,6 @@
 
 #include <bit>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "creepdem/io/atomic_file.hpp"
@@ -86,7 +85,8 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& output_direct
 }
 
 void write_checkpoint(const std::filesystem::path& file, const RunProgress& run, const System& system) {
-  io::BinaryWriter out;
+  io::AtomicFile written(file);
+  io::BinaryWriter out(written.stream());
   out.text(magic);
   out.value(Layout{});
   out.text(run.scenario_toml);
@@ -101,19 +101,18 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
   out.text(run.creep_rates);
   out.text(run.log);
   write_system_state(out, system);
-  io::write_file_atomically(file, out.bytes());
+  written.commit();
 }
 
 void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system) {
   std::ifstream stream(file, std::ios::binary);
-  if (!stream)
+  std::error_code no_size;
+  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
+  if (!stream || no_size)
     throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from (a run writes one every "
                                          "output.checkpoint_every_steps steps, and removes it when it ends)",
                                          file.string()));
-  std::ostringstream whole;
-  whole << stream.rdbuf();
-  const std::string bytes = whole.str();
-  io::BinaryReader in(bytes, file.string());
+  io::BinaryReader in(stream, size, file.string());
   if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
   if (const Layout found = in.value<Layout>("its layout"); !(found == Layout{}))
     throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
