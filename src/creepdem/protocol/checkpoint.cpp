@@ -14,6 +14,7 @@ namespace creepdem {
 namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
+// Raise it whenever a saved record or their order changes: an older file is then refused.
 constexpr std::uint32_t format_version = 1;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
