@@ -70,7 +70,9 @@ TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
   int stops = 0;
   for (RunResult part = run_scenario(scenario(), pieces, log, options); !part.finished; ++stops) {
     ASSERT_TRUE(fs::exists(checkpoint_path(pieces)));
-    EXPECT_FALSE(fs::exists(pieces / "timeseries.csv"));  // nothing half-written is left
+    EXPECT_FALSE(fs::exists(pieces / "timeseries.csv"));  // only its .part, for the resume
+    // As a run killed after its checkpoint would have: rows the resume must cut away.
+    std::ofstream(pieces / "timeseries.csv.part", std::ios::app) << "a row written after the checkpoint\n";
     options.resume = true;
     omp_set_num_threads(stops % 2 == 0 ? 2 : 1);
     part = run_scenario(scenario(), pieces, log, options);
@@ -126,5 +128,20 @@ TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {
   EXPECT_NE(resume_error(dir, scenario()).find("damaged at byte"), std::string::npos);
   fs::remove(checkpoint_path(dir));
   EXPECT_NE(resume_error(dir, scenario()).find("no checkpoint"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// The rows written before a checkpoint stay in the run's partial files; a resume cuts them
+// back to the checkpoint's count (a killed run may have written more) and refuses files that
+// hold less.
+TEST(Checkpoint, ResumeNeedsThePartialFilesTheStoppedRunLeft) {
+  const fs::path dir = stopped_at_first_checkpoint("partial", scenario());
+  const fs::path partial = dir / "timeseries.csv.part";
+  ASSERT_TRUE(fs::exists(partial));
+  const std::string rows = read(partial);
+  std::ofstream(partial, std::ios::binary) << rows.substr(0, rows.size() - 1);
+  EXPECT_NE(resume_error(dir, scenario()).find("cannot go on with"), std::string::npos);
+  fs::remove(partial);
+  EXPECT_NE(resume_error(dir, scenario()).find("cannot go on with"), std::string::npos);
   fs::remove_all(dir);
 }

@@ -11,8 +11,26 @@ AtomicFile::AtomicFile(std::filesystem::path target)
   if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
 }
 
+AtomicFile::AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept)
+    : target_(std::move(target)), partial_(target_.string() + ".part") {
+  std::error_code missing;
+  const std::uintmax_t size = std::filesystem::file_size(partial_, missing);
+  if (missing || size < bytes_kept)
+    throw std::runtime_error(fmt::format("cannot go on with '{}': it holds {} bytes, the checkpoint counted {}",
+                                         partial_.string(), missing ? 0 : size, bytes_kept));
+  std::filesystem::resize_file(partial_, bytes_kept);
+  stream_.open(partial_, std::ios::binary | std::ios::app);
+  if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
+}
+
+std::uint64_t AtomicFile::flushed_size() {
+  stream_.flush();
+  if (!stream_) throw std::runtime_error(fmt::format("writing '{}' failed", partial_.string()));
+  return static_cast<std::uint64_t>(stream_.tellp());
+}
+
 AtomicFile::~AtomicFile() {
-  if (committed_) return;
+  if (committed_ || keep_partial_) return;
   stream_.close();
   std::error_code ignored;
   std::filesystem::remove(partial_, ignored);

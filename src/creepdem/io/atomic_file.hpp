@@ -1,5 +1,6 @@
 #pragma once
 // Output files that are either complete or absent: written to NAME.part, renamed on commit.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -9,13 +10,20 @@ namespace creepdem::io {
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path target);
-  ~AtomicFile();  // without commit() the partial file is removed
+  // Goes on with the NAME.part a stopped run left, cut back to its first `bytes_kept` bytes
+  // (what a checkpoint counted); throws std::runtime_error if it is missing or shorter.
+  AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept);
+  ~AtomicFile();  // without commit() or keep_partial() the partial file is removed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ofstream& stream() { return stream_; }
   void write(std::string_view text) { stream_ << text; }
   void flush() { stream_.flush(); }
+  // Flushes and returns the bytes written so far (for a checkpoint).
+  std::uint64_t flushed_size();
+  // Leaves NAME.part in place when destroyed uncommitted, for a resumed run to go on with.
+  void keep_partial() { keep_partial_ = true; }
   // Closes and renames into place; throws std::runtime_error if anything failed.
   void commit();
 
@@ -23,6 +31,7 @@ class AtomicFile {
   std::filesystem::path target_, partial_;
   std::ofstream stream_;
   bool committed_ = false;
+  bool keep_partial_ = false;
 };
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);

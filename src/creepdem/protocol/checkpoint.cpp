@@ -15,7 +15,7 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -98,8 +98,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
   out.value(run.previous_row.value_or(Measurement{}));
   out.value(static_cast<std::uint64_t>(run.finished.size()));
   for (const StageReport& r : run.finished) write_outcome(out, r);
-  out.text(run.timeseries);
-  out.text(run.creep_rates);
+  out.value(run.timeseries_bytes);
+  out.value(run.creep_rates_bytes);
   out.text(run.log);
   write_system_state(out, system);
   written.commit();
@@ -132,8 +132,8 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
         fmt::format("checkpoint '{}': {} stages finished before stage {}", file.string(), finished, run.stage));
   run.finished.clear();
   for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in));
-  run.timeseries = in.text("timeseries");
-  run.creep_rates = in.text("creep rates");
+  run.timeseries_bytes = in.value<std::uint64_t>("timeseries length");
+  run.creep_rates_bytes = in.value<std::uint64_t>("creep rates length");
   run.log = in.text("run log");
   read_system_state(in, system);
   if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));

@@ -25,8 +25,8 @@ struct RunProgress {
   StrainReference reference;          // what strains are measured from
   std::optional<Measurement> previous_row;  // the last row written, for the next row's strain rate
   std::vector<StageReport> finished;  // the stages before
-  std::string timeseries;             // timeseries.csv so far
-  std::string creep_rates;            // creep_rates.csv so far
+  // Bytes of timeseries.csv.part and creep_rates.csv.part written so far (the files stay).
+  std::uint64_t timeseries_bytes = 0, creep_rates_bytes = 0;
   std::string log;                    // run.log so far
 };
 

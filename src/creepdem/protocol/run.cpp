@@ -174,17 +174,6 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 namespace {
 
-// An output file written as the run goes, whose text so far is kept too, for the checkpoints.
-struct KeptFile {
-  explicit KeptFile(const std::filesystem::path& target) : file(target) {}
-  void write(std::string_view more) {
-    file.write(more);
-    text += more;
-  }
-  io::AtomicFile file;
-  std::string text;
-};
-
 // The first line where two scenario texts differ, for the error of a resume that does not match.
 std::string first_difference(const std::string& a, const std::string& b) {
   std::istringstream in_a(a), in_b(b);
@@ -246,10 +235,16 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
   StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);
   io::Progress progress(g.text("output.progress"));
-  KeptFile timeseries(output_directory / "timeseries.csv");
-  KeptFile rates(output_directory / "creep_rates.csv");
-  timeseries.write(options.resume ? saved.timeseries : io::timeseries_header());
-  rates.write(options.resume ? saved.creep_rates : "stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
+  // A resumed run goes on with the partial files the stopped one left, cut back to its checkpoint.
+  const auto output_file = [&](const char* name, std::uint64_t bytes_kept) {
+    return options.resume ? io::AtomicFile(output_directory / name, bytes_kept) : io::AtomicFile(output_directory / name);
+  };
+  io::AtomicFile timeseries = output_file("timeseries.csv", saved.timeseries_bytes);
+  io::AtomicFile rates = output_file("creep_rates.csv", saved.creep_rates_bytes);
+  if (!options.resume) {
+    timeseries.write(io::timeseries_header());
+    rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
+  }
 
   std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
   const auto run_started = std::chrono::steady_clock::now();
@@ -270,7 +265,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const CheckpointHook checkpoints{checkpoint_every, [&](const StageProgress& now) {
                                        write_checkpoint(checkpoint_path(output_directory),
                                                         {scenario_toml, k, now, reference, previous, reports,
-                                                         timeseries.text, rates.text, log.text()},
+                                                         timeseries.flushed_size(), rates.flushed_size(), log.text()},
                                                         system);
                                        const double ran = std::chrono::duration<double>(
                                                               std::chrono::steady_clock::now() - run_started)
@@ -283,6 +278,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const std::optional<StageOutcome> ran =
         run_stage(system, stage, servo, reference, recorder, progress, checkpoints, resume_from);
     if (!ran) {
+      timeseries.keep_partial();  // for the resumed run to go on with
+      rates.keep_partial();
       log.write(fmt::format("stopped in stage {} '{}' at t = {:.6g} s, after {:.1f} s of wall time, with a checkpoint "
                             "in {}: go on with `creepdem run SCENARIO --out {} --resume`\n",
                             k, stage.name, system.time, std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count(),
@@ -301,7 +298,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
       log_contact_model(system.model, changed);
       log.write(changed.str());
     }
-    timeseries.file.flush();
+    timeseries.flush();
     for (const analysis::RateSample& r : outcome.rates)
       rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -310,8 +307,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
-  timeseries.file.commit();
-  rates.file.commit();
+  timeseries.commit();
+  rates.commit();
 
   io::AtomicFile stages(output_directory / "stages.csv");
   stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
