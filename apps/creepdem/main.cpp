@@ -53,7 +53,9 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
-  // One thread unless asked: two have not yet been reliably faster (docs/performance.md).
+  // One thread unless asked: a sweep runs several scenarios at once, one a core, and threads of
+  // runs side by side on shared cores slow each other (README, Performance); results do not
+  // depend on the count.
   if (threads > 0)
     omp_set_num_threads(threads);
   else if (std::getenv("OMP_NUM_THREADS") == nullptr)

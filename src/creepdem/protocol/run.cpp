@@ -225,6 +225,10 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                           checkpoint_path(output_directory).string(), saved.stage,
                           StageSettings::from(scenario.stages[saved.stage]).name, saved.within_stage.step, system.time));
   } else {
+    if (std::filesystem::exists(checkpoint_path(output_directory)))
+      log.write(fmt::format("note: {} holds the checkpoint of a run that did not end; this run starts afresh "
+                            "and replaces it (--resume goes on from it instead)\n",
+                            output_directory.string()));
     std::ostringstream setup;
     system = make_system(scenario, setup);
     log.write(setup.str());
