@@ -55,7 +55,7 @@ const char* const result_files[] = {"config.toml",     "timeseries.csv",     "cr
 
 }  // namespace
 
-TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
+TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
   const fs::path whole = scratch("whole"), pieces = scratch("pieces");
   std::ostringstream log;
   omp_set_num_threads(1);
@@ -64,7 +64,8 @@ TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
   ASSERT_EQ(uninterrupted.stages.size(), 3u);
   EXPECT_FALSE(fs::exists(checkpoint_path(whole)));  // removed when the run ended
 
-  // Stopped at every checkpoint (no wall time allowed), resumed on one thread and two in turn.
+  // Stopped at every stop check (no wall time allowed: every 100 steps, where a checkpoint is
+  // then written), resumed on one thread and two in turn.
   RunOptions options;
   options.stop_after_seconds = 0.0;
   int stops = 0;
@@ -76,11 +77,11 @@ TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
     options.resume = true;
     omp_set_num_threads(stops % 2 == 0 ? 2 : 1);
     part = run_scenario(scenario(), pieces, log, options);
-    ASSERT_LT(stops, 100);
+    ASSERT_LT(stops, 1000);
   }
   omp_set_num_threads(1);
-  // Every stage holds at least one checkpoint, so each was cut and resumed at least once.
-  EXPECT_GE(stops, 6);
+  // ~12,000 steps in all: each stage was cut and resumed many times.
+  EXPECT_GE(stops, 60);
   for (const char* file : result_files) EXPECT_EQ(read(whole / file), read(pieces / file)) << file;
   EXPECT_NE(read(pieces / "run.log").find("resumed from"), std::string::npos);
   EXPECT_FALSE(fs::exists(checkpoint_path(pieces)));
@@ -90,7 +91,7 @@ TEST(Checkpoint, RunResumedAtEveryCheckpointEqualsOneNeverStopped) {
 
 namespace {
 
-// A run of `started` in a fresh folder, stopped at its first checkpoint.
+// A run of `started` in a fresh folder, stopped at its first stop check (with a checkpoint).
 fs::path stopped_at_first_checkpoint(const std::string& name, const io::Scenario& started) {
   const fs::path dir = scratch(name);
   std::ostringstream log;
@@ -144,4 +145,35 @@ TEST(Checkpoint, ResumeNeedsThePartialFilesTheStoppedRunLeft) {
   fs::remove(partial);
   EXPECT_NE(resume_error(dir, scenario()).find("cannot go on with"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// The rule: a checkpoint at the first stop check (every 100 steps) on or after each multiple
+// of output.checkpoint_every_steps, or at every check the wall-clock rule finds due; none at a
+// stage's last step (the stage ends there).
+TEST(Checkpoint, SavedAtTheFirstCheckOnOrAfterEachMultipleOfTheSteps) {
+  const io::Scenario small = scenario();
+  std::ostringstream log;
+  System system = make_system(small, log);
+  StageSettings stage = StageSettings::from(small.stages.front());
+  stage.stop_at_target_stress = false;
+  stage.max_duration = 1000.5 * system.time_step;  // 1001 steps: the last check at 1000
+  const auto saved_at = [&](long every_steps, bool always_due_by_time) {
+    std::vector<long> steps;
+    CheckpointHook hook;
+    hook.every_steps = every_steps;
+    if (always_due_by_time) hook.due_by_time = [] { return true; };
+    hook.save = [&](const StageProgress& p) {
+      steps.push_back(p.step);
+      return true;
+    };
+    System copy = system;
+    StrainReference reference = StrainReference::of(copy.walls.box);
+    io::Progress quiet("never");
+    EXPECT_TRUE(run_stage(copy, stage, ServoSettings{}, reference, Recorder{}, quiet, hook).has_value());
+    return steps;
+  };
+  EXPECT_EQ(saved_at(250, false), (std::vector<long>{300, 500, 800, 1000}));
+  EXPECT_EQ(saved_at(1000, false), (std::vector<long>{1000}));
+  EXPECT_EQ(saved_at(0, false), (std::vector<long>{}));
+  EXPECT_EQ(saved_at(0, true), (std::vector<long>{100, 200, 300, 400, 500, 600, 700, 800, 900, 1000}));
 }

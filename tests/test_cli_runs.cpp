@@ -66,10 +66,10 @@ TEST(CliRuns, StopAfterAndResumeGiveTheUninterruptedFiles) {
   const std::string pieces = (dir / "pieces").string();
   int status = run_cli("run " + file + " --out " + pieces + " --stop-after 0");
   int stops = 0;
-  for (; WIFEXITED(status) && WEXITSTATUS(status) == 75 && stops < 20; ++stops)
+  for (; WIFEXITED(status) && WEXITSTATUS(status) == 75 && stops < 200; ++stops)
     status = run_cli("run " + file + " --out " + pieces + " --resume --stop-after 0");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
-  EXPECT_GE(stops, 2);  // its 7400 steps hold three checkpoints
+  EXPECT_GE(stops, 50);  // its 7400 steps: a stop at nearly every check (100 steps)
   for (const char* name : {"timeseries.csv", "stages.csv", "final_state.csv", "final_contacts.csv", "creep_rates.csv"})
     EXPECT_EQ(read(dir / "whole" / name), read(fs::path(pieces) / name)) << name;
   EXPECT_NE(run_cli("run " + file + " --out " + pieces + " --resume 2> /dev/null"), 0);  // finished: nothing to resume

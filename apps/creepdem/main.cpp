@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   double stop_after = 0.0;
   auto* stop_option =
       run->add_option("--stop-after", stop_after,
-                      "Stop at the first checkpoint after this many seconds of wall time (exit code 75), to resume later")
+                      "After this many seconds of wall time, write a checkpoint at the next stop check (every 100 "
+                      "steps) and stop (exit code 75), to resume later")
           ->check(CLI::NonNegativeNumber);
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");

@@ -210,10 +210,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                        const RunOptions& options) {
   const io::ParameterSet& g = scenario.global;
   const long checkpoint_every = g.integer("output.checkpoint_every_steps");
-  if (options.stop_after_seconds && checkpoint_every == 0)
-    throw std::runtime_error(
-        "stopping after a wall time needs a checkpoint to stop at, but output.checkpoint_every_steps = 0; "
-        "set it to a positive number of steps");
+  const double checkpoint_seconds = g.real("output.checkpoint_every_seconds");
   RunLog log(out);
   const std::string scenario_toml = io::resolved_scenario_toml(scenario);
   RunProgress saved;
@@ -252,6 +249,10 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
 
   std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
   const auto run_started = std::chrono::steady_clock::now();
+  auto last_checkpoint = run_started;
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   for (std::size_t k = options.resume ? saved.stage : 0; k < scenario.stages.size(); ++k) {
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
     const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
@@ -266,16 +267,21 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                         timeseries.write(io::timeseries_row(m, row));
                         previous = m;
                       }};
-    const CheckpointHook checkpoints{checkpoint_every, [&](const StageProgress& now) {
-                                       write_checkpoint(checkpoint_path(output_directory),
-                                                        {scenario_toml, k, now, reference, previous, reports,
-                                                         timeseries.flushed_size(), rates.flushed_size(), log.text()},
-                                                        system);
-                                       const double ran = std::chrono::duration<double>(
-                                                              std::chrono::steady_clock::now() - run_started)
-                                                              .count();
-                                       return !(options.stop_after_seconds && ran >= *options.stop_after_seconds);
-                                     }};
+    CheckpointHook checkpoints;
+    checkpoints.every_steps = checkpoint_every;
+    // A stop after a wall time is a checkpoint due then, whatever the intervals.
+    checkpoints.due_by_time = [&] {
+      return (checkpoint_seconds > 0.0 && seconds_since(last_checkpoint) >= checkpoint_seconds) ||
+             (options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);
+    };
+    checkpoints.save = [&](const StageProgress& now) {
+      write_checkpoint(checkpoint_path(output_directory),
+                       {scenario_toml, k, now, reference, previous, reports, timeseries.flushed_size(),
+                        rates.flushed_size(), log.text()},
+                       system);
+      last_checkpoint = std::chrono::steady_clock::now();
+      return !(options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);
+    };
     const auto started = std::chrono::steady_clock::now();
     const std::vector<BlockPhaseSeconds> phases_before = system.pair_scratch.phase_seconds;
     const laws::RateProcessInputs rate_before = system.model.rate_inputs;

@@ -22,8 +22,8 @@ struct RunOptions {
   // Go on from the checkpoint in the output folder, which must have been written for the same
   // scenario: the outputs are then those of a run that never stopped (run.log aside).
   bool resume = false;
-  // Wall seconds after which the run stops at its next checkpoint, to be resumed later (batch
-  // queues); needs output.checkpoint_every_steps > 0.
+  // Wall seconds after which the run stops at its next stop check (every 100 steps), writing a
+  // checkpoint there, to be resumed later (batch queues).
   std::optional<double> stop_after_seconds;
 };
 

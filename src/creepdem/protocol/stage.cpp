@@ -158,8 +158,10 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     if (output_due || stopped) recorder.sink(m);
     // Saved after the row it wrote, and only where the stage goes on: a resumed stage starts
     // with its next step.
-    const bool checkpoint_due = check_due && !stopped && step < steps_for_duration && checkpoints.every_steps > 0 &&
-                                step / checkpoints.every_steps > last_checkpoint / checkpoints.every_steps;
+    const bool steps_due = checkpoints.every_steps > 0 &&
+                           step / checkpoints.every_steps > last_checkpoint / checkpoints.every_steps;
+    const bool checkpoint_due = check_due && !stopped && step < steps_for_duration &&
+                                (steps_due || (checkpoints.due_by_time && checkpoints.due_by_time()));
     if (checkpoint_due) {
       last_checkpoint = step;
       if (!checkpoints.save(progress_now())) {

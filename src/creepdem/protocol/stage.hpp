@@ -75,10 +75,13 @@ struct StageProgress {
   analysis::LogTimeRate::State rate;      // its windowed axial strain rate so far
 };
 
-// At the first check on or after every `every_steps` steps of a stage (0: never), the stage
-// hands its progress to `save`, which returns false to end the run there (resumed later).
+// At the first check on or after every `every_steps` steps of a stage (0: never), or at a
+// check where `due_by_time` says so (a wall-clock interval, if set), the stage hands its
+// progress to `save`, which returns false to end the run there (resumed later). When the
+// checkpoints fall changes no result.
 struct CheckpointHook {
   long every_steps = 0;
+  std::function<bool()> due_by_time;
   std::function<bool(const StageProgress&)> save;
 };
 
