@@ -1,8 +1,11 @@
-"""Reading creepdem run folders: timeseries.csv, stages.csv and creep_rates.csv as numpy arrays.
+"""Reading creepdem run folders: timeseries.csv, stages.csv and creep_rates.csv as numpy arrays,
+and the ParaView snapshots (snapshots.pvd, paraview/*.vtp) without VTK.
 
 Use Debian's /usr/bin/python3 with python3-numpy (installed by scripts/install-deps).
 """
 import csv
+import re
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -36,6 +39,40 @@ class Run:
         last_stage = first_stage if last_stage is None else last_stage
         s = self.series["stage"]
         return (s >= first_stage) & (s <= last_stage)
+
+    def snapshots(self):
+        """[(time_s, {part: path})] of snapshots.pvd, in time order (empty without snapshots)."""
+        pvd = self.folder / "snapshots.pvd"
+        if not pvd.exists():
+            return []
+        by_time = {}
+        for d in ET.parse(pvd).getroot().iter("DataSet"):
+            by_time.setdefault(float(d.get("timestep")), {})[d.get("name")] = self.folder / d.get("file")
+        return sorted(by_time.items())
+
+
+_VTK_TYPES = {"Float64": np.float64, "Int64": np.int64, "Int32": np.int32}
+
+
+def read_vtp(path):
+    """The arrays of a creepdem .vtp (appended raw data), keyed "Section/Name", e.g.
+    "Points/", "PointData/radius_m", "CellData/normal_force_N", "Lines/connectivity";
+    arrays of several components come as (n, components)."""
+    data = Path(path).read_bytes()
+    start = data.index(b'<AppendedData encoding="raw">')
+    appended = data.index(b"_", start) + 1
+    header = data[:start].decode()
+    arrays = {}
+    for section, body in re.findall(r"<(FieldData|PointData|CellData|Points|Verts|Lines|Polys)>(.*?)</\1>", header, re.S):
+        for tag in re.findall(r"<DataArray ([^>]*)/>", body):
+            attributes = dict(re.findall(r'(\w+)="([^"]*)"', tag))
+            at = appended + int(attributes["offset"])
+            count = int(np.frombuffer(data, np.uint64, 1, at)[0])
+            dtype = _VTK_TYPES[attributes["type"]]
+            values = np.frombuffer(data, dtype, count // np.dtype(dtype).itemsize, at + 8)
+            components = int(attributes.get("NumberOfComponents", "1"))
+            arrays[f"{section}/{attributes.get('Name', '')}"] = values.reshape(-1, components) if components > 1 else values
+    return arrays
 
 
 def _read_numeric(path):

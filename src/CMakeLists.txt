@@ -23,6 +23,7 @@ add_library(creepdem
   creepdem/io/timeseries.cpp
   creepdem/io/progress.cpp
   creepdem/io/contact_file.cpp
+  creepdem/io/paraview.cpp
   creepdem/analysis/creep_rate.cpp
 )
 target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,7 @@ add_executable(creepdem_tests
   test_spatial_order.cpp
   test_lane_copy.cpp
   test_checkpoint.cpp
+  test_paraview.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE
@@ -28,7 +29,8 @@ add_dependencies(creepdem_tests creepdem_cli)
 # One OpenMP thread per test: ctest runs tests side by side; the thread test sets its own.
 gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
-# The Python figure scripts, through Debian's python3 (numpy, matplotlib, pytest).
-add_test(NAME python_figures
+# The Python scripts (figures, run readers, the snapshots read by VTK), through Debian's python3
+# (numpy, matplotlib, pytest, vtk9).
+add_test(NAME python_scripts
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
-set_tests_properties(python_figures PROPERTIES ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>" TIMEOUT 300)
+set_tests_properties(python_scripts PROPERTIES ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>" TIMEOUT 300)

@@ -12,22 +12,25 @@
 
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/run.hpp"
+#include "files.hpp"
 
 namespace fs = std::filesystem;
 using namespace creepdem;
 
 namespace {
 
+using test::read_bytes;
+
 // A small sample through the paper's three stages with the rate-process slider: isotropic
 // compression, a short drained triaxial (a moving platen, servo lateral walls, zero_strain)
 // and creep at the stress reached (held targets, the windowed rate and its failure check).
 // Frictional walls, so that sphere-wall histories matter too. Checkpoints every 1000 steps of
-// a stage: a dozen in all.
+// a stage: a dozen in all; ParaView snapshots every 700.
 std::string scenario_text(long seed) {
   return "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = " + std::to_string(seed) +
          "\ngrowth_steps = 3000\nsettle_steps = 1000\n"
          "[contact]\nfriction_law = \"rate_process\"\nwall_friction_coefficient = 0.3\n"
-         "[output]\nevery_steps = 300\ncheckpoint_every_steps = 1000\nprogress = \"never\"\n"
+         "[output]\nevery_steps = 300\ncheckpoint_every_steps = 1000\nsnapshot_every_steps = 700\nprogress = \"never\"\n"
          "[[stage]]\nname = \"isotropic\"\nstop_at_target_stress = true\nmax_duration = 0.1\n"
          "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\n"
          "velocity_ramp_time = 0.001\nzero_strain = true\nmax_duration = 0.0015\n"
@@ -37,26 +40,13 @@ std::string scenario_text(long seed) {
 
 io::Scenario scenario(long seed = 3) { return io::parse_scenario(scenario_text(seed), "checkpoint test", "."); }
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("creepdem_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
 const char* const result_files[] = {"config.toml",     "timeseries.csv",     "creep_rates.csv",
                                     "stages.csv",      "final_state.csv",    "final_contacts.csv"};
 
 }  // namespace
 
 TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
-  const fs::path whole = scratch("whole"), pieces = scratch("pieces");
+  const fs::path whole = test::scratch("whole"), pieces = test::scratch("pieces");
   std::ostringstream log;
   omp_set_num_threads(1);
   const RunResult uninterrupted = run_scenario(scenario(), whole, log);
@@ -82,8 +72,17 @@ TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
   omp_set_num_threads(1);
   // ~12,000 steps in all: each stage was cut and resumed many times.
   EXPECT_GE(stops, 60);
-  for (const char* file : result_files) EXPECT_EQ(read(whole / file), read(pieces / file)) << file;
-  EXPECT_NE(read(pieces / "run.log").find("resumed from"), std::string::npos);
+  for (const char* file : result_files) EXPECT_EQ(read_bytes(whole / file), read_bytes(pieces / file)) << file;
+  // The snapshots too, numbered on across the stops.
+  EXPECT_EQ(read_bytes(whole / "snapshots.pvd"), read_bytes(pieces / "snapshots.pvd"));
+  long snapshot_files = 0;
+  for (const auto& entry : fs::directory_iterator(whole / "paraview")) {
+    EXPECT_EQ(read_bytes(entry.path()), read_bytes(pieces / "paraview" / entry.path().filename())) << entry.path();
+    ++snapshot_files;
+  }
+  EXPECT_GE(snapshot_files, 3 * 15);  // ~12,000 steps: a snapshot every 700 and at each stage's ends
+  EXPECT_EQ(std::distance(fs::directory_iterator(pieces / "paraview"), fs::directory_iterator{}), snapshot_files);
+  EXPECT_NE(read_bytes(pieces / "run.log").find("resumed from"), std::string::npos);
   EXPECT_FALSE(fs::exists(checkpoint_path(pieces)));
   fs::remove_all(whole);
   fs::remove_all(pieces);
@@ -93,7 +92,7 @@ namespace {
 
 // A run of `started` in a fresh folder, stopped at its first stop check (with a checkpoint).
 fs::path stopped_at_first_checkpoint(const std::string& name, const io::Scenario& started) {
-  const fs::path dir = scratch(name);
+  const fs::path dir = test::scratch(name);
   std::ostringstream log;
   RunOptions stop_at_first;
   stop_at_first.stop_after_seconds = 0.0;
@@ -124,7 +123,7 @@ TEST(Checkpoint, RefusesAnotherScenarioNamingTheDifference) {
 
 TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {
   const fs::path dir = stopped_at_first_checkpoint("damaged", scenario());
-  const std::string bytes = read(checkpoint_path(dir));
+  const std::string bytes = read_bytes(checkpoint_path(dir));
   std::ofstream(checkpoint_path(dir), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   EXPECT_NE(resume_error(dir, scenario()).find("damaged at byte"), std::string::npos);
   fs::remove(checkpoint_path(dir));
@@ -139,7 +138,7 @@ TEST(Checkpoint, ResumeNeedsThePartialFilesTheStoppedRunLeft) {
   const fs::path dir = stopped_at_first_checkpoint("partial", scenario());
   const fs::path partial = dir / "timeseries.csv.part";
   ASSERT_TRUE(fs::exists(partial));
-  const std::string rows = read(partial);
+  const std::string rows = read_bytes(partial);
   std::ofstream(partial, std::ios::binary) << rows.substr(0, rows.size() - 1);
   EXPECT_NE(resume_error(dir, scenario()).find("cannot go on with"), std::string::npos);
   fs::remove(partial);

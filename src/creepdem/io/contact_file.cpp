@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "creepdem/contact/touching_pairs.hpp"
 #include "creepdem/io/atomic_file.hpp"
 
 namespace creepdem::io {
@@ -13,19 +14,12 @@ void write_contact_file(const std::filesystem::path& file, const System& s) {
   AtomicFile out(file);
   out.write("sphere_i,sphere_j,normal_force_N,shear_force_N,mobilised_friction,sliding_speed_m_per_s,"
             "tangential_speed_m_per_s,accumulated_slip_m\n");
-  const Particles& p = s.particles;
-  const auto& row_start = s.neighbours.row_start();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t j = s.neighbours.partner()[k];
-      const double normal_overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
-      if (normal_overlap <= 0.0) continue;
-      const ContactState& c = s.neighbours.state()[k];
-      const double normal_force = laws::normal_force(s.model.normal, normal_overlap);
-      const double shear = norm(c.shear_force);
-      out.write(fmt::format("{},{},{},{},{},{},{},{}\n", i, j, normal_force, shear, shear / normal_force,
-                            c.sliding_speed, c.tangential_speed, c.accumulated_slip));
-    }
+  for_each_touching_pair(s, [&](std::size_t i, std::uint32_t j, double normal_overlap, const ContactState& c) {
+    const double normal_force = laws::normal_force(s.model.normal, normal_overlap);
+    const double shear = norm(c.shear_force);
+    out.write(fmt::format("{},{},{},{},{},{},{},{}\n", i, j, normal_force, shear, shear / normal_force,
+                          c.sliding_speed, c.tangential_speed, c.accumulated_slip));
+  });
   out.commit();
 }
 

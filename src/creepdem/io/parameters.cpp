@@ -108,6 +108,9 @@ std::vector<KeySpec> make_registry() {
                   "time steps of a stage between checkpoints (checkpoint.bin, for creepdem run --resume; 0: none)"),
       real_key("output.checkpoint_every_seconds", "s", 0.0, non_negative,
                "wall-clock seconds between checkpoints, besides the steps' rule (0: none)"),
+      integer_key("output.snapshot_every_steps", 0, {0, 1e12, false},
+                  "time steps of a stage between ParaView snapshots (paraview/*.vtp, snapshots.pvd), also "
+                  "written at each stage's start and end (0: none)"),
       real_key("output.reference_pressure", "Pa", 1e6, positive, "p0 for the q_over_p0 column (the paper's Fig. 5)"),
       boolean_key("output.final_state", true, "write final_state.csv (a sphere file a later run can load)"),
       real_key("output.sliding_speed_threshold", "m/s", 1e-9, non_negative,

@@ -15,7 +15,7 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-constexpr std::uint32_t format_version = 2;
+constexpr std::uint32_t format_version = 3;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -101,6 +101,7 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
   out.value(run.timeseries_bytes);
   out.value(run.creep_rates_bytes);
   out.text(run.log);
+  out.vector(run.snapshot_times);
   write_system_state(out, system);
   written.commit();
 }
@@ -135,6 +136,7 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
   run.timeseries_bytes = in.value<std::uint64_t>("timeseries length");
   run.creep_rates_bytes = in.value<std::uint64_t>("creep rates length");
   run.log = in.text("run log");
+  run.snapshot_times = in.vector<double>("snapshot times");
   read_system_state(in, system);
   if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));
 }

@@ -28,6 +28,7 @@ struct RunProgress {
   // Bytes of timeseries.csv.part and creep_rates.csv.part written so far (the files stay).
   std::uint64_t timeseries_bytes = 0, creep_rates_bytes = 0;
   std::string log;                    // run.log so far
+  std::vector<double> snapshot_times;  // s, of the ParaView snapshots written so far
 };
 
 // The checkpoint's place in a run folder.

@@ -13,6 +13,7 @@
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/contact_file.hpp"
+#include "creepdem/io/paraview.hpp"
 #include "creepdem/io/sphere_file.hpp"
 #include "creepdem/io/timeseries.hpp"
 #include "creepdem/particles/spatial_order.hpp"
@@ -35,6 +36,8 @@ laws::ContactModel contact_model_from(const io::ParameterSet& g) {
 }
 
 namespace {
+
+constexpr const char* snapshot_folder = "paraview";  // in the run folder
 
 void log_contact_model(const laws::ContactModel& model, std::ostream& log) {
   const auto& in = model.rate_inputs;
@@ -231,6 +234,9 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     log.write(setup.str());
     std::filesystem::create_directories(output_directory);
     io::write_file_atomically(output_directory / "config.toml", scenario_toml);
+    if (const int removed = io::remove_snapshots(output_directory / snapshot_folder); removed > 0)
+      log.write(fmt::format("note: removed the {} snapshot files an earlier run left in {}\n", removed,
+                            (output_directory / snapshot_folder).string()));
   }
 
   ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
@@ -248,6 +254,15 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   }
 
   std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
+  // ParaView snapshots, numbered in order; a stage's start repeats the state its predecessor
+  // ended in, and is not written twice.
+  std::vector<double> snapshot_times = options.resume ? saved.snapshot_times : std::vector<double>{};
+  const auto write_snapshot = [&] {
+    if (!snapshot_times.empty() && snapshot_times.back() == system.time) return;
+    io::write_snapshot(output_directory / snapshot_folder, static_cast<long>(snapshot_times.size()), system);
+    snapshot_times.push_back(system.time);
+    io::write_snapshot_collection(output_directory / "snapshots.pvd", snapshot_folder, snapshot_times);
+  };
   const auto run_started = std::chrono::steady_clock::now();
   auto last_checkpoint = run_started;
   const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
@@ -266,7 +281,9 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                                                     : 0.0;
                         timeseries.write(io::timeseries_row(m, row));
                         previous = m;
-                      }};
+                      },
+                      g.integer("output.snapshot_every_steps"),
+                      write_snapshot};
     CheckpointHook checkpoints;
     checkpoints.every_steps = checkpoint_every;
     // A stop after a wall time is a checkpoint due then, whatever the intervals.
@@ -277,7 +294,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     checkpoints.save = [&](const StageProgress& now) {
       write_checkpoint(checkpoint_path(output_directory),
                        {scenario_toml, k, now, reference, previous, reports, timeseries.flushed_size(),
-                        rates.flushed_size(), log.text()},
+                        rates.flushed_size(), log.text(), snapshot_times},
                        system);
       last_checkpoint = std::chrono::steady_clock::now();
       return !(options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);

@@ -35,7 +35,8 @@ struct RunResult {
 // Runs everything and writes into `output_directory`: config.toml (resolved scenario),
 // timeseries.csv, creep_rates.csv, stages.csv, final_state.csv and run.log, every file whole
 // or not at all; checkpoint.bin every output.checkpoint_every_steps steps of a stage while it
-// runs, removed when the run ends.
+// runs, removed when the run ends; ParaView snapshots (paraview/, snapshots.pvd) every
+// output.snapshot_every_steps steps if set.
 RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory, std::ostream& log,
                        const RunOptions& options = {});
 

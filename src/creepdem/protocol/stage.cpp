@@ -118,6 +118,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     rate.add(0.0, outcome.first.axial_strain);
     progress.start_stage(stage.name, stage.max_duration);
     recorder.sink(outcome.first);
+    if (recorder.snapshot_every_steps > 0) recorder.snapshot();
   }
   const auto progress_now = [&] {
     return StageProgress{step,
@@ -131,15 +132,19 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   bool stopped = false;
   const auto next_multiple = [](long at, long every) { return (at / every + 1) * every; };
   long last_checkpoint = step;
+  const bool snapshots = recorder.snapshot_every_steps > 0;
   while (step < steps_for_duration && !stopped) {
     // Up to the next step whose end is looked at, the steps run without a look in between.
+    const long next_snapshot = snapshots ? next_multiple(step, recorder.snapshot_every_steps) : steps_for_duration;
     const long next_looked_at = std::min({next_multiple(step, recorder.every_steps),
-                                          next_multiple(step, check_every_steps), steps_for_duration});
+                                          next_multiple(step, check_every_steps), next_snapshot, steps_for_duration});
     run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time);
     step = next_looked_at;
     outcome.steps = step;
     const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;
+    // Before the checkpoint below, which counts it.
+    if (snapshots && step % recorder.snapshot_every_steps == 0) recorder.snapshot();
     if (!output_due && !check_due) continue;
     // A check that writes nothing reads the walls alone, unless the stop asks for the spheres'
     // balance too (the stress target); a stop found so is then measured in full, for its row.
@@ -174,6 +179,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     outcome.last = take_measurement();
     if (outcome.steps % recorder.every_steps != 0) recorder.sink(outcome.last);
   }
+  if (snapshots && outcome.steps % recorder.snapshot_every_steps != 0) recorder.snapshot();
   outcome.duration = system.time - start_time;
   outcome.rates = rate.samples();
   progress.finish_stage();

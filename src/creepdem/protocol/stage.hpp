@@ -43,6 +43,10 @@ struct Recorder {
   long every_steps = 1000;
   MeasureSettings settings;
   MeasurementSink sink = [](const Measurement&) {};
+  // Called every `snapshot_every_steps` steps of a stage (0: never), at its start and at its
+  // end, with the system ready to be read (ParaView snapshots).
+  long snapshot_every_steps = 0;
+  std::function<void()> snapshot = [] {};
 };
 
 enum class StageEnd { target_reached, strain_reached, deviator_reached, creep_failure, duration_elapsed };

@@ -1,0 +1,23 @@
+#pragma once
+// The listed pairs whose spheres overlap now: the contacts that outputs report (not the hot
+// loop, which tests the overlap in lanes).
+#include <cstdint>
+
+#include "creepdem/simulation/system.hpp"
+
+namespace creepdem {
+
+// Calls visit(i, j, normal_overlap, state) for each touching pair, in list order (i < j's row).
+template <typename Visit>
+void for_each_touching_pair(const System& s, Visit&& visit) {
+  const Particles& p = s.particles;
+  const auto& row_start = s.neighbours.row_start();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      const std::uint32_t j = s.neighbours.partner()[k];
+      const double normal_overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
+      if (normal_overlap > 0.0) visit(i, j, normal_overlap, s.neighbours.state()[k]);
+    }
+}
+
+}  // namespace creepdem
