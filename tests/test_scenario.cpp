@@ -32,6 +32,7 @@ TEST(Scenario, DefaultsResolveAndMatchTableOne) {
   EXPECT_EQ(s.global.real("sample.density"), 2650.0);
   EXPECT_EQ(s.global.real("sample.length_z"), 0.04);
   EXPECT_EQ(s.global.real("integration.damping"), 0.7);
+  EXPECT_EQ(s.global.integer("output.snapshot_every_steps"), 20000);  // the quick start's ParaView files
   // The paper's workflow: isotropic compression, triaxial compression at 5 %/s, creep.
   ASSERT_EQ(s.stages.size(), 3u);
   EXPECT_EQ(s.stages[0].real("stage.axial_stress"), 1e6);

@@ -175,6 +175,7 @@ activation_energy = 105e3
 
 [output]
 every_steps = 1000
+snapshot_every_steps = 20000   # ParaView: snapshots.pvd, about 1 MB a snapshot
 
 [[stage]]
 name = "isotropic"
