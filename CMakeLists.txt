@@ -11,11 +11,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CREEPDEM_BUILD_TESTS "Build the test suite" ON)
 option(CREEPDEM_BUILD_BENCH "Build the benchmarks" ON)
+option(CREEPDEM_BUILD_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
 
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
+if(CREEPDEM_BUILD_PYTHON)
+  # Debian's python3, which has numpy; another python3 on PATH may not.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)  # pybind11-dev; -DCREEPDEM_BUILD_PYTHON=OFF to build without
+endif()
 
 # Warnings for our own code only; no -march=native so results do not depend on the build machine.
 add_library(creepdem_warnings INTERFACE)
@@ -23,6 +33,9 @@ target_compile_options(creepdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 
 add_subdirectory(src)
 add_subdirectory(apps/creepdem)
+if(CREEPDEM_BUILD_PYTHON)
+  add_subdirectory(python/module)
+endif()
 if(CREEPDEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,4 +1,4 @@
-add_library(creepdem
+set(creepdem_sources
   creepdem/particles/spatial_order.cpp
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
@@ -26,9 +26,14 @@ add_library(creepdem
   creepdem/io/paraview.cpp
   creepdem/analysis/creep_rate.cpp
 )
-target_include_directories(creepdem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(creepdem PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
-target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")
+
+# The library, and where the Python module is built a position-independent copy of it for the
+# module (the executables keep the static library as it was: no interposable calls).
+function(creepdem_library name)
+  add_library(${name} STATIC ${creepdem_sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
+  target_compile_definitions(${name} PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")
 # Neither errno from math functions nor floating-point exception flags are ever read. Without
 # them sqrt inlines, dead math vanishes, and branch-free selects can vectorise (the slider's
 # batch loop). No value changes: these flags permit no reassociation or other value-changing
@@ -40,8 +45,14 @@ target_compile_definitions(creepdem PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}"
 # it, unrelated changes (a benchmark's setup code) moved the engine benchmark by 7% (0.925x
 # side by side, same library code); with it, such a change measured 1.01x. Padding only: no
 # instruction and no result changes.
-target_compile_options(creepdem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off
-                                        -falign-functions=64 -falign-loops=64)
+  target_compile_options(${name} PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off
+                                          -falign-functions=64 -falign-loops=64)
+endfunction()
+creepdem_library(creepdem)
+if(CREEPDEM_BUILD_PYTHON)
+  creepdem_library(creepdem_pic)
+  set_target_properties(creepdem_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 # The contact lanes read the spheres' data by index. g++ 12's generic tuning builds such reads
 # from scalar loads; these tuning switches let the AVX2 and AVX-512 clones use the gather
 # instructions instead (1.17x the whole benchmark, side by side, on this project's Intel VM).

@@ -33,4 +33,9 @@ gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 # (numpy, matplotlib, pytest, vtk9).
 add_test(NAME python_scripts
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
-set_tests_properties(python_scripts PROPERTIES ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>" TIMEOUT 300)
+if(CREEPDEM_BUILD_PYTHON)
+  set(python_module_environment "CREEPDEM_PYTHON_MODULE=built;PYTHONPATH=$<TARGET_FILE_DIR:creepdem_python>")
+  add_dependencies(creepdem_tests creepdem_python)
+endif()
+set_tests_properties(python_scripts PROPERTIES
+                     ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>;${python_module_environment}" TIMEOUT 300)

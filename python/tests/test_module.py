@@ -1,0 +1,85 @@
+"""The Python module `creepdem` (pybind11) as a thin layer over the library: a run from Python
+writes the files the command line writes, bit for bit, on any thread count; scenario errors
+name the key; the key table is the command line's; a System built from a scenario holds the
+sample read, steps on the library's clock and reports the library's contacts."""
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+CLI = os.environ.get("CREEPDEM_CLI", str(ROOT / "build" / "creepdem"))
+if os.environ.get("CREEPDEM_PYTHON_MODULE") != "built":
+    pytest.skip("the Python module was not built (CREEPDEM_BUILD_PYTHON=OFF)", allow_module_level=True)
+import creepdem  # noqa: E402  (PYTHONPATH=build/python, set by CTest)
+
+SMALL = ROOT / "examples" / "small_generate.toml"
+FILES = ["config.toml", "timeseries.csv", "stages.csv", "final_state.csv", "final_contacts.csv", "creep_rates.csv"]
+
+
+def test_run_writes_the_files_of_the_command_line(tmp_path):
+    subprocess.run([CLI, "run", str(SMALL), "--out", str(tmp_path / "cli")], check=True, capture_output=True)
+    result = creepdem.run(creepdem.Scenario.from_file(SMALL), tmp_path / "python")
+    two = creepdem.run(creepdem.Scenario.from_file(SMALL), tmp_path / "two", threads=2)
+    for name in FILES:
+        cli = (tmp_path / "cli" / name).read_bytes()
+        assert (tmp_path / "python" / name).read_bytes() == cli, name
+        assert (tmp_path / "two" / name).read_bytes() == cli, name
+    assert result["finished"] and two["finished"]
+    # The stages it returns are stages.csv's (shortest round-trip digits read back exactly).
+    rows = [line.split(",") for line in (tmp_path / "cli" / "stages.csv").read_text().splitlines()[1:]]
+    assert [s["name"] for s in result["stages"]] == [r[1] for r in rows]
+    assert [s["end"] for s in result["stages"]] == [r[2] for r in rows]
+    assert [s["q_Pa"] for s in result["stages"]] == [float(r[7]) for r in rows]
+    assert "stage 0 'isotropic'" in result["log"]
+
+
+def test_bad_scenario_names_key_value_and_allowed():
+    with pytest.raises(creepdem.ScenarioError, match=r"output\.every_steps' = -1 .*\[1, "):
+        creepdem.Scenario.from_text("[output]\nevery_steps = -1\n")
+    with pytest.raises(ValueError, match="output.evry_steps"):  # ScenarioError is a ValueError
+        creepdem.Scenario.from_text("[output]\nevry_steps = 10\n")
+
+
+def test_keys_are_those_of_the_command_line():
+    listed = subprocess.run([CLI, "--help-keys"], check=True, capture_output=True, text=True).stdout
+    keys = creepdem.keys()
+    assert len(keys) > 50
+    for k in keys:
+        assert k["key"] in listed and k["description"] in listed, k["key"]
+    snapshot = next(k for k in keys if k["key"] == "output.snapshot_every_steps")
+    assert snapshot["type"] == "integer" and snapshot["default"] == 0
+
+
+def test_system_holds_the_sample_and_steps_on_its_clock(tmp_path):
+    packing = ROOT / "examples" / "small_packing.csv"
+    scenario = creepdem.Scenario.from_text(
+        f'[sample]\nsource = "file"\nfile = "{packing}"\nnumbering = "file"\n[[stage]]\nmax_duration = 0.001\n')
+    system = creepdem.System(scenario)
+    rows = np.array([[float(v) for v in line.split(",")] for line in packing.read_text().splitlines()
+                     if line[0] not in "#x"])
+    assert system.size == len(rows)
+    assert np.array_equal(system.positions, rows[:, 0:3])  # the file's order and numbers, exactly
+    assert np.array_equal(system.radii, rows[:, 3])
+    dt = system.time_step
+    system.set_wall_inward_speed(2, 0.01)
+    system.step(250)
+    clock = 0.0
+    for _ in range(250):
+        clock += dt
+    assert system.time == clock and system.step_count == 250
+    # Each contact's normal force is the spring's over the overlap of the positions reported.
+    c = system.contacts()
+    x, r = system.positions, system.radii
+    overlap = r[c["sphere_i"]] + r[c["sphere_j"]] - np.linalg.norm(x[c["sphere_j"]] - x[c["sphere_i"]], axis=1)
+    assert (overlap > 0).all() and len(overlap) > system.size
+    assert np.allclose(c["normal_force_N"], scenario["contact.normal_stiffness"] * overlap, rtol=1e-12, atol=0)
+    m = system.measure()
+    assert m["p_Pa"] == pytest.approx(sum(m["wall_stress_Pa"]) / 3, rel=1e-12)
+    assert m["sphere_contacts"] == len(overlap)
+    system.write_sphere_file(tmp_path / "state.csv")
+    again = creepdem.System(creepdem.Scenario.from_text(
+        f'[sample]\nsource = "file"\nfile = "{tmp_path / "state.csv"}"\nnumbering = "file"\n[[stage]]\nmax_duration = 0.001\n'))
+    assert np.array_equal(again.positions, system.positions)
