@@ -17,6 +17,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)  # sweeps across processes and machines (Open MPI)
 if(CREEPDEM_BUILD_PYTHON)
   # Debian's python3, which has numpy; another python3 on PATH may not.
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

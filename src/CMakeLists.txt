@@ -24,6 +24,8 @@ set(creepdem_sources
   creepdem/io/progress.cpp
   creepdem/io/contact_file.cpp
   creepdem/io/paraview.cpp
+  creepdem/io/sweep_file.cpp
+  creepdem/protocol/sweep.cpp
   creepdem/analysis/creep_rate.cpp
 )
 

@@ -20,6 +20,7 @@ add_executable(creepdem_tests
   test_lane_copy.cpp
   test_checkpoint.cpp
   test_paraview.cpp
+  test_sweep.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

@@ -3,6 +3,7 @@
 // each stage's time went.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,32 @@ TEST(CliRuns, StopAfterAndResumeGiveTheUninterruptedFiles) {
   for (const char* name : {"timeseries.csv", "stages.csv", "final_state.csv", "final_contacts.csv", "creep_rates.csv"})
     EXPECT_EQ(read(dir / "whole" / name), read(fs::path(pieces) / name)) << name;
   EXPECT_NE(run_cli("run " + file + " --out " + pieces + " --resume 2> /dev/null"), 0);  // finished: nothing to resume
+  fs::remove_all(dir);
+}
+
+// A sweep shared by two processes under mpirun writes what one process alone writes: each
+// run's files and the table of outcomes, bit for bit.
+TEST(CliRuns, SweepUnderMpirunEqualsOneProcess) {
+  const fs::path dir = scratch("creepdem_sweep");
+  fs::create_directories(dir);
+  std::ofstream(dir / "seeds.toml") << "scenario = \"" << small_example << "\"\n[values]\n\"sample.seed\" = [7, 8, 9]\n";
+  const std::string sweep = "sweep " + (dir / "seeds.toml").string() + " --out ";
+  ASSERT_EQ(run_cli(sweep + (dir / "one").string()), 0);
+  // As root (CI containers), Open MPI asks for both variables; --oversubscribe: a 1-core machine.
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 2 ";
+  ASSERT_EQ(std::system((mpirun + CREEPDEM_CLI + " " + sweep + (dir / "two").string() + " > /dev/null").c_str()), 0);
+  const std::string table = read(dir / "one" / "sweep.csv");
+  EXPECT_EQ(table, read(dir / "two" / "sweep.csv"));
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << table;  // the header and three runs
+  EXPECT_NE(table.find("\n2,run_002,9,finished,1,isotropic,target_reached,"), std::string::npos) << table;
+  for (const char* run : {"run_000", "run_001", "run_002"})
+    for (const char* file : {"config.toml", "timeseries.csv", "final_state.csv", "final_contacts.csv"})
+      EXPECT_EQ(read(dir / "one" / run / file), read(dir / "two" / run / file)) << run << "/" << file;
+  // Each its own seed: different samples.
+  EXPECT_NE(read(dir / "one" / "run_000" / "final_state.csv"), read(dir / "one" / "run_001" / "final_state.csv"));
+  EXPECT_EQ(run_cli(sweep + (dir / "bad").string() + " --list"), 0);
+  std::ofstream(dir / "bad.toml") << "scenario = \"" << small_example << "\"\n[values]\n\"sample.sed\" = [7]\n";
+  EXPECT_EQ(WEXITSTATUS(run_cli("sweep " + (dir / "bad.toml").string() + " 2> /dev/null")), 2);
   fs::remove_all(dir);
 }
 

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "creepdem/io/scenario.hpp"
+#include "creepdem/io/sweep_file.hpp"
 
 namespace creepdem {
 namespace {
@@ -150,13 +151,20 @@ namespace {
 
 // Every scenario shipped in examples/ is valid against the registry as it is now.
 TEST(Scenario, EveryExampleValidates) {
-  int checked = 0;
+  int checked = 0, sweeps = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(CREEPDEM_SOURCE_DIR) + "/examples")) {
     if (entry.path().extension() != ".toml") continue;
-    EXPECT_NO_THROW(io::load_scenario(entry.path())) << entry.path();
+    // examples/sweeps/ holds sweep files: each expands into scenarios that validate.
+    if (entry.path().parent_path().filename() == "sweeps") {
+      EXPECT_GT(io::load_sweep(entry.path()).runs.size(), 1u) << entry.path();
+      ++sweeps;
+    } else {
+      EXPECT_NO_THROW(io::load_scenario(entry.path())) << entry.path();
+    }
     ++checked;
   }
   EXPECT_GE(checked, 15);
+  EXPECT_GE(sweeps, 1);
 }
 
 }  // namespace

@@ -5,11 +5,13 @@
 #include <omp.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "creepdem/io/parameters.hpp"
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/run.hpp"
+#include "sweep_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"creepdem: discrete element simulation of thermally activated creep in granular soils"};
@@ -40,6 +42,18 @@ int main(int argc, char** argv) {
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
 
+  auto* sweep = app.add_subcommand(
+      "sweep", "Run a sweep: a scenario with keys set to each combination of listed values, one folder a run, "
+               "sweep.csv of their outcomes; under mpirun the processes share the runs");
+  creepdem::cli::SweepCommand sweep_command;
+  sweep->add_option("sweep", sweep_command.sweep_file, "Sweep file (TOML: scenario, combine, [values])")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep->add_option("--out,-o", sweep_command.output_directory, "Output folder (default: runs/ and the file's name)");
+  sweep->add_option("--threads,-j", threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 1024));
+  sweep->add_flag("--resume", sweep_command.resume, "Runs with a checkpoint go on from it");
+  sweep->add_flag("--list", sweep_command.list_only, "Print the runs and their settings; run nothing");
+
   CLI11_PARSE(app, argc, argv);
 
   if (help_keys) {
@@ -50,7 +64,7 @@ int main(int argc, char** argv) {
     std::cout << creepdem::io::default_scenario_text();
     return 0;
   }
-  if (!run->parsed()) {
+  if (!run->parsed() && !sweep->parsed()) {
     std::cout << app.help();
     return 0;
   }
@@ -61,6 +75,11 @@ int main(int argc, char** argv) {
     omp_set_num_threads(threads);
   else if (std::getenv("OMP_NUM_THREADS") == nullptr)
     omp_set_num_threads(1);
+  if (sweep->parsed()) {
+    if (sweep_command.output_directory.empty())
+      sweep_command.output_directory = (std::filesystem::path("runs") / std::filesystem::path(sweep_command.sweep_file).stem()).string();
+    return creepdem::cli::run_sweep_command(sweep_command, &argc, &argv);
+  }
   try {
     const creepdem::io::Scenario scenario =
         scenario_file.empty()

@@ -43,4 +43,19 @@ bool LogTimeRate::accelerating(double factor) const {
          samples_[n - 1].rate >= samples_[n - 2].rate;
 }
 
+double log_log_slope(const std::vector<RateSample>& samples) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const RateSample& r : samples) {
+    if (!(r.time > 0.0) || !(r.rate > 0.0)) continue;
+    const double x = std::log10(r.time), y = std::log10(r.rate);
+    n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double spread = n * sxx - sx * sx;
+  return n >= 2 && spread > 0.0 ? (n * sxy - sx * sy) / spread : NAN;
+}
+
 }  // namespace creepdem::analysis

@@ -48,4 +48,8 @@ class LogTimeRate {
   std::vector<RateSample> samples_;
 };
 
+// Least-squares slope m of log10(rate) on log10(time) over the samples with positive time and
+// rate (rate ~ t^m: the paper's Fig. 7 reads m from it); NaN with fewer than two.
+double log_log_slope(const std::vector<RateSample>& samples);
+
 }  // namespace creepdem::analysis

@@ -6,50 +6,13 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "creepdem/io/toml_values.hpp"
+
 namespace creepdem::io {
 namespace {
 
-std::string location(std::string_view source, const toml::node& node) {
-  const auto& begin = node.source().begin;
-  return begin.line > 0 ? fmt::format("{}:{}", source, begin.line) : std::string(source);
-}
-
-std::string toml_type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
-  }
-}
-
-// Converts a TOML leaf to the spec's type; integers are accepted where reals are expected.
-Value to_value(const KeySpec& spec, const toml::node& node, const std::string& where) {
-  auto mismatch = [&]() {
-    return ScenarioError(fmt::format("{}: key '{}' is {}, expected {}{}", where, spec.key, toml_type_name(node),
-                                     allowed_values(spec), spec.unit == "-" ? "" : fmt::format(" ({})", spec.unit)));
-  };
-  switch (spec.type) {
-    case ValueType::real:
-      if (auto v = node.as_floating_point()) return v->get();
-      if (auto v = node.as_integer()) return static_cast<double>(v->get());
-      throw mismatch();
-    case ValueType::integer:
-      if (auto v = node.as_integer()) return static_cast<long>(v->get());
-      throw mismatch();
-    case ValueType::boolean:
-      if (auto v = node.as_boolean()) return v->get();
-      throw mismatch();
-    case ValueType::text:
-    case ValueType::choice:
-      if (auto v = node.as_string()) return v->get();
-      throw mismatch();
-  }
-  throw mismatch();
-}
+using detail::location;
+using detail::to_value;
 
 std::string known_keys_of(std::string_view section) {
   std::vector<std::string> names;
@@ -101,14 +64,13 @@ void check_consistency(const Scenario& s, std::string_view source) {
 
 }  // namespace
 
+void check_consistency_of(const Scenario& scenario, std::string_view source_name) {
+  check_consistency(scenario, source_name);
+}
+
 Scenario parse_scenario(std::string_view toml_text, std::string_view source_name,
                         const std::filesystem::path& base_directory) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(fmt::format("{}:{}: TOML syntax error: {}", source_name, e.source().begin.line, e.description()));
-  }
+  const toml::table root = detail::parse_toml(toml_text, source_name);
   Scenario scenario;
   scenario.base_directory = base_directory;
   for (const auto& [name, node] : root) {
@@ -141,11 +103,7 @@ Scenario parse_scenario(std::string_view toml_text, std::string_view source_name
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ScenarioError(fmt::format("cannot read scenario file '{}'", file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string(), file.parent_path());
+  return parse_scenario(detail::read_text_file(file, "scenario file"), file.string(), file.parent_path());
 }
 
 std::string_view default_scenario_text() {

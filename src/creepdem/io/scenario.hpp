@@ -20,6 +20,10 @@ Scenario parse_scenario(std::string_view toml_text, std::string_view source_name
                         const std::filesystem::path& base_directory);
 Scenario load_scenario(const std::filesystem::path& file);
 
+// The rules between keys that parse_scenario checks (for a scenario changed after parsing);
+// throws ScenarioError naming `source_name`.
+void check_consistency_of(const Scenario& scenario, std::string_view source_name);
+
 // The built-in default: the Table 1 sample compressed isotropically to 1 MPa.
 std::string_view default_scenario_text();
 

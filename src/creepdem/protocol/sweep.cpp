@@ -1,0 +1,105 @@
+#include "creepdem/protocol/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "creepdem/io/atomic_file.hpp"
+#include "creepdem/protocol/run.hpp"
+
+namespace creepdem {
+namespace {
+
+constexpr const char* outcome_columns =
+    "status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,creep_slope_m";
+constexpr const char* row_file = "sweep_row.csv";  // in a run's folder once it has finished
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string row_start(const io::SweepRun& run) {
+  std::string row = fmt::format("{},{}", run.index, run.folder);
+  for (const io::SweepSetting& s : run.settings) row += "," + s.value;
+  return row;
+}
+
+std::string finished_row(const io::SweepRun& run, const RunResult& result) {
+  if (result.stages.empty()) return fmt::format("{},finished,0,,,0,,,,,,\n", row_start(run));
+  const StageReport& last = result.stages.back();
+  const Measurement& m = last.outcome.last;
+  double time = 0.0;
+  for (const StageReport& r : result.stages) time += r.outcome.duration;
+  return fmt::format("{},finished,{},{},{},{},{},{},{},{},{},{}\n", row_start(run), result.stages.size(), last.name,
+                     to_string(last.outcome.end), time, m.mean_stress, m.deviator_stress, m.axial_strain,
+                     m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.rates));
+}
+
+// The run as the sweep runs it: no progress line (runs side by side would garble the terminal).
+io::Scenario as_swept(const io::SweepRun& run) {
+  io::Scenario scenario = run.scenario;
+  scenario.global.set("output.progress", std::string("never"));
+  return scenario;
+}
+
+}  // namespace
+
+std::string sweep_table_header(const io::SweepPlan& plan) {
+  std::string header = "run,folder";
+  for (const std::string& key : plan.keys) header += "," + key;
+  return header + "," + outcome_columns + "\n";
+}
+
+std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
+                                         int rank, int ranks, const SweepOptions& options, std::ostream& log) {
+  std::vector<std::string> rows;
+  for (const io::SweepRun& run : plan.runs) {
+    if (static_cast<int>(run.index % static_cast<std::size_t>(ranks)) != rank) continue;
+    const io::Scenario scenario = as_swept(run);
+    const std::filesystem::path folder = output_directory / run.folder;
+    const bool finished = std::filesystem::exists(folder / row_file) &&
+                          read_text(folder / "config.toml") == io::resolved_scenario_toml(scenario);
+    if (finished) {
+      rows.push_back(read_text(folder / row_file));
+      log << fmt::format("{}: finished before, kept\n", run.folder) << std::flush;
+      continue;
+    }
+    RunOptions run_options;
+    run_options.resume = options.resume && std::filesystem::exists(checkpoint_path(folder));
+    const auto started = std::chrono::steady_clock::now();
+    try {
+      std::ostringstream run_log;  // each run's log is its run.log
+      const RunResult result = run_scenario(scenario, folder, run_log, run_options);
+      rows.push_back(finished_row(run, result));
+      io::write_file_atomically(folder / row_file, rows.back());
+      log << fmt::format("{}: {} stages in {:.1f} s{}\n", run.folder, result.stages.size(),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                         run_options.resume ? " (resumed)" : "")
+          << std::flush;
+    } catch (const std::exception& e) {
+      rows.push_back(fmt::format("{},failed,,,,,,,,,,\n", row_start(run)));
+      log << fmt::format("{}: failed: {}\n", run.folder, e.what()) << std::flush;
+    }
+  }
+  return rows;
+}
+
+void write_sweep_table(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
+                       std::vector<std::string> rows) {
+  std::sort(rows.begin(), rows.end(), [](const std::string& a, const std::string& b) {
+    return std::stoul(a) < std::stoul(b);  // each row begins with its run's index
+  });
+  std::string table = sweep_table_header(plan);
+  for (const std::string& row : rows) table += row;
+  std::filesystem::create_directories(output_directory);
+  io::write_file_atomically(output_directory / "sweep.csv", table);
+}
+
+}  // namespace creepdem
