@@ -34,6 +34,23 @@ class Run:
     def stage_start_time(self, index):
         return float(self.stages[index]["start_time_s"])
 
+    def physical_time(self):
+        """Time of each timeseries row as the sample lives it: simulated time, times
+        stage.rate_time_scale in accelerated stages (runs before that key: simulated time)."""
+        return self.series.get("physical_time_s", self.series["time_s"])
+
+    def physical_stage_start_time(self, index):
+        row = self.stages[index]
+        return float(row.get("physical_start_time_s") or row["start_time_s"])
+
+    def physical_rates(self):
+        """(physical time, physical axial strain rate) of every creep_rates.csv window."""
+        r = self.rates
+        if "physical_time_in_stage_s" not in r:
+            return r["time_s"], r["axial_strain_rate_per_s"]
+        starts = np.array([self.physical_stage_start_time(int(s)) for s in r["stage"]])
+        return starts + r["physical_time_in_stage_s"], r["physical_axial_strain_rate_per_s"]
+
     def rows(self, first_stage, last_stage=None):
         """Boolean mask of timeseries rows in stages first_stage..last_stage (inclusive)."""
         last_stage = first_stage if last_stage is None else last_stage

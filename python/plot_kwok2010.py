@@ -39,10 +39,10 @@ PER_S_TO_PERCENT_PER_MIN = 100.0 * 60.0
 
 
 def from_triaxial(run):
-    """Rows from the triaxial stage to the end, and the time since that stage began."""
+    """Rows from the triaxial stage to the end, and the (physical) time since that stage began."""
     first = run.stage_index("triaxial")
     mask = run.series["stage"] >= first
-    return mask, run.series["time_s"][mask] - run.stage_start_time(first), first
+    return mask, run.physical_time()[mask] - run.physical_stage_start_time(first), first
 
 
 def fig5(runs, args):
@@ -80,10 +80,10 @@ def rate_history(run):
     loading = mask & (run.series["stage"] == first)
     t = [time[loading[mask]]]
     rate = [run.series["axial_strain_rate_per_s"][loading]]
-    r = run.rates
-    later = r["stage"] > first
-    t.append(r["time_s"][later] - run.stage_start_time(first))
-    rate.append(r["axial_strain_rate_per_s"][later])
+    window_time, window_rate = run.physical_rates()
+    later = run.rates["stage"] > first
+    t.append(window_time[later] - run.physical_stage_start_time(first))
+    rate.append(window_rate[later])
     t, rate = np.concatenate(t), np.concatenate(rate)
     keep = (t > 0) & (rate > 0)
     return t[keep], rate[keep]
@@ -149,8 +149,9 @@ def creep(runs, stage_name):
                 continue
             index = int(row["stage"])
             windows = run.rates["stage"] == index
-            t = run.rates["time_in_stage_s"][windows]
-            rate = run.rates["axial_strain_rate_per_s"][windows]
+            # Physical time and rate (the same as simulated outside accelerated stages).
+            t = run.rates.get("physical_time_in_stage_s", run.rates["time_in_stage_s"])[windows]
+            rate = run.rates.get("physical_axial_strain_rate_per_s", run.rates["axial_strain_rate_per_s"])[windows]
             rows = run.rows(index)
             e1 = run.series["axial_strain"][rows]
             if t.size == 0 or e1.size == 0:

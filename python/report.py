@@ -66,13 +66,13 @@ def stress_strain_figure(run):
 
 def stresses_in_time_figure(run):
     fig, ax = plt.subplots(figsize=(10, 3.5))
-    t = run.series["time_s"]
+    t = run.physical_time()
     for column, label in [("wall_stress_xx_Pa", "sigma_xx"), ("wall_stress_yy_Pa", "sigma_yy"),
                           ("wall_stress_zz_Pa", "sigma_zz (axial)"), ("p_Pa", "p"), ("q_Pa", "q")]:
         ax.plot(t, run.series[column] / 1e6, label=label)
-    for s in run.stages[1:]:
-        ax.axvline(float(s["start_time_s"]), color="grey", lw=0.6, ls=":")
-    ax.set_xlabel("time, s")
+    for k in range(1, len(run.stages)):
+        ax.axvline(run.physical_stage_start_time(k), color="grey", lw=0.6, ls=":")
+    ax.set_xlabel("physical time, s")
     ax.set_ylabel("stress, MPa")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=5)
@@ -87,7 +87,9 @@ def creep_stages(run, stage_settings):
         if not (settings.get("hold_axial_stress") or "creep" in s["name"]):
             continue
         windows = run.rates["stage"] == int(s["stage"])
-        t, rate = run.rates["time_in_stage_s"][windows], run.rates["axial_strain_rate_per_s"][windows]
+        # Physical time and rate (the same as simulated outside accelerated stages).
+        t = run.rates.get("physical_time_in_stage_s", run.rates["time_in_stage_s"])[windows]
+        rate = run.rates.get("physical_axial_strain_rate_per_s", run.rates["axial_strain_rate_per_s"])[windows]
         keep = (t > 0) & (rate > 0)
         if np.count_nonzero(keep) >= 2:
             out.append((int(s["stage"]), s["name"], t[keep], rate[keep]))
@@ -98,7 +100,7 @@ def creep_figure(stages):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for index, name, t, rate in stages:
         ax.loglog(t, rate, ".-", ms=3, label=f"{index} {name}: m = {creep_slope(t, rate):.3f}")
-    ax.set_xlabel("time since the stage began, s")
+    ax.set_xlabel("physical time since the stage began, s")
     ax.set_ylabel("axial strain rate, 1/s")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)

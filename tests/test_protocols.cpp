@@ -154,6 +154,47 @@ TEST(Protocols, HigherActivationEnergyCreepsLess) {
   }
 }
 
+TEST(Protocols, AcceleratedCreepFollowsBruteForceInPhysicalTime) {
+  // creep_low_accelerated runs the creep of creep_low_rate_process for 5 ms as it is, then 15 ms
+  // of physical time 10 times faster (stage.rate_time_scale = 10). Both start bit for bit alike
+  // (same scenario up to the accelerated stage), so the creep strains compare directly.
+  const SmallRun brute = run_small("creep_low_rate_process");
+  const SmallRun fast = run_small("creep_low_accelerated");
+  ASSERT_EQ(fast.stages.size(), 4u);
+  const auto creep_strain_at = [](const SmallRun& run, double physical_time_in_creep) {
+    const auto rows = run.series.stage_rows(2);
+    std::vector<std::size_t> creep(rows.begin(), rows.end());
+    for (std::size_t r : run.series.stage_rows(3)) creep.push_back(r);
+    const double t0 = run.series.at(creep.front(), "physical_time_s"), e0 = run.series.at(creep.front(), "axial_strain");
+    for (std::size_t k = 1; k < creep.size(); ++k) {
+      const double t1 = run.series.at(creep[k], "physical_time_s") - t0;
+      if (t1 < physical_time_in_creep) continue;
+      const double ta = run.series.at(creep[k - 1], "physical_time_s") - t0;
+      const double ea = run.series.at(creep[k - 1], "axial_strain"), eb = run.series.at(creep[k], "axial_strain");
+      return ea + (eb - ea) * (physical_time_in_creep - ta) / (t1 - ta) - e0;
+    }
+    ADD_FAILURE() << "no row at " << physical_time_in_creep;
+    return 0.0;
+  };
+  // Physical time: the simulated time of the accelerated stage times 10, added to the rest.
+  const Measurement& end = fast.stages[3].outcome.last;
+  const double simulated = fast.stages[3].outcome.duration;
+  EXPECT_NEAR(simulated, 0.0015, 1e-6);
+  const auto last = fast.series.stage_rows(3).back();
+  EXPECT_DOUBLE_EQ(fast.series.at(last, "physical_time_s"), end.time + 9.0 * simulated);
+  // Measured: 0.986-0.995 of brute force from 7.5 to 20 ms; 100 times faster from 5 ms reads
+  // 0.85-0.92, 10 times faster from the start 0.84 at 2 ms: 3 % separates a valid acceleration
+  // from those.
+  for (double t : {0.0075, 0.01, 0.015, 0.0195}) {
+    const double ratio = creep_strain_at(fast, t) / creep_strain_at(brute, t);
+    EXPECT_GT(ratio, 0.97) << t;
+    EXPECT_LT(ratio, 1.03) << t;
+  }
+  EXPECT_GT(creep_strain_at(brute, 0.0195), 1.3 * creep_strain_at(brute, 0.005));  // it crept on after 5 ms
+  fs::remove_all(brute.folder);
+  fs::remove_all(fast.folder);
+}
+
 // The peak deviator of a triaxial run (Pa); frictional samples must also contract first, then
 // dilate past their starting volume (all 40 runs of the seed study below did).
 double triaxial_peak(const std::string& name, std::optional<long> seed, bool frictional) {

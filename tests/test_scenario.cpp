@@ -150,6 +150,20 @@ namespace creepdem {
 namespace {
 
 // Every scenario shipped in examples/ is valid against the registry as it is now.
+TEST(Scenario, AcceleratedCreepNeedsTheEyringSlider) {
+  // The paper mode's slip rates come from the dynamics, not from A: scaling A would not scale time.
+  const std::string stage = "[[stage]]\nrate_time_scale = 10\n";
+  EXPECT_NO_THROW(io::parse_scenario("[contact]\nfriction_law = \"rate_process\"\n" + stage, "ok", "."));
+  try {
+    io::parse_scenario("[contact]\nfriction_law = \"rate_process_paper\"\n" + stage, "paper", ".");
+    ADD_FAILURE();
+  } catch (const io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'stage.rate_time_scale' = 10 needs contact.friction_law = \"rate_process\""),
+              std::string::npos) << e.what();
+  }
+  EXPECT_THROW(io::parse_scenario("[[stage]]\nrate_time_scale = 0.5\n", "below one", "."), io::ScenarioError);
+}
+
 TEST(Scenario, EveryExampleValidates) {
   int checked = 0, sweeps = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(CREEPDEM_SOURCE_DIR) + "/examples")) {

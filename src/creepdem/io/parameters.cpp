@@ -163,6 +163,11 @@ std::vector<KeySpec> make_registry() {
       boolean_key("stage.zero_strain", false, "measure strains from the sample's size at the start of this stage"),
       real_key("stage.temperature", "K", std::nullopt, positive, "temperature T from this stage on",
                "unchanged (contact.temperature at the start)"),
+      real_key("stage.rate_time_scale", "-", 1.0, {1.0, 1e15, false},
+               "creep acceleration: contacts slide this many times faster at the same forces (A x scale, as "
+               "dF - RT ln(scale) would) and outputs give physical time = scale x simulated time; valid once the "
+               "stage's simulated time is long against the sample's dynamic response (README: Long creep); "
+               "rate_process law only"),
       real_key("stage.activation_energy", "J/mol", std::nullopt, positive, "activation energy dF from this stage on",
                "unchanged (contact.activation_energy at the start)"),
   };

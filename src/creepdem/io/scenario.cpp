@@ -51,6 +51,12 @@ void check_consistency(const Scenario& s, std::string_view source) {
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.stop_mobilisation' needs "
                                       "'stage.peak_deviator_stress' (qmax, Pa) in the same stage",
                                       source, k + 1, stage.text("stage.name")));
+    if (stage.real("stage.rate_time_scale") != 1.0 && g.text("contact.friction_law") != "rate_process")
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.rate_time_scale' = {} needs contact.friction_law = "
+                                      "\"rate_process\" (the Eyring slider, whose slip rate sets the pace; \"{}\" "
+                                      "slides at the pace of the dynamics)",
+                                      source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
+                                      g.text("contact.friction_law")));
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

@@ -59,6 +59,10 @@ const std::vector<Column>& columns() {
       column("kinetic_energy_J", [](const Measurement& m) { return m.kinetic_energy; }),
       column("elastic_energy_J", [](const Measurement& m) { return m.elastic_energy; }),
       column("unbalanced_force_ratio", [](const Measurement& m) { return m.unbalanced_force_ratio; }),
+      // The time the sample would take: simulated time, times rate_time_scale in accelerated stages.
+      {"physical_time_s", [](const Measurement& m, const RowContext& c) {
+         return c.physical_stage_start_time + c.rate_time_scale * (m.time - c.stage_start_time);
+       }},
   };
   return list;
 }

@@ -12,6 +12,8 @@ struct RowContext {
   double stage_start_time = 0.0;    // s
   double reference_pressure = 1e6;  // p0 for q/p0, Pa
   double axial_strain_rate = 0.0;   // 1/s, since the previous row of the stage
+  double rate_time_scale = 1.0;     // the stage's creep acceleration
+  double physical_stage_start_time = 0.0;  // s, physical time when the stage began
 };
 
 std::string timeseries_header();

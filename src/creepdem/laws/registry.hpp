@@ -55,7 +55,16 @@ struct ContactModel {
   RateProcessInputs rate_inputs{};   // T, lambda, n1, dF of eq. (1)
   double initial_friction_coefficient = 0.0;  // paper mode: mu before a contact first slides
 
-  RateProcess rate_process() const { return RateProcess::from(rate_inputs); }
+  // Creep acceleration (stage.rate_time_scale): every contact's slip rate at given forces is
+  // this many times eq. (1)'s, so a quasi-static sample follows the same path this many times
+  // sooner. 1 outside such stages; multiplying A by 1 changes no bit.
+  double rate_time_scale = 1.0;
+
+  RateProcess rate_process() const {
+    RateProcess law = RateProcess::from(rate_inputs);
+    law.rate_prefactor *= rate_time_scale;
+    return law;
+  }
   LinearNormal wall_normal{1e6};
   Coulomb wall_friction{0.0};  // walls are frictionless unless set
 };

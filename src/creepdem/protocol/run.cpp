@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <optional>
 #include <ostream>
@@ -177,6 +178,21 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 namespace {
 
+// Physical time at the start of the stage after `finished` (s): each stage's simulated
+// duration times its rate_time_scale.
+double physical_time_before(const io::Scenario& scenario, const std::vector<StageReport>& finished) {
+  double time = 0.0;
+  for (std::size_t k = 0; k < finished.size(); ++k)
+    time += scenario.stages[k].real("stage.rate_time_scale") * finished[k].outcome.duration;
+  return time;
+}
+
+// An accelerated stage's physical time (its check is a second run at another scale: README).
+std::string accelerated_stage_summary(std::size_t k, const StageSettings& stage, const StageOutcome& outcome) {
+  return fmt::format("stage {} '{}': accelerated {:.6g} times (stage.rate_time_scale): {:.6g} s of physical time\n", k,
+                     stage.name, stage.rate_time_scale, stage.rate_time_scale * outcome.duration);
+}
+
 // The first line where two scenario texts differ, for the error of a resume that does not match.
 std::string first_difference(const std::string& a, const std::string& b) {
   std::istringstream in_a(a), in_b(b);
@@ -250,7 +266,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   io::AtomicFile rates = output_file("creep_rates.csv", saved.creep_rates_bytes);
   if (!options.resume) {
     timeseries.write(io::timeseries_header());
-    rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s\n");
+    rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s,physical_time_in_stage_s,"
+                "physical_axial_strain_rate_per_s\n");
   }
 
   std::vector<StageReport> reports = options.resume ? saved.finished : std::vector<StageReport>{};
@@ -272,7 +289,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
     const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
     io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system.time,
-                       g.real("output.reference_pressure"), 0.0};
+                       g.real("output.reference_pressure"), 0.0, stage.rate_time_scale,
+                       physical_time_before(scenario, reports)};
     std::optional<Measurement> previous = resume_from ? saved.previous_row : std::nullopt;
     Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
                       [&](const Measurement& m) {
@@ -327,10 +345,12 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     }
     timeseries.flush();
     for (const analysis::RateSample& r : outcome.rates)
-      rates.write(fmt::format("{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate));
+      rates.write(fmt::format("{},{},{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate,
+                              stage.rate_time_scale * r.time, r.rate / stage.rate_time_scale));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const long steps_timed = outcome.steps - (resume_from ? resume_from->step : 0);
     log.write(stage_summary(k, stage, outcome, wall, steps_timed, system.particles.size()));
+    if (stage.rate_time_scale != 1.0) log.write(accelerated_stage_summary(k, stage, outcome));
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
@@ -338,15 +358,18 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   rates.commit();
 
   io::AtomicFile stages(output_directory / "stages.csv");
-  stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity\n");
-  double start = 0.0;
+  stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,"
+               "rate_time_scale,physical_start_time_s,physical_duration_s\n");
+  double start = 0.0, physical_start = 0.0;
   for (std::size_t k = 0; k < reports.size(); ++k) {
     const auto& r = reports[k];
     const Measurement& m = r.outcome.last;
-    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
+    const double scale = scenario.stages[k].real("stage.rate_time_scale");
+    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
                              r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
-                             m.volumetric_strain, m.porosity));
+                             m.volumetric_strain, m.porosity, scale, physical_start, scale * r.outcome.duration));
     start += r.outcome.duration;
+    physical_start += scale * r.outcome.duration;
   }
   stages.commit();
   if (g.boolean("output.final_state"))

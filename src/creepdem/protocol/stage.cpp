@@ -56,6 +56,7 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   s.zero_strain = p.boolean("stage.zero_strain");
   s.temperature = p.optional_real("stage.temperature");
   s.activation_energy = p.optional_real("stage.activation_energy");
+  s.rate_time_scale = p.real("stage.rate_time_scale");
   return s;
 }
 
@@ -99,6 +100,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade);
   double start_time = system.time;
   long step = 0;
+  system.model.rate_time_scale = stage.rate_time_scale;  // for this stage alone, resumed or not
   if (resume) {
     outcome.first = resume->first;
     outcome.steps = step = resume->step;
@@ -171,6 +173,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
       last_checkpoint = step;
       if (!checkpoints.save(progress_now())) {
         progress.finish_stage();
+        system.model.rate_time_scale = 1.0;
         return std::nullopt;
       }
     }
@@ -182,6 +185,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   if (snapshots && outcome.steps % recorder.snapshot_every_steps != 0) recorder.snapshot();
   outcome.duration = system.time - start_time;
   outcome.rates = rate.samples();
+  system.model.rate_time_scale = 1.0;
   progress.finish_stage();
   return outcome;
 }

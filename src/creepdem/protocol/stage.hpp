@@ -33,6 +33,7 @@ struct StageSettings {
   bool zero_strain = false;
   std::optional<double> temperature;        // K, set from this stage on
   std::optional<double> activation_energy;  // J/mol, set from this stage on
+  double rate_time_scale = 1.0;             // this stage's creep acceleration (ContactModel)
 
   // stop_mobilisation * peak_deviator_stress becomes stop_deviator_stress.
   static StageSettings from(const io::ParameterSet& stage);
