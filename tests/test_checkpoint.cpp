@@ -25,7 +25,7 @@ using test::read_bytes;
 // compression, a short drained triaxial (a moving platen, servo lateral walls, zero_strain)
 // and creep at the stress reached (held targets, the windowed rate and its failure check).
 // Frictional walls, so that sphere-wall histories matter too. Checkpoints every 1000 steps of
-// a stage: a dozen in all; ParaView snapshots every 700.
+// a stage: a dozen in all; ParaView snapshots every 700. The creep stage is accelerated 3 times.
 std::string scenario_text(long seed) {
   return "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = " + std::to_string(seed) +
          "\ngrowth_steps = 3000\nsettle_steps = 1000\n"
@@ -35,7 +35,7 @@ std::string scenario_text(long seed) {
          "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\n"
          "velocity_ramp_time = 0.001\nzero_strain = true\nmax_duration = 0.0015\n"
          "[[stage]]\nname = \"creep\"\nhold_axial_stress = true\nmax_duration = 0.002\nstop_at_creep_failure = true\n"
-         "temperature = 320\n";
+         "temperature = 320\nrate_time_scale = 3\n";
 }
 
 io::Scenario scenario(long seed = 3) { return io::parse_scenario(scenario_text(seed), "checkpoint test", "."); }
