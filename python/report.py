@@ -1,13 +1,17 @@
 #!/usr/bin/python3
-"""A self-contained HTML report of one creepdem run folder: the scenario, how each stage
+"""A self-contained HTML report of one creepdem run folder, or of a sweep's folder: the scenario, how each stage
 ended, stress-strain, volume change and stresses against time, the creep rates on log axes
 with their slope m, the force chains of the last ParaView snapshot (if the run wrote any)
 and the run's log. Figures are embedded as PNG, so the one file can be mailed or archived.
 
   /usr/bin/python3 python/report.py RUN [--out RUN/report.html]
+
+A sweep's folder (with sweep.csv) gets the table of its runs and their creep curves overlaid:
+strain rate and creep strain against physical time since creep began.
 """
 import argparse
 import base64
+import csv
 import html
 import io
 import sys
@@ -189,13 +193,67 @@ def report(folder):
             f"<style>{STYLE}</style></head><body>\n" + "\n".join(parts) + "\n</body></html>\n")
 
 
+def creep_start(run, stage_settings):
+    """Index of the first creep stage (holding its axial stress, or named creep), or None."""
+    for s, settings in zip(run.stages, stage_settings):
+        if settings.get("hold_axial_stress") or "creep" in s["name"]:
+            return int(s["stage"])
+    return None
+
+
+def sweep_creep_figure(runs):
+    """Each run's windowed strain rate and creep strain from the start of its first creep stage."""
+    fig, (rate_axis, strain_axis) = plt.subplots(1, 2, figsize=(11, 4.5))
+    for label, run, first in runs:
+        start = run.physical_stage_start_time(first)
+        t, rate = run.physical_rates()
+        keep = (run.rates["stage"] >= first) & (rate > 0) & (t > start)
+        rate_axis.loglog(t[keep] - start, rate[keep], ".-", ms=2, label=label)
+        rows = run.series["stage"] >= first
+        ts = run.physical_time()[rows] - start
+        e1 = run.series["axial_strain"][rows]
+        strain_axis.semilogx(ts[ts > 0], 100 * (e1[ts > 0] - e1[0]), label=label)
+    rate_axis.set_ylabel("axial strain rate, 1/s")
+    strain_axis.set_ylabel("creep strain, %")
+    for ax in (rate_axis, strain_axis):
+        ax.set_xlabel("physical time since creep began, s")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    return fig
+
+
+def sweep_report(folder):
+    folder = Path(folder)
+    with open(folder / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    header = list(rows[0].keys()) if rows else []
+    swept = header[2:header.index("status")] if "status" in header else []
+    parts = [f"<h1>creepdem sweep: {html.escape(folder.name)}</h1>",
+             f"<p>{len(rows)} runs; swept: {html.escape(', '.join(swept))}.</p>", "<h2>Runs</h2>",
+             table(header, [[r[h] for h in header] for r in rows], text_columns=(1, header.index("status"))
+                   if "status" in header else (1,))]
+    curves = []
+    for r in rows:
+        if r.get("status") != "finished":
+            continue
+        run = Run(folder / r["folder"])
+        settings = tomllib.loads((run.folder / "config.toml").read_text()).get("stage", [])
+        first = creep_start(run, settings)
+        if first is not None:
+            curves.append((f"{r['folder']}: " + ", ".join(f"{k} = {r[k]}" for k in swept), run, first))
+    if curves:
+        parts.append("<h2>Creep</h2>" + png(sweep_creep_figure(curves)))
+    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>creepdem sweep: {html.escape(folder.name)}"
+            f"</title><style>{STYLE}</style></head><body>\n" + "\n".join(parts) + "\n</body></html>\n")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", help="a run folder written by creepdem run --out")
+    parser.add_argument("run", help="a run folder (creepdem run --out) or a sweep's folder (creepdem sweep --out)")
     parser.add_argument("--out", help="HTML file to write (default: RUN/report.html)")
     args = parser.parse_args(argv)
     out = Path(args.out) if args.out else Path(args.run) / "report.html"
-    text = report(args.run)
+    text = sweep_report(args.run) if (Path(args.run) / "sweep.csv").exists() else report(args.run)
     partial = out.with_suffix(".part.html")
     partial.write_text(text)
     partial.replace(out)  # whole or absent

@@ -106,3 +106,17 @@ def test_no_force_chains_without_snapshots(tmp_path):
     page, _ = page_of(small_run(tmp_path, snapshots=False), tmp_path)
     assert "Force chains" not in page.headings
     assert len(page.images) == 3
+
+
+def test_sweep_report_tables_every_run_and_overlays_their_creep(tmp_path):
+    scenario = ROOT / "examples" / "kwok2010" / "small" / "creep_low_rate_process.toml"
+    (tmp_path / "sweep.toml").write_text(f'scenario = "{scenario}"\n[values]\n"stage.creep.temperature" = [293.0, 333.0]\n')
+    subprocess.run([CLI, "sweep", str(tmp_path / "sweep.toml"), "--out", str(tmp_path / "sweep")], check=True,
+                   capture_output=True)
+    page, text = page_of(tmp_path / "sweep", tmp_path)
+    assert "creepdem sweep: sweep" in text
+    assert page.headings == ["Runs", "Creep"]
+    runs = [r for r in page.rows if r and r[1].startswith("run_")]
+    assert [r[1] for r in runs] == ["run_000", "run_001"]
+    assert [r[2] for r in runs] == ["293", "333"] and all(r[3] == "finished" for r in runs)
+    assert len(page.images) == 1
