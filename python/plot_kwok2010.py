@@ -11,6 +11,14 @@ fig6: (a) q/qmax and (b) volumetric strain against axial strain, triaxial and cr
 fig7: log axial strain rate (%/min) against log time since the start of triaxial compression.
 fig8: log axial strain against log time since the start of triaxial compression.
 
+  /usr/bin/python3 python/plot_kwok2010.py fig11 RUN [RUN ...] --out fig11.png [--time 600]
+
+fig11: the axial strain rate --time seconds (default 600: 10 minutes) after the creep stage
+began, against each run's activation energy dF (contact.activation_energy), with the line
+DESIGN predicts from time rescaling, d ln(rate) / d dF = -(1 + m) / RT (m: the runs' mean
+creep slope); prints each run's rate and m. Runs reach 10 minutes by accelerated stages
+(examples/sweeps/fig11_rate_at_10min.toml).
+
   /usr/bin/python3 python/plot_kwok2010.py peak RUN [RUN ...]
 
 peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
@@ -24,6 +32,7 @@ last decade of time).
 """
 import argparse
 import sys
+import tomllib
 from pathlib import Path
 
 import matplotlib
@@ -115,7 +124,53 @@ def fig8(runs, args):
     return fig
 
 
-FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8}
+GAS_CONSTANT = 8.314462618  # J/(mol K)
+
+
+def rate_at(run, time, stage_name):
+    """Physical axial strain rate `time` s after stage `stage_name` began, and the creep slope m:
+    the least-squares line of log rate on log time through the windows of that stage and those
+    after it that lie within the decade of time before `time`, read at `time`."""
+    first = run.stage_index(stage_name)
+    start = run.physical_stage_start_time(first)
+    t, rate = run.physical_rates()
+    t = t - start
+    keep = (run.rates["stage"] >= first) & (rate > 0) & (t > time / 10) & (t <= time * 1.0001)
+    if np.count_nonzero(keep) < 2:
+        return float("nan"), float("nan")
+    m, intercept = np.polyfit(np.log10(t[keep]), np.log10(rate[keep]), 1)
+    return float(10 ** (intercept + m * np.log10(time))), float(m)
+
+
+def fig11(runs, args):
+    points = []
+    for run in runs:
+        contact = tomllib.loads((run.folder / "config.toml").read_text())["contact"]
+        rate, m = rate_at(run, args.time, args.stage)
+        points.append((contact["activation_energy"], rate, m, contact["temperature"], run.name))
+        print(f"{run.name}: dF = {contact['activation_energy'] / 1e3:.4g} kJ/mol: rate {rate:.4g} /s "
+              f"({rate * PER_S_TO_PERCENT_PER_MIN:.4g} %/min) at {args.time:g} s, m = {m:.3f}")
+    points.sort()
+    energy = np.array([p[0] for p in points])
+    rate = np.array([p[1] for p in points])
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.semilogy(energy / 1e3, rate * PER_S_TO_PERCENT_PER_MIN, "o-", label="creepdem")
+    finite = np.isfinite(rate)
+    if np.count_nonzero(finite) >= 2:
+        m = np.nanmean([p[2] for p in points])
+        temperature = points[0][3]
+        predicted = rate[finite][0] * np.exp(-(1 + m) * (energy - energy[finite][0]) / (GAS_CONSTANT * temperature))
+        ax.semilogy(energy / 1e3, predicted * PER_S_TO_PERCENT_PER_MIN, "--",
+                    label=f"time rescaling, -(1+m)/RT with m = {m:.2f}")
+        print(f"measured over predicted, highest dF: {rate[-1] / predicted[-1]:.3g}")
+    ax.set_xlabel("activation energy dF, kJ/mol")
+    ax.set_ylabel(f"axial strain rate at {args.time:g} s of creep, %/min")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return fig
+
+
+FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig11": fig11}
 
 
 def peak(runs):
@@ -170,7 +225,9 @@ def main(argv=None):
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
     parser.add_argument("--out", help="PNG file to write (figures)")
     parser.add_argument("--qmax", type=float, default=None, help="fig6: peak deviator stress qmax, Pa")
-    parser.add_argument("--stage", default="creep", help="creep: name of the creep stages (default: creep)")
+    parser.add_argument("--stage", default="creep", help="creep, fig11: name of the creep stage (default: creep)")
+    parser.add_argument("--time", type=float, default=600.0,
+                        help="fig11: physical time after the creep stage began, s (default 600: 10 minutes)")
     args = parser.parse_args(argv)
     if args.figure == "peak":
         peak([Run(folder) for folder in args.runs])

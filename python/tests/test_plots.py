@@ -61,3 +61,33 @@ def test_creep_reports_a_decelerating_slope(small_run, capsys):
     assert "stage 2 'creep'" in out
     m = float(out.split("m = ")[1].split()[0])
     assert m < -0.3  # primary creep decelerates (the paper: -0.8 to -1)
+
+
+@pytest.fixture(scope="module")
+def two_energies(tmp_path_factory):
+    """The small low-stress creep test at dF = 105 and 140 kJ/mol (a sweep of two runs)."""
+    folder = tmp_path_factory.mktemp("fig11")
+    scenario = ROOT / "examples" / "kwok2010" / "small" / "creep_low_rate_process.toml"
+    (folder / "sweep.toml").write_text(f'scenario = "{scenario}"\n[values]\n"contact.activation_energy" = [105e3, 140e3]\n')
+    subprocess.run([CLI, "sweep", str(folder / "sweep.toml"), "--out", str(folder / "runs")], check=True,
+                   capture_output=True)
+    return [folder / "runs" / "run_000", folder / "runs" / "run_001"]
+
+
+def test_fig11_rate_at_a_time_against_activation_energy(two_energies, tmp_path, capsys):
+    out = tmp_path / "fig11.png"
+    plot_kwok2010.main(["fig11", *map(str, two_energies), "--time", "0.01", "--out", str(out)])
+    assert out.stat().st_size > 10_000
+    printed = capsys.readouterr().out
+    rates = [float(line.split("rate ")[1].split(" /s")[0]) for line in printed.splitlines() if " /s (" in line]
+    slopes = [float(line.split("m = ")[1]) for line in printed.splitlines() if " /s (" in line]
+    assert len(rates) == 2 and all(np.isfinite(rates))
+    assert rates[1] < rates[0]  # the higher activation energy creeps more slowly (Fig. 12)
+    assert all(m < 0 for m in slopes)  # primary creep at both: the rate falls with time
+    # The rate read at 10 ms is the fitted line's: within the spread of the windows around it.
+    run = Run(two_energies[0])
+    t, rate = run.physical_rates()
+    creep = run.rates["stage"] == 2
+    t, rate = t[creep] - run.physical_stage_start_time(2), rate[creep]
+    near = np.abs(np.log10(t / 0.01)) < 0.15
+    assert rate[near].min() / 1.5 < rates[0] < 1.5 * rate[near].max()
