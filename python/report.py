@@ -83,12 +83,17 @@ def stresses_in_time_figure(run):
     return fig
 
 
+def is_creep_stage(stage_row, settings):
+    """A creep stage holds the axial stress it began with, or is named creep."""
+    return bool(settings.get("hold_axial_stress")) or "creep" in stage_row["name"]
+
+
 def creep_stages(run, stage_settings):
     """(index, name, time in stage, rate) of the creep stages (holding the axial stress they
     began with, or named creep) with at least two rising-strain log-time rate windows."""
     out = []
     for s, settings in zip(run.stages, stage_settings):
-        if not (settings.get("hold_axial_stress") or "creep" in s["name"]):
+        if not is_creep_stage(s, settings):
             continue
         windows = run.rates["stage"] == int(s["stage"])
         # Physical time and rate (the same as simulated outside accelerated stages).
@@ -196,7 +201,7 @@ def report(folder):
 def creep_start(run, stage_settings):
     """Index of the first creep stage (holding its axial stress, or named creep), or None."""
     for s, settings in zip(run.stages, stage_settings):
-        if settings.get("hold_axial_stress") or "creep" in s["name"]:
+        if is_creep_stage(s, settings):
             return int(s["stage"])
     return None
 

@@ -13,31 +13,24 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using creepdem::test::scratch;
+
+std::string read(const fs::path& file) { return creepdem::test::read_bytes(file); }
 
 int run_cli(const std::string& arguments) {
   return std::system((std::string(CREEPDEM_CLI) + " " + arguments + " > /dev/null").c_str());
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
 const std::string small_example = std::string(CREEPDEM_SOURCE_DIR) + "/examples/small_generate.toml";
 
 TEST(CliRuns, SameSeedSameOutputBitForBit) {
-  const fs::path a = scratch("creepdem_run_a"), b = scratch("creepdem_run_b");
+  const fs::path a = scratch("run_a"), b = scratch("run_b");
   ASSERT_EQ(run_cli("run " + small_example + " --out " + a.string()), 0);
   ASSERT_EQ(run_cli("run " + small_example + " --out " + b.string()), 0);
   // run.log holds wall-clock times, so it is the one file left out.
@@ -55,7 +48,7 @@ TEST(CliRuns, SameSeedSameOutputBitForBit) {
 // --stop-after ends a run at a checkpoint with exit code 75 (EX_TEMPFAIL: try again), and
 // --resume goes on from it: the same files as one run that never stopped.
 TEST(CliRuns, StopAfterAndResumeGiveTheUninterruptedFiles) {
-  const fs::path dir = scratch("creepdem_run_resume");
+  const fs::path dir = scratch("run_resume");
   fs::create_directories(dir);
   std::string scenario = read(small_example);
   const std::string every = "every_steps = 200";
@@ -80,7 +73,7 @@ TEST(CliRuns, StopAfterAndResumeGiveTheUninterruptedFiles) {
 // A sweep shared by two processes under mpirun writes what one process alone writes: each
 // run's files and the table of outcomes, bit for bit.
 TEST(CliRuns, SweepUnderMpirunEqualsOneProcess) {
-  const fs::path dir = scratch("creepdem_sweep");
+  const fs::path dir = scratch("sweep");
   fs::create_directories(dir);
   std::ofstream(dir / "seeds.toml") << "scenario = \"" << small_example << "\"\n[values]\n\"sample.seed\" = [7, 8, 9]\n";
   const std::string sweep = "sweep " + (dir / "seeds.toml").string() + " --out ";
@@ -104,7 +97,7 @@ TEST(CliRuns, SweepUnderMpirunEqualsOneProcess) {
 }
 
 TEST(CliRuns, FinalStateLoadsIntoALaterRun) {
-  const fs::path first = scratch("creepdem_run_first"), second = scratch("creepdem_run_second");
+  const fs::path first = scratch("run_first"), second = scratch("run_second");
   ASSERT_EQ(run_cli("run " + small_example + " --out " + first.string()), 0);
   fs::create_directories(second);
   std::ofstream(second / "continue.toml") << "[sample]\nsource = \"file\"\nfile = \"" << (first / "final_state.csv").string()
@@ -119,7 +112,7 @@ TEST(CliRuns, FinalStateLoadsIntoALaterRun) {
 }
 
 TEST(CliRuns, LogSaysWhereEachStagesTimeWent) {
-  const fs::path out = scratch("creepdem_run_log");
+  const fs::path out = scratch("run_log");
   ASSERT_EQ(run_cli("run " + small_example + " --out " + out.string() + " -j 1"), 0);
   const std::string log = read(out / "run.log");
   const std::regex breakdown(

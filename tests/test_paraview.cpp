@@ -222,8 +222,7 @@ TEST(ParaView, SnapshotsChangeNoResultAndAreListedOnceEach) {
   // The last snapshot is the final state (written with shortest round-trip digits).
   const io::SpherePacking final_state = io::read_sphere_file(with / "final_state.csv");
   const auto last = VtpFile(with / "paraview" / fmt::format("spheres_{:06d}.vtp", listed - 1)).get<double>("Points/");
-  std::vector<Vec3> centres = final_state.centre;
-  EXPECT_TRUE(same_bits(last, flat(centres)));
+  EXPECT_TRUE(same_bits(last, flat(final_state.centre)));
 
   // A fresh run in the same folder with fewer snapshots leaves none of the earlier run's.
   run("snapshot_every_steps = 100000\n", with);

@@ -123,13 +123,13 @@ py::dict run(const PyScenario& s, const std::filesystem::path& out, int threads,
 py::dict contacts(const System& s) {
   std::vector<std::int64_t> i_of, j_of;
   std::vector<double> normal, shear, sliding, slip;
-  for_each_touching_pair(s, [&](std::size_t i, std::uint32_t j, double normal_overlap, const ContactState& c) {
-    i_of.push_back(static_cast<std::int64_t>(i));
-    j_of.push_back(j);
-    normal.push_back(laws::normal_force(s.model.normal, normal_overlap));
-    shear.push_back(norm(c.shear_force));
-    sliding.push_back(c.sliding_speed);
-    slip.push_back(c.accumulated_slip);
+  for_each_touching_pair(s, [&](const TouchingPair& c) {
+    i_of.push_back(static_cast<std::int64_t>(c.i));
+    j_of.push_back(c.j);
+    normal.push_back(c.normal_force);
+    shear.push_back(c.shear_force);
+    sliding.push_back(c.state.sliding_speed);
+    slip.push_back(c.state.accumulated_slip);
   });
   py::dict d;
   d["sphere_i"] = array_of(i_of);

@@ -1,13 +1,21 @@
 #pragma once
-// The listed pairs whose spheres overlap now: the contacts that outputs report (not the hot
-// loop, which tests the overlap in lanes).
+// The listed pairs whose spheres overlap now, with their forces: the contacts that outputs
+// report (not the hot loop, which tests the overlap in lanes).
 #include <cstdint>
 
 #include "creepdem/simulation/system.hpp"
 
 namespace creepdem {
 
-// Calls visit(i, j, normal_overlap, state) for each touching pair, in list order (i < j's row).
+struct TouchingPair {
+  std::size_t i;
+  std::uint32_t j;
+  double normal_force;     // N, the normal law's over the overlap
+  double shear_force;      // N, magnitude
+  const ContactState& state;
+};
+
+// Calls visit(const TouchingPair&) for each touching pair, in list order (i < j's row).
 template <typename Visit>
 void for_each_touching_pair(const System& s, Visit&& visit) {
   const Particles& p = s.particles;
@@ -16,7 +24,9 @@ void for_each_touching_pair(const System& s, Visit&& visit) {
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = s.neighbours.partner()[k];
       const double normal_overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
-      if (normal_overlap > 0.0) visit(i, j, normal_overlap, s.neighbours.state()[k]);
+      if (normal_overlap <= 0.0) continue;
+      const ContactState& state = s.neighbours.state()[k];
+      visit(TouchingPair{i, j, laws::normal_force(s.model.normal, normal_overlap), norm(state.shear_force), state});
     }
 }
 

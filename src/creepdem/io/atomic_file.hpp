@@ -1,8 +1,11 @@
 #pragma once
-// Output files that are either complete or absent: written to NAME.part, renamed on commit.
+// Output files that are either complete or absent: written to NAME.part, renamed on commit;
+// and whole files read back.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace creepdem::io {
@@ -35,5 +38,8 @@ class AtomicFile {
 };
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
+
+// A whole file's bytes; nothing if it cannot be opened.
+std::optional<std::string> read_whole_file(const std::filesystem::path& file);
 
 }  // namespace creepdem::io

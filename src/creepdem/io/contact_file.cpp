@@ -14,11 +14,10 @@ void write_contact_file(const std::filesystem::path& file, const System& s) {
   AtomicFile out(file);
   out.write("sphere_i,sphere_j,normal_force_N,shear_force_N,mobilised_friction,sliding_speed_m_per_s,"
             "tangential_speed_m_per_s,accumulated_slip_m\n");
-  for_each_touching_pair(s, [&](std::size_t i, std::uint32_t j, double normal_overlap, const ContactState& c) {
-    const double normal_force = laws::normal_force(s.model.normal, normal_overlap);
-    const double shear = norm(c.shear_force);
-    out.write(fmt::format("{},{},{},{},{},{},{},{}\n", i, j, normal_force, shear, shear / normal_force,
-                          c.sliding_speed, c.tangential_speed, c.accumulated_slip));
+  for_each_touching_pair(s, [&](const TouchingPair& c) {
+    out.write(fmt::format("{},{},{},{},{},{},{},{}\n", c.i, c.j, c.normal_force, c.shear_force,
+                          c.shear_force / c.normal_force, c.state.sliding_speed, c.state.tangential_speed,
+                          c.state.accumulated_slip));
   });
   out.commit();
 }

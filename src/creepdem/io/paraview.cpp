@@ -11,7 +11,6 @@
 
 #include "creepdem/contact/touching_pairs.hpp"
 #include "creepdem/io/atomic_file.hpp"
-#include "creepdem/laws/linear_spring.hpp"
 
 namespace creepdem::io {
 namespace {
@@ -140,16 +139,14 @@ struct ContactNetwork {
 ContactNetwork contact_network(const System& s) {
   ContactNetwork net;
   net.contacts_per_sphere.assign(s.particles.size(), 0);
-  for_each_touching_pair(s, [&](std::size_t i, std::uint32_t j, double normal_overlap, const ContactState& c) {
-    const double normal = laws::normal_force(s.model.normal, normal_overlap);
-    const double shear = norm(c.shear_force);
-    net.ends.insert(net.ends.end(), {static_cast<std::int64_t>(i), static_cast<std::int64_t>(j)});
-    net.normal_force.push_back(normal);
-    net.shear_force.push_back(shear);
-    net.mobilised_friction.push_back(shear / normal);
-    net.sliding_speed.push_back(c.sliding_speed);
-    ++net.contacts_per_sphere[i];
-    ++net.contacts_per_sphere[j];
+  for_each_touching_pair(s, [&](const TouchingPair& c) {
+    net.ends.insert(net.ends.end(), {static_cast<std::int64_t>(c.i), static_cast<std::int64_t>(c.j)});
+    net.normal_force.push_back(c.normal_force);
+    net.shear_force.push_back(c.shear_force);
+    net.mobilised_friction.push_back(c.shear_force / c.normal_force);
+    net.sliding_speed.push_back(c.state.sliding_speed);
+    ++net.contacts_per_sphere[c.i];
+    ++net.contacts_per_sphere[c.j];
   });
   return net;
 }

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -40,7 +39,9 @@ void fill_defaults(ParameterSet& set, std::string_view prefix) {
     if (spec.key.starts_with(prefix) && spec.default_value && !set.has(spec.key)) set.set(spec.key, *spec.default_value);
 }
 
-void check_consistency(const Scenario& s, std::string_view source) {
+}  // namespace
+
+void check_consistency_of(const Scenario& s, std::string_view source) {
   const ParameterSet& g = s.global;
   if (g.real("sample.diameter_min") > g.real("sample.diameter_max"))
     throw ScenarioError(fmt::format("{}: key 'sample.diameter_min' = {} is not allowed: expected <= sample.diameter_max = {} (m)",
@@ -66,12 +67,6 @@ void check_consistency(const Scenario& s, std::string_view source) {
   if (g.text("sample.source") == "file" && g.text("sample.file").empty())
     throw ScenarioError(fmt::format("{}: key 'sample.file' = \"\" is not allowed: sample.source = \"file\" needs a file name",
                                     source));
-}
-
-}  // namespace
-
-void check_consistency_of(const Scenario& scenario, std::string_view source_name) {
-  check_consistency(scenario, source_name);
 }
 
 Scenario parse_scenario(std::string_view toml_text, std::string_view source_name,
@@ -104,7 +99,7 @@ Scenario parse_scenario(std::string_view toml_text, std::string_view source_name
   }
   for (const char* prefix : {"sample.", "contact.", "integration.", "servo.", "output."})
     fill_defaults(scenario.global, prefix);
-  check_consistency(scenario, source_name);
+  check_consistency_of(scenario, source_name);
   return scenario;
 }
 

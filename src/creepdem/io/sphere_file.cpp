@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -101,11 +100,9 @@ SpherePacking parse_sphere_text(const std::string& text, const std::string& sour
 }
 
 SpherePacking read_sphere_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("cannot read sphere file '{}'", file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_sphere_text(text.str(), file.string());
+  const std::optional<std::string> text = read_whole_file(file);
+  if (!text) throw std::runtime_error(fmt::format("cannot read sphere file '{}'", file.string()));
+  return parse_sphere_text(*text, file.string());
 }
 
 void write_sphere_file(const std::filesystem::path& file, const Particles& particles, const Box& box) {

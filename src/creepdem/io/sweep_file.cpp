@@ -70,13 +70,9 @@ Swept read_swept(const Scenario& base, const std::string& key, const toml::node&
   return swept;
 }
 
+// As format_value writes it, strings without their quotes (CSV cells).
 std::string written(const Value& value) {
-  return std::visit(
-      [](const auto& v) -> std::string {
-        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, bool>) return v ? "true" : "false";
-        else return fmt::format("{}", v);
-      },
-      value);
+  return std::visit([](const auto& v) { return fmt::format("{}", v); }, value);
 }
 
 }  // namespace

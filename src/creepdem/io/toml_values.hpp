@@ -5,12 +5,11 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <toml++/toml.h>
 
+#include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/parameters.hpp"
 
 namespace creepdem::io::detail {
@@ -68,11 +67,9 @@ inline toml::table parse_toml(std::string_view text, std::string_view source_nam
 
 // A file's text; `what` names it in the error if it cannot be read ("scenario file").
 inline std::string read_text_file(const std::filesystem::path& file, std::string_view what) {
-  std::ifstream in(file);
-  if (!in) throw ScenarioError(fmt::format("cannot read {} '{}'", what, file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::optional<std::string> text = read_whole_file(file);
+  if (!text) throw ScenarioError(fmt::format("cannot read {} '{}'", what, file.string()));
+  return std::move(*text);
 }
 
 }  // namespace creepdem::io::detail

@@ -4,7 +4,6 @@
 #include <fmt/ostream.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
 #include <optional>
 #include <ostream>
@@ -178,12 +177,16 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 namespace {
 
-// Physical time at the start of the stage after `finished` (s): each stage's simulated
-// duration times its rate_time_scale.
-double physical_time_before(const io::Scenario& scenario, const std::vector<StageReport>& finished) {
+// Stage k's physical duration (s): its simulated duration times its rate_time_scale.
+double physical_duration(const io::Scenario& scenario, std::size_t k, const StageOutcome& outcome) {
+  return scenario.stages[k].real("stage.rate_time_scale") * outcome.duration;
+}
+
+// Physical time at the start of the stage after the first `count` of `finished` (s).
+double physical_time_before(const io::Scenario& scenario, const std::vector<StageReport>& finished,
+                            std::size_t count) {
   double time = 0.0;
-  for (std::size_t k = 0; k < finished.size(); ++k)
-    time += scenario.stages[k].real("stage.rate_time_scale") * finished[k].outcome.duration;
+  for (std::size_t k = 0; k < count; ++k) time += physical_duration(scenario, k, finished[k].outcome);
   return time;
 }
 
@@ -290,7 +293,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
     io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system.time,
                        g.real("output.reference_pressure"), 0.0, stage.rate_time_scale,
-                       physical_time_before(scenario, reports)};
+                       physical_time_before(scenario, reports, reports.size())};
     std::optional<Measurement> previous = resume_from ? saved.previous_row : std::nullopt;
     Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
                       [&](const Measurement& m) {
@@ -360,16 +363,15 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   io::AtomicFile stages(output_directory / "stages.csv");
   stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,"
                "rate_time_scale,physical_start_time_s,physical_duration_s\n");
-  double start = 0.0, physical_start = 0.0;
+  double start = 0.0;
   for (std::size_t k = 0; k < reports.size(); ++k) {
     const auto& r = reports[k];
     const Measurement& m = r.outcome.last;
-    const double scale = scenario.stages[k].real("stage.rate_time_scale");
     stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
                              r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
-                             m.volumetric_strain, m.porosity, scale, physical_start, scale * r.outcome.duration));
+                             m.volumetric_strain, m.porosity, scenario.stages[k].real("stage.rate_time_scale"),
+                             physical_time_before(scenario, reports, k), physical_duration(scenario, k, r.outcome)));
     start += r.outcome.duration;
-    physical_start += scale * r.outcome.duration;
   }
   stages.commit();
   if (g.boolean("output.final_state"))

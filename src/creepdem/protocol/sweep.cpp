@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -17,13 +16,6 @@ namespace {
 constexpr const char* outcome_columns =
     "status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,creep_slope_m";
 constexpr const char* row_file = "sweep_row.csv";  // in a run's folder once it has finished
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string row_start(const io::SweepRun& run) {
   std::string row = fmt::format("{},{}", run.index, run.folder);
@@ -64,10 +56,9 @@ std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::f
     if (static_cast<int>(run.index % static_cast<std::size_t>(ranks)) != rank) continue;
     const io::Scenario scenario = as_swept(run);
     const std::filesystem::path folder = output_directory / run.folder;
-    const bool finished = std::filesystem::exists(folder / row_file) &&
-                          read_text(folder / "config.toml") == io::resolved_scenario_toml(scenario);
-    if (finished) {
-      rows.push_back(read_text(folder / row_file));
+    const std::optional<std::string> kept_row = io::read_whole_file(folder / row_file);
+    if (kept_row && io::read_whole_file(folder / "config.toml") == io::resolved_scenario_toml(scenario)) {
+      rows.push_back(*kept_row);
       log << fmt::format("{}: finished before, kept\n", run.folder) << std::flush;
       continue;
     }
