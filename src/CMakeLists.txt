@@ -13,6 +13,7 @@ set(creepdem_sources
   creepdem/simulation/system_state.cpp
   creepdem/measure/measurements.cpp
   creepdem/protocol/sample_generation.cpp
+  creepdem/protocol/acceleration.cpp
   creepdem/protocol/stage.cpp
   creepdem/protocol/run.cpp
   creepdem/protocol/checkpoint.cpp

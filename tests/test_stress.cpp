@@ -84,7 +84,7 @@ TEST(Stress, StopChecksBetweenOutputsReadTheWallsAlone) {
   shear.zero_strain = true;  // strains from the stage's start
   shear.stop_axial_strain = 2e-3;
   std::vector<Measurement> rows;
-  Recorder rare{1'000'000'000, {}, [&](const Measurement& m) { rows.push_back(m); }};  // no output step in the stage
+  Recorder rare{1'000'000'000, {}, [&](const Measurement& m, const StageClock&) { rows.push_back(m); }};  // no output step in the stage
   const StageOutcome outcome = run_stage(s, shear, ServoSettings{}, reference, rare, quiet);
   ASSERT_EQ(outcome.end, StageEnd::strain_reached);
   ASSERT_EQ(rows.size(), 2u);  // the stage's first state and its stop

@@ -123,7 +123,7 @@ TEST(Sweep, SharesAddUpToTheWholeAndFinishedRunsAreKept) {
   const std::string table = read_bytes(dir / "whole" / "sweep.csv");
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "run,folder,contact.friction_coefficient,status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,"
-            "volumetric_strain,porosity,creep_slope_m");
+            "volumetric_strain,porosity,creep_slope_m,physical_time_s");
   EXPECT_NE(table.find("\n2,run_002,0.6,finished,2,creep,duration_elapsed,"), std::string::npos) << table;
 
   // Again: every run is found finished, with the same row, and not run (its files untouched).
@@ -137,8 +137,8 @@ TEST(Sweep, SharesAddUpToTheWholeAndFinishedRunsAreKept) {
 
 TEST(CreepSlope, PowerLawReadsItsExponent) {
   std::vector<analysis::RateSample> samples;
-  for (double t = 1e-4; t < 1.0; t *= 1.5) samples.push_back({t, 0.0, 3e-3 * std::pow(t, -0.8)});
-  samples.push_back({0.5, 0.0, 0.0});  // a window without creep: left out, as log(0) has no place
+  for (double t = 1e-4; t < 1.0; t *= 1.5) samples.push_back({t, 0.0, 3e-3 * std::pow(t, -0.8), t, 3e-3 * std::pow(t, -0.8)});
+  samples.push_back({0.5, 0.0, 0.0, 0.5, 0.0});  // a window without creep: left out, as log(0) has no place
   // Exact power law: only round-off of the logs and sums separates the fit from -0.8.
   EXPECT_NEAR(analysis::log_log_slope(samples), -0.8, 1e-12);
   EXPECT_TRUE(std::isnan(analysis::log_log_slope({samples.front()})));

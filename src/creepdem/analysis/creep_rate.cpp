@@ -4,25 +4,34 @@
 
 namespace creepdem::analysis {
 
-LogTimeRate::LogTimeRate(double first_window, double windows_per_decade)
-    : ratio_(std::pow(10.0, 1.0 / windows_per_decade)), next_end_(first_window), minimum_rate_(INFINITY) {}
+LogTimeRate::LogTimeRate(double first_window, double windows_per_decade, double max_simulated_window)
+    : ratio_(std::pow(10.0, 1.0 / windows_per_decade)),
+      max_simulated_window_(max_simulated_window),
+      next_end_(first_window),
+      minimum_rate_(INFINITY) {}
 
-bool LogTimeRate::add(double time, double strain) {
+namespace {
+// Geometric centre: where a power-law rate equals its window mean most nearly.
+double window_centre(double start, double end) { return start > 0.0 ? std::sqrt(start * end) : 0.5 * end; }
+}  // namespace
+
+bool LogTimeRate::add(double time, double strain, double simulated_time) {
   if (!started_) {
     started_ = true;
     window_start_time_ = time;
     window_start_strain_ = strain;
+    window_start_simulated_time_ = simulated_time;
     return false;
   }
-  if (time < next_end_) return false;
-  const double duration = time - window_start_time_;
-  const double rate = (strain - window_start_strain_) / duration;
-  // Geometric centre: where a power-law rate equals its window mean most nearly.
-  const double centre = window_start_time_ > 0.0 ? std::sqrt(window_start_time_ * time) : 0.5 * time;
-  samples_.push_back({centre, strain, rate});
+  if (time < next_end_ && simulated_time - window_start_simulated_time_ < max_simulated_window_) return false;
+  const double rate = (strain - window_start_strain_) / (time - window_start_time_);
+  const double simulated_rate = (strain - window_start_strain_) / (simulated_time - window_start_simulated_time_);
+  samples_.push_back({window_centre(window_start_time_, time), strain, rate,
+                      window_centre(window_start_simulated_time_, simulated_time), simulated_rate});
   if (rate > 0.0 && rate < minimum_rate_) minimum_rate_ = rate;
   window_start_time_ = time;
   window_start_strain_ = strain;
+  window_start_simulated_time_ = simulated_time;
   while (next_end_ <= time) next_end_ *= ratio_;
   return true;
 }
@@ -31,6 +40,7 @@ void LogTimeRate::restore(const State& s) {
   next_end_ = s.next_end;
   window_start_time_ = s.window_start_time;
   window_start_strain_ = s.window_start_strain;
+  window_start_simulated_time_ = s.window_start_simulated_time;
   started_ = s.started;
   minimum_rate_ = s.minimum_rate;
   samples_ = s.samples;

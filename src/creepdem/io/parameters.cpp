@@ -170,6 +170,26 @@ std::vector<KeySpec> make_registry() {
                "rate_process law only"),
       real_key("stage.activation_energy", "J/mol", std::nullopt, positive, "activation energy dF from this stage on",
                "unchanged (contact.activation_energy at the start)"),
+      boolean_key("stage.auto_acceleration", false,
+                  "creep acceleration chosen as the stage runs: the scale grows as creep slows and falls, down to 1, as "
+                  "soon as it speeds up, keeping the inertial number of the simulated deformation at most "
+                  "stage.max_inertial_number (docs/physics.md: Automatic acceleration); rate_windows and "
+                  "max_physical_duration in physical time; rate_process law only"),
+      real_key("stage.max_inertial_number", "-", 2e-7, {0.0, 1e-2, true},
+               "automatic acceleration's guard: I = |de1/dt| d_mean sqrt(rho/p) of the simulated motion stays below "
+               "this (the validated bound; a triaxial test at 5 %/s runs at I = 4e-6)"),
+      real_key("stage.scale_growth_time", "s", 1e-3, positive,
+               "automatic acceleration: the scale grows at most e-fold in this much simulated time, so the sample "
+               "keeps pace with each rise (10-fold in 2.3 ms by default)"),
+      real_key("stage.max_rate_time_scale", "-", 1e15, {1.0, 1e15, false},
+               "automatic acceleration: the largest scale it may choose"),
+      real_key("stage.max_physical_duration", "s", std::nullopt, positive,
+               "end once this much physical time (simulated time x rate_time_scale) has passed in the stage",
+               "none (max_duration alone)"),
+      boolean_key("stage.reset_friction_state", false,
+                  "at the stage's start every contact counts as not yet slid: with rate_process_paper, friction "
+                  "starts again from contact.initial_friction_coefficient (the paper's mu0 of Fig. 5); the "
+                  "contacts' accumulated slip counts from 0"),
   };
 }
 

@@ -58,6 +58,16 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "slides at the pace of the dynamics)",
                                       source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
                                       g.text("contact.friction_law")));
+    if (stage.boolean("stage.auto_acceleration") && g.text("contact.friction_law") != "rate_process")
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.auto_acceleration' = true needs "
+                                      "contact.friction_law = \"rate_process\" (the Eyring slider, whose slip rate "
+                                      "sets the pace; \"{}\" slides at the pace of the dynamics)",
+                                      source, k + 1, stage.text("stage.name"), g.text("contact.friction_law")));
+    if (stage.real("stage.rate_time_scale") > stage.real("stage.max_rate_time_scale"))
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.rate_time_scale' = {} is not allowed: expected "
+                                      "<= stage.max_rate_time_scale = {}",
+                                      source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
+                                      stage.real("stage.max_rate_time_scale")));
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

@@ -60,9 +60,10 @@ const std::vector<Column>& columns() {
       column("elastic_energy_J", [](const Measurement& m) { return m.elastic_energy; }),
       column("unbalanced_force_ratio", [](const Measurement& m) { return m.unbalanced_force_ratio; }),
       // The time the sample would take: simulated time, times rate_time_scale in accelerated stages.
-      {"physical_time_s", [](const Measurement& m, const RowContext& c) {
-         return c.physical_stage_start_time + c.rate_time_scale * (m.time - c.stage_start_time);
-       }},
+      {"physical_time_s",
+       [](const Measurement&, const RowContext& c) { return c.physical_stage_start_time + c.physical_time_in_stage; }},
+      {"rate_time_scale", [](const Measurement&, const RowContext& c) { return c.rate_time_scale; }},
+      {"inertial_number", [](const Measurement&, const RowContext& c) { return c.inertial_number; }},
   };
   return list;
 }

@@ -12,8 +12,10 @@ struct RowContext {
   double stage_start_time = 0.0;    // s
   double reference_pressure = 1e6;  // p0 for q/p0, Pa
   double axial_strain_rate = 0.0;   // 1/s, since the previous row of the stage
-  double rate_time_scale = 1.0;     // the stage's creep acceleration
+  double rate_time_scale = 1.0;     // the creep acceleration over the steps before the row
   double physical_stage_start_time = 0.0;  // s, physical time when the stage began
+  double physical_time_in_stage = 0.0;     // s
+  double inertial_number = 0.0;            // the acceleration's guard (protocol/acceleration.hpp)
 };
 
 std::string timeseries_header();

@@ -15,7 +15,7 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-constexpr std::uint32_t format_version = 3;
+constexpr std::uint32_t format_version = 4;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -27,7 +27,7 @@ struct Layout {
 };
 
 static_assert(io::BinaryRecord<Measurement> && io::BinaryRecord<StrainReference> &&
-              io::BinaryRecord<analysis::RateSample>);
+              io::BinaryRecord<analysis::RateSample> && io::BinaryRecord<AutoAcceleration::State>);
 
 void write_outcome(io::BinaryWriter& out, const StageReport& report) {
   out.text(report.name);
@@ -36,6 +36,8 @@ void write_outcome(io::BinaryWriter& out, const StageReport& report) {
   out.value(report.outcome.last);
   out.value(report.outcome.steps);
   out.value(report.outcome.duration);
+  out.value(report.outcome.physical_duration);
+  out.value(report.outcome.final_rate_time_scale);
   out.vector(report.outcome.rates);
 }
 
@@ -47,6 +49,8 @@ StageReport read_outcome(io::BinaryReader& in) {
   r.outcome.last = in.value<Measurement>("stage's last measurement");
   r.outcome.steps = in.value<long>("stage steps");
   r.outcome.duration = in.value<double>("stage duration");
+  r.outcome.physical_duration = in.value<double>("stage physical duration");
+  r.outcome.final_rate_time_scale = in.value<double>("stage final rate time scale");
   r.outcome.rates = in.vector<analysis::RateSample>("stage creep rates");
   return r;
 }
@@ -59,9 +63,12 @@ void write_stage_progress(io::BinaryWriter& out, const StageProgress& p) {
   out.value(p.rate.next_end);
   out.value(p.rate.window_start_time);
   out.value(p.rate.window_start_strain);
+  out.value(p.rate.window_start_simulated_time);
   out.value(p.rate.started);
   out.value(p.rate.minimum_rate);
   out.vector(p.rate.samples);
+  out.value(p.physical_time);
+  out.value(p.acceleration);
 }
 
 StageProgress read_stage_progress(io::BinaryReader& in) {
@@ -73,9 +80,12 @@ StageProgress read_stage_progress(io::BinaryReader& in) {
   p.rate.next_end = in.value<double>("creep rate window end");
   p.rate.window_start_time = in.value<double>("creep rate window start");
   p.rate.window_start_strain = in.value<double>("creep rate window strain");
+  p.rate.window_start_simulated_time = in.value<double>("creep rate window simulated start");
   p.rate.started = in.value<bool>("creep rate started");
   p.rate.minimum_rate = in.value<double>("creep rate minimum");
   p.rate.samples = in.vector<analysis::RateSample>("creep rate samples");
+  p.physical_time = in.value<double>("stage physical time");
+  p.acceleration = in.value<AutoAcceleration::State>("stage acceleration");
   return p;
 }
 

@@ -177,23 +177,27 @@ std::string stage_time_breakdown(std::size_t k, const StageSettings& stage, cons
 
 namespace {
 
-// Stage k's physical duration (s): its simulated duration times its rate_time_scale.
-double physical_duration(const io::Scenario& scenario, std::size_t k, const StageOutcome& outcome) {
-  return scenario.stages[k].real("stage.rate_time_scale") * outcome.duration;
-}
-
 // Physical time at the start of the stage after the first `count` of `finished` (s).
-double physical_time_before(const io::Scenario& scenario, const std::vector<StageReport>& finished,
-                            std::size_t count) {
+double physical_time_before(const std::vector<StageReport>& finished, std::size_t count) {
   double time = 0.0;
-  for (std::size_t k = 0; k < count; ++k) time += physical_duration(scenario, k, finished[k].outcome);
+  for (std::size_t k = 0; k < count; ++k) time += finished[k].outcome.physical_duration;
   return time;
 }
 
 // An accelerated stage's physical time (its check is a second run at another scale: README).
 std::string accelerated_stage_summary(std::size_t k, const StageSettings& stage, const StageOutcome& outcome) {
+  if (stage.acceleration.automatic)
+    return fmt::format("stage {} '{}': accelerated automatically (stage.auto_acceleration), {:.6g} times at the end: "
+                       "{:.6g} s of physical time\n",
+                       k, stage.name, outcome.final_rate_time_scale, outcome.physical_duration);
   return fmt::format("stage {} '{}': accelerated {:.6g} times (stage.rate_time_scale): {:.6g} s of physical time\n", k,
-                     stage.name, stage.rate_time_scale, stage.rate_time_scale * outcome.duration);
+                     stage.name, stage.rate_time_scale, outcome.physical_duration);
+}
+
+// A stage's scale in stages.csv: its own, or where automatic, the mean (physical over simulated time).
+double mean_rate_time_scale(const io::Scenario& scenario, std::size_t k, const StageOutcome& outcome) {
+  if (!scenario.stages[k].boolean("stage.auto_acceleration")) return scenario.stages[k].real("stage.rate_time_scale");
+  return outcome.duration > 0.0 ? outcome.physical_duration / outcome.duration : outcome.final_rate_time_scale;
 }
 
 // The first line where two scenario texts differ, for the error of a resume that does not match.
@@ -293,10 +297,13 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
     io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system.time,
                        g.real("output.reference_pressure"), 0.0, stage.rate_time_scale,
-                       physical_time_before(scenario, reports, reports.size())};
+                       physical_time_before(reports, reports.size())};
     std::optional<Measurement> previous = resume_from ? saved.previous_row : std::nullopt;
     Recorder recorder{g.integer("output.every_steps"), {g.real("output.sliding_speed_threshold")},
-                      [&](const Measurement& m) {
+                      [&](const Measurement& m, const StageClock& clock) {
+                        row.rate_time_scale = clock.rate_time_scale;
+                        row.physical_time_in_stage = clock.physical_time;
+                        row.inertial_number = clock.inertial_number;
                         row.axial_strain_rate = previous && m.time > previous->time
                                                     ? (m.axial_strain - previous->axial_strain) / (m.time - previous->time)
                                                     : 0.0;
@@ -347,13 +354,17 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
       log.write(changed.str());
     }
     timeseries.flush();
+    // An automatic stage's windows run on the physical clock, the others' on the simulated one.
     for (const analysis::RateSample& r : outcome.rates)
-      rates.write(fmt::format("{},{},{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate,
-                              stage.rate_time_scale * r.time, r.rate / stage.rate_time_scale));
+      rates.write(stage.acceleration.automatic
+                      ? fmt::format("{},{},{},{},{},{},{}\n", k, r.simulated_time, row.stage_start_time + r.simulated_time,
+                                    r.strain, r.simulated_rate, r.time, r.rate)
+                      : fmt::format("{},{},{},{},{},{},{}\n", k, r.time, row.stage_start_time + r.time, r.strain, r.rate,
+                                    stage.rate_time_scale * r.time, r.rate / stage.rate_time_scale));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const long steps_timed = outcome.steps - (resume_from ? resume_from->step : 0);
     log.write(stage_summary(k, stage, outcome, wall, steps_timed, system.particles.size()));
-    if (stage.rate_time_scale != 1.0) log.write(accelerated_stage_summary(k, stage, outcome));
+    if (stage.rate_time_scale != 1.0 || stage.acceleration.automatic) log.write(accelerated_stage_summary(k, stage, outcome));
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});
   }
@@ -369,8 +380,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const Measurement& m = r.outcome.last;
     stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
                              r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
-                             m.volumetric_strain, m.porosity, scenario.stages[k].real("stage.rate_time_scale"),
-                             physical_time_before(scenario, reports, k), physical_duration(scenario, k, r.outcome)));
+                             m.volumetric_strain, m.porosity, mean_rate_time_scale(scenario, k, r.outcome),
+                             physical_time_before(reports, k), r.outcome.physical_duration));
     start += r.outcome.duration;
   }
   stages.commit();

@@ -57,6 +57,10 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   s.temperature = p.optional_real("stage.temperature");
   s.activation_energy = p.optional_real("stage.activation_energy");
   s.rate_time_scale = p.real("stage.rate_time_scale");
+  s.acceleration = {p.boolean("stage.auto_acceleration"), p.real("stage.max_inertial_number"),
+                    p.real("stage.scale_growth_time"), p.real("stage.max_rate_time_scale")};
+  s.max_physical_duration = p.optional_real("stage.max_physical_duration");
+  s.reset_friction_state = p.boolean("stage.reset_friction_state");
   return s;
 }
 
@@ -91,35 +95,75 @@ void run_controlled_steps(System& system, const std::array<AxisControl, 3>& cont
   }
 }
 
+namespace {
+
+// d_mean sqrt(rho) of the sample, for the inertial number I = rate d sqrt(rho / p).
+double inertial_length(const Particles& particles) {
+  double radii = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    radii += particles.radius[i];
+    mass += particles.mass[i];
+  }
+  const double solid = particles.solid_volume();
+  if (particles.size() == 0 || !(solid > 0.0)) return 0.0;
+  return 2.0 * radii / static_cast<double>(particles.size()) * std::sqrt(mass / solid);
+}
+
+// Every contact counts as not yet slid (stage.reset_friction_state).
+void reset_friction_state(System& system) {
+  for (ContactState& c : system.neighbours.state()) {
+    c.accumulated_slip = 0.0;
+    c.sliding_speed = 0.0;
+  }
+}
+
+}  // namespace
+
 std::optional<StageOutcome> run_stage(System& system, const StageSettings& requested, const ServoSettings& servo,
                                       StrainReference& reference, const Recorder& recorder, io::Progress& progress,
                                       const CheckpointHook& checkpoints, const StageProgress* resume) {
   const auto take_measurement = [&] { return measure(system, reference, recorder.settings); };
   StageOutcome outcome;
   StageSettings stage = requested;
-  analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade);
+  const bool automatic = stage.acceleration.automatic;
+  // An automatic stage counts its rate windows in physical time; one of them spans at most
+  // 20 growth times of simulated time, so that a sample speeding up is seen soon.
+  analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade,
+                             automatic ? 20.0 * stage.acceleration.growth_time : INFINITY);
+  AutoAcceleration acceleration(stage.acceleration, inertial_length(system.particles), stage.rate_time_scale);
   double start_time = system.time;
+  double physical_time = 0.0;  // in the stage, where automatic (constant scales: S x simulated)
   long step = 0;
-  system.model.rate_time_scale = stage.rate_time_scale;  // for this stage alone, resumed or not
   if (resume) {
     outcome.first = resume->first;
     outcome.steps = step = resume->step;
     start_time = resume->start_time;
+    physical_time = resume->physical_time;
     for (int axis = 0; axis < 3; ++axis) stage.controls[axis].target_stress = resume->target_stress[axis];
     rate.restore(resume->rate);
-    progress.start_stage(stage.name, stage.max_duration);
+    acceleration.restore(resume->acceleration);
+    progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   } else {
     if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
     if (requested.temperature) system.model.rate_inputs.temperature = *requested.temperature;
     if (requested.activation_energy) system.model.rate_inputs.activation_energy = *requested.activation_energy;
+    if (requested.reset_friction_state) reset_friction_state(system);
     outcome.first = take_measurement();
     // Holding the stresses of the start: the targets are what the walls carry now.
     if (stage.hold_lateral_stress) stage.controls[0].target_stress = outcome.first.wall_stress.x;
     if (stage.hold_lateral_stress) stage.controls[1].target_stress = outcome.first.wall_stress.y;
     if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
-    rate.add(0.0, outcome.first.axial_strain);
-    progress.start_stage(stage.name, stage.max_duration);
-    recorder.sink(outcome.first);
+    rate.add(0.0, outcome.first.axial_strain, 0.0);
+    acceleration.check(0.0, outcome.first.axial_strain, outcome.first.mean_stress);
+    progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
+  }
+  system.model.rate_time_scale = acceleration.scale();  // for this stage alone, resumed or not
+  const auto physical_now = [&] {
+    return automatic ? physical_time : stage.rate_time_scale * (system.time - start_time);
+  };
+  const auto clock_now = [&] { return StageClock{physical_now(), acceleration.scale(), acceleration.inertial_number()}; };
+  if (!resume) {
+    recorder.sink(outcome.first, clock_now());
     if (recorder.snapshot_every_steps > 0) recorder.snapshot();
   }
   const auto progress_now = [&] {
@@ -127,22 +171,37 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
                          start_time,
                          {stage.controls[0].target_stress, stage.controls[1].target_stress, stage.controls[2].target_stress},
                          outcome.first,
-                         rate.state()};
+                         rate.state(),
+                         physical_time,
+                         acceleration.state()};
   };
   // A stage ends at the step boundary that first reaches its duration (small slack for round-off).
   const auto steps_for_duration = static_cast<long>(std::ceil(stage.max_duration / system.time_step - 1e-9));
+  const double physical_limit = stage.max_physical_duration.value_or(INFINITY);
   bool stopped = false;
   const auto next_multiple = [](long at, long every) { return (at / every + 1) * every; };
   long last_checkpoint = step;
+  double simulated_since_check = 0.0;
   const bool snapshots = recorder.snapshot_every_steps > 0;
   while (step < steps_for_duration && !stopped) {
     // Up to the next step whose end is looked at, the steps run without a look in between.
     const long next_snapshot = snapshots ? next_multiple(step, recorder.snapshot_every_steps) : steps_for_duration;
-    const long next_looked_at = std::min({next_multiple(step, recorder.every_steps),
-                                          next_multiple(step, check_every_steps), next_snapshot, steps_for_duration});
+    const long next_check = next_multiple(step, check_every_steps);
+    const long next_looked_at =
+        std::min({next_multiple(step, recorder.every_steps), next_check, next_snapshot, steps_for_duration});
+    const double span = static_cast<double>(next_looked_at - step) * system.time_step;
+    if (automatic) {
+      // The scale stays as it is up to the next check; the last steps land on the physical duration.
+      if (std::isfinite(physical_limit))
+        acceleration.cap_for(physical_limit - physical_time,
+                             static_cast<double>(next_check - step) * system.time_step);
+      system.model.rate_time_scale = acceleration.scale();
+    }
     run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time);
     step = next_looked_at;
     outcome.steps = step;
+    physical_time += acceleration.scale() * span;
+    simulated_since_check += span;
     const bool output_due = step % recorder.every_steps == 0;
     const bool check_due = step % check_every_steps == 0;
     // Before the checkpoint below, which counts it.
@@ -152,17 +211,28 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     // balance too (the stress target); a stop found so is then measured in full, for its row.
     const bool walls_alone = !output_due && !stage.stop_at_target_stress;
     Measurement m = walls_alone ? measure_walls(system, reference) : take_measurement();
+    const StageClock clock = clock_now();  // the scale the steps just ran at
     if (check_due) {
-      rate.add(system.time - start_time, m.axial_strain);
-      progress.update(system.time - start_time, step);
+      if (automatic)
+        rate.add(physical_time, m.axial_strain, system.time - start_time);
+      else
+        rate.add(system.time - start_time, m.axial_strain);
+      acceleration.check(simulated_since_check, m.axial_strain, m.mean_stress);
+      simulated_since_check = 0.0;
+      progress.update(system.time - start_time, step, physical_now(), acceleration.scale());
       if (const auto reason = stop_reason(m, stage, rate)) {
         outcome.end = *reason;
         stopped = true;
+      } else if (physical_now() >= physical_limit * (1.0 - 1e-12)) {
+        outcome.end = StageEnd::duration_elapsed;
+        stopped = true;
+      }
+      if (stopped) {
         if (walls_alone) m = take_measurement();
         outcome.last = m;  // without a stop, the stage's end is measured after the loop
       }
     }
-    if (output_due || stopped) recorder.sink(m);
+    if (output_due || stopped) recorder.sink(m, clock);
     // Saved after the row it wrote, and only where the stage goes on: a resumed stage starts
     // with its next step.
     const bool steps_due = checkpoints.every_steps > 0 &&
@@ -180,10 +250,12 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   }
   if (!stopped) {
     outcome.last = take_measurement();
-    if (outcome.steps % recorder.every_steps != 0) recorder.sink(outcome.last);
+    if (outcome.steps % recorder.every_steps != 0) recorder.sink(outcome.last, clock_now());
   }
   if (snapshots && outcome.steps % recorder.snapshot_every_steps != 0) recorder.snapshot();
   outcome.duration = system.time - start_time;
+  outcome.physical_duration = physical_now();
+  outcome.final_rate_time_scale = acceleration.scale();
   outcome.rates = rate.samples();
   system.model.rate_time_scale = 1.0;
   progress.finish_stage();

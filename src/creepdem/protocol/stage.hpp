@@ -8,11 +8,20 @@
 #include "creepdem/io/parameters.hpp"
 #include "creepdem/io/progress.hpp"
 #include "creepdem/measure/measurements.hpp"
+#include "creepdem/protocol/acceleration.hpp"
 #include "creepdem/walls/servo.hpp"
 
 namespace creepdem {
 
-using MeasurementSink = std::function<void(const Measurement&)>;
+// A stage's clocks at a measurement: physical time, and the acceleration that relates it to
+// the simulated time the measurement holds.
+struct StageClock {
+  double physical_time = 0.0;    // s since the stage began (simulated time x the scale so far)
+  double rate_time_scale = 1.0;  // S over the steps just run
+  double inertial_number = 0.0;  // the acceleration's guard at the last check (AutoAcceleration)
+};
+
+using MeasurementSink = std::function<void(const Measurement&, const StageClock&)>;
 
 struct StageSettings {
   std::string name = "stage";
@@ -33,7 +42,11 @@ struct StageSettings {
   bool zero_strain = false;
   std::optional<double> temperature;        // K, set from this stage on
   std::optional<double> activation_energy;  // J/mol, set from this stage on
-  double rate_time_scale = 1.0;             // this stage's creep acceleration (ContactModel)
+  double rate_time_scale = 1.0;             // this stage's creep acceleration (ContactModel), or where
+                                            // automatic, the scale it starts at
+  AccelerationSettings acceleration;
+  std::optional<double> max_physical_duration;  // s
+  bool reset_friction_state = false;        // every contact counts as not yet slid at the start
 
   // stop_mobilisation * peak_deviator_stress becomes stop_deviator_stress.
   static StageSettings from(const io::ParameterSet& stage);
@@ -43,7 +56,7 @@ struct StageSettings {
 struct Recorder {
   long every_steps = 1000;
   MeasureSettings settings;
-  MeasurementSink sink = [](const Measurement&) {};
+  MeasurementSink sink = [](const Measurement&, const StageClock&) {};
   // Called every `snapshot_every_steps` steps of a stage (0: never), at its start and at its
   // end, with the system ready to be read (ParaView snapshots).
   long snapshot_every_steps = 0;
@@ -58,6 +71,8 @@ struct StageOutcome {
   Measurement first, last;
   long steps = 0;
   double duration = 0.0;                       // s
+  double physical_duration = 0.0;              // s: duration x the scale, summed over the stage
+  double final_rate_time_scale = 1.0;          // S at the end
   std::vector<analysis::RateSample> rates;     // log-time axial strain rate over the stage
 };
 
@@ -78,6 +93,8 @@ struct StageProgress {
   std::array<double, 3> target_stress{};  // Pa, per axis, as the stage began (held stresses fixed then)
   Measurement first;                      // the stage's first measurement
   analysis::LogTimeRate::State rate;      // its windowed axial strain rate so far
+  double physical_time = 0.0;             // s since the stage began
+  AutoAcceleration::State acceleration;   // the scale and its guard
 };
 
 // At the first check on or after every `every_steps` steps of a stage (0: never), or at a

@@ -14,7 +14,7 @@ namespace creepdem {
 namespace {
 
 constexpr const char* outcome_columns =
-    "status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,creep_slope_m";
+    "status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,creep_slope_m,physical_time_s";
 constexpr const char* row_file = "sweep_row.csv";  // in a run's folder once it has finished
 
 std::string row_start(const io::SweepRun& run) {
@@ -24,14 +24,17 @@ std::string row_start(const io::SweepRun& run) {
 }
 
 std::string finished_row(const io::SweepRun& run, const RunResult& result) {
-  if (result.stages.empty()) return fmt::format("{},finished,0,,,0,,,,,,\n", row_start(run));
+  if (result.stages.empty()) return fmt::format("{},finished,0,,,0,,,,,,,0\n", row_start(run));
   const StageReport& last = result.stages.back();
   const Measurement& m = last.outcome.last;
-  double time = 0.0;
-  for (const StageReport& r : result.stages) time += r.outcome.duration;
-  return fmt::format("{},finished,{},{},{},{},{},{},{},{},{},{}\n", row_start(run), result.stages.size(), last.name,
+  double time = 0.0, physical_time = 0.0;
+  for (const StageReport& r : result.stages) {
+    time += r.outcome.duration;
+    physical_time += r.outcome.physical_duration;
+  }
+  return fmt::format("{},finished,{},{},{},{},{},{},{},{},{},{},{}\n", row_start(run), result.stages.size(), last.name,
                      to_string(last.outcome.end), time, m.mean_stress, m.deviator_stress, m.axial_strain,
-                     m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.rates));
+                     m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.rates), physical_time);
 }
 
 // The run as the sweep runs it: no progress line (runs side by side would garble the terminal).
@@ -75,7 +78,7 @@ std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::f
                          run_options.resume ? " (resumed)" : "")
           << std::flush;
     } catch (const std::exception& e) {
-      rows.push_back(fmt::format("{},failed,,,,,,,,,,\n", row_start(run)));
+      rows.push_back(fmt::format("{},failed,,,,,,,,,,,\n", row_start(run)));
       log << fmt::format("{}: failed: {}\n", run.folder, e.what()) << std::flush;
     }
   }
