@@ -21,6 +21,7 @@ add_executable(creepdem_tests
   test_checkpoint.cpp
   test_paraview.cpp
   test_sweep.cpp
+  test_acceleration.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

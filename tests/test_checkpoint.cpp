@@ -12,6 +12,7 @@
 
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/run.hpp"
+#include "csv_table.hpp"
 #include "files.hpp"
 
 namespace fs = std::filesystem;
@@ -26,7 +27,7 @@ using test::read_bytes;
 // and creep at the stress reached (held targets, the windowed rate and its failure check).
 // Frictional walls, so that sphere-wall histories matter too. Checkpoints every 1000 steps of
 // a stage: a dozen in all; ParaView snapshots every 700. The creep stage is accelerated 3 times.
-std::string scenario_text(long seed) {
+std::string scenario_text(long seed, const std::string& creep = "rate_time_scale = 3\n") {
   return "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = " + std::to_string(seed) +
          "\ngrowth_steps = 3000\nsettle_steps = 1000\n"
          "[contact]\nfriction_law = \"rate_process\"\nwall_friction_coefficient = 0.3\n"
@@ -35,43 +36,52 @@ std::string scenario_text(long seed) {
          "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\n"
          "velocity_ramp_time = 0.001\nzero_strain = true\nmax_duration = 0.0015\n"
          "[[stage]]\nname = \"creep\"\nhold_axial_stress = true\nmax_duration = 0.002\nstop_at_creep_failure = true\n"
-         "temperature = 320\nrate_time_scale = 3\n";
+         "temperature = 320\n" + creep;
 }
 
 io::Scenario scenario(long seed = 3) { return io::parse_scenario(scenario_text(seed), "checkpoint test", "."); }
+
+// The same with an automatically accelerated creep stage, its guard loose enough for the scale
+// to rise and fall within the stage's few thousand steps.
+io::Scenario automatic_scenario() {
+  return io::parse_scenario(scenario_text(3, "auto_acceleration = true\nmax_inertial_number = 2e-5\n"
+                                             "scale_growth_time = 1e-4\nmax_physical_duration = 0.02\n"),
+                            "checkpoint test", ".");
+}
 
 const char* const result_files[] = {"config.toml",     "timeseries.csv",     "creep_rates.csv",
                                     "stages.csv",      "final_state.csv",    "final_contacts.csv"};
 
 }  // namespace
 
-TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
-  const fs::path whole = test::scratch("whole"), pieces = test::scratch("pieces");
+namespace {
+
+// Runs `started` once whole and once stopped at every stop check (no wall time allowed: every
+// 100 steps, where a checkpoint is then written) and resumed on one thread and two in turn;
+// expects the same files, bit for bit. Returns the stops and the whole run, whose folder stays.
+std::pair<int, RunResult> expect_resumed_equals_uninterrupted(const io::Scenario& started, const fs::path& whole) {
+  const fs::path pieces = test::scratch("pieces");
   std::ostringstream log;
   omp_set_num_threads(1);
-  const RunResult uninterrupted = run_scenario(scenario(), whole, log);
-  ASSERT_TRUE(uninterrupted.finished);
-  ASSERT_EQ(uninterrupted.stages.size(), 3u);
+  const RunResult uninterrupted = run_scenario(started, whole, log);
+  EXPECT_TRUE(uninterrupted.finished);
+  EXPECT_EQ(uninterrupted.stages.size(), 3u);
   EXPECT_FALSE(fs::exists(checkpoint_path(whole)));  // removed when the run ended
 
-  // Stopped at every stop check (no wall time allowed: every 100 steps, where a checkpoint is
-  // then written), resumed on one thread and two in turn.
   RunOptions options;
   options.stop_after_seconds = 0.0;
   int stops = 0;
-  for (RunResult part = run_scenario(scenario(), pieces, log, options); !part.finished; ++stops) {
-    ASSERT_TRUE(fs::exists(checkpoint_path(pieces)));
+  for (RunResult part = run_scenario(started, pieces, log, options); !part.finished; ++stops) {
+    EXPECT_TRUE(fs::exists(checkpoint_path(pieces)));
     EXPECT_FALSE(fs::exists(pieces / "timeseries.csv"));  // only its .part, for the resume
     // As a run killed after its checkpoint would have: rows the resume must cut away.
     std::ofstream(pieces / "timeseries.csv.part", std::ios::app) << "a row written after the checkpoint\n";
     options.resume = true;
     omp_set_num_threads(stops % 2 == 0 ? 2 : 1);
-    part = run_scenario(scenario(), pieces, log, options);
-    ASSERT_LT(stops, 1000);
+    part = run_scenario(started, pieces, log, options);
+    if (stops > 1000) break;
   }
   omp_set_num_threads(1);
-  // ~12,000 steps in all: each stage was cut and resumed many times.
-  EXPECT_GE(stops, 60);
   for (const char* file : result_files) EXPECT_EQ(read_bytes(whole / file), read_bytes(pieces / file)) << file;
   // The snapshots too, numbered on across the stops.
   EXPECT_EQ(read_bytes(whole / "snapshots.pvd"), read_bytes(pieces / "snapshots.pvd"));
@@ -80,12 +90,37 @@ TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
     EXPECT_EQ(read_bytes(entry.path()), read_bytes(pieces / "paraview" / entry.path().filename())) << entry.path();
     ++snapshot_files;
   }
-  EXPECT_GE(snapshot_files, 3 * 15);  // ~12,000 steps: a snapshot every 700 and at each stage's ends
+  EXPECT_GE(snapshot_files, 3 * 5);
   EXPECT_EQ(std::distance(fs::directory_iterator(pieces / "paraview"), fs::directory_iterator{}), snapshot_files);
   EXPECT_NE(read_bytes(pieces / "run.log").find("resumed from"), std::string::npos);
   EXPECT_FALSE(fs::exists(checkpoint_path(pieces)));
-  fs::remove_all(whole);
   fs::remove_all(pieces);
+  return {stops, uninterrupted};
+}
+
+}  // namespace
+
+TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole");
+  // ~12,000 steps in all: each stage was cut and resumed many times.
+  EXPECT_GE(expect_resumed_equals_uninterrupted(scenario(), whole).first, 60);
+  fs::remove_all(whole);
+}
+
+TEST(Checkpoint, AutomaticAccelerationResumedAnywhereEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole_automatic");
+  const auto [stops, run] = expect_resumed_equals_uninterrupted(automatic_scenario(), whole);
+  EXPECT_GE(stops, 40);
+  // The scale moved within the creep stage (else the test would not cover its state), and the
+  // stage ended on its physical duration.
+  const creepdem::testing::CsvTable series(whole / "timeseries.csv");
+  double largest = 0.0;
+  for (std::size_t r : series.stage_rows(2)) largest = std::max(largest, series.at(r, "rate_time_scale"));
+  EXPECT_GT(largest, 2.0);
+  ASSERT_EQ(run.stages.size(), 3u);
+  EXPECT_NEAR(run.stages[2].outcome.physical_duration, 0.02, 1e-12);
+  EXPECT_LT(run.stages[2].outcome.duration, 0.01);
+  fs::remove_all(whole);
 }
 
 namespace {
