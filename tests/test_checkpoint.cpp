@@ -156,6 +156,30 @@ TEST(Checkpoint, RefusesAnotherScenarioNamingTheDifference) {
   fs::remove_all(dir);
 }
 
+// A checkpoint written by an earlier version lacks the keys added since; read at their
+// defaults (which keep the earlier behaviour), they make no difference and the run goes on.
+// A key set away from its default is a difference.
+TEST(Checkpoint, EarlierVersionsScenarioWithoutNewerKeysResumes) {
+  const fs::path dir = stopped_at_first_checkpoint("older", scenario());
+  RunProgress saved;
+  System system;
+  read_checkpoint(checkpoint_path(dir), saved, system);
+  const std::string key = "reset_friction_state = false\n";
+  std::string older = saved.scenario_toml;
+  for (std::size_t at = older.find(key); at != std::string::npos; at = older.find(key)) older.erase(at, key.size());
+  ASSERT_NE(older, saved.scenario_toml);
+  saved.scenario_toml = older;
+  write_checkpoint(checkpoint_path(dir), saved, system);
+  EXPECT_EQ(resume_error(dir, scenario()), "");
+  fs::remove_all(dir);
+
+  const fs::path changed = stopped_at_first_checkpoint("older_changed", scenario());
+  io::Scenario other = scenario();
+  other.stages[2].set("stage.reset_friction_state", true);
+  EXPECT_NE(resume_error(changed, other).find("another scenario"), std::string::npos);
+  fs::remove_all(changed);
+}
+
 TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {
   const fs::path dir = stopped_at_first_checkpoint("damaged", scenario());
   const std::string bytes = read_bytes(checkpoint_path(dir));

@@ -2,6 +2,9 @@
 // change temperature and activation energy for itself and the stages after it.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <sstream>
+
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/run.hpp"
 #include "creepdem/protocol/stage.hpp"
@@ -51,6 +54,36 @@ TEST(RateProcessScenario, StageChangesActivationEnergyAndTemperature) {
   plain.max_duration = 1e-6;
   run_stage(s, plain, ServoSettings{}, reference, Recorder{}, quiet);
   EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
+}
+
+// A small paper-mode sample compressed and sheared briefly (its contacts have slid), then one
+// step with mu0 = 0 (the paper's "infinite time for creep under p0"), with or without the
+// stage's reset of the friction state.
+double mobilised_friction_after_one_step(bool reset) {
+  const std::string text =
+      "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = 3\ngrowth_steps = 3000\n"
+      "settle_steps = 1000\n[contact]\nfriction_law = \"rate_process_paper\"\ninitial_friction_coefficient = 0.0\n"
+      "[integration]\ntime_step = 4e-7\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n"
+      "[[stage]]\nname = \"isotropic\"\nstop_at_target_stress = true\nmax_duration = 0.1\n"
+      "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\nmax_duration = 0.001\n"
+      "[[stage]]\nname = \"one_step\"\naxial_control = \"fixed\"\nmax_duration = 4e-7\nreset_friction_state = " +
+      std::string(reset ? "true" : "false") + "\n";
+  const io::Scenario scenario = io::parse_scenario(text, "reset test", ".");
+  const auto out = std::filesystem::temp_directory_path() / ("creepdem_reset_" + std::to_string(reset));
+  std::ostringstream log;
+  const RunResult run = run_scenario(scenario, out, log);
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(run.stages.at(2).outcome.steps, 1);
+  EXPECT_GT(run.stages.at(2).outcome.last.sphere_contacts, 100);
+  return run.stages.at(2).outcome.last.mean_mobilised_friction;
+}
+
+TEST(RateProcessScenario, StageResetsTheFrictionStateToTheInitialCoefficient) {
+  // Reset: every contact counts as not yet slid, so its first step caps |Fs| at mu0 Fn = 0:
+  // no friction is left anywhere, exactly.
+  EXPECT_EQ(mobilised_friction_after_one_step(true), 0.0);
+  // Without it, the contacts that slid in the triaxial stage keep mu = B asinh(sdot/A).
+  EXPECT_GT(mobilised_friction_after_one_step(false), 0.05);
 }
 
 }  // namespace

@@ -213,13 +213,24 @@ std::string first_difference(const std::string& a, const std::string& b) {
   }
 }
 
+// True where the checkpoint's resolved scenario, read by this version (keys it lacks at their
+// defaults, which keep the behaviour of the version that wrote it), is the scenario resumed
+// now: a run started by an earlier version goes on with a later one.
+bool same_run_with_newer_keys(const std::string& saved_toml, const std::string& scenario_toml) {
+  try {
+    return io::resolved_scenario_toml(io::parse_scenario(saved_toml, "checkpoint's scenario", ".")) == scenario_toml;
+  } catch (const std::exception&) {
+    return false;  // a key this version no longer knows: not the same run
+  }
+}
+
 // The system and what the run had done, from the checkpoint in `output_directory`.
 System resumed_system(const io::Scenario& scenario, const std::string& scenario_toml,
                       const std::filesystem::path& output_directory, RunProgress& saved) {
   System system;
   system.model = contact_model_from(scenario.global);
   read_checkpoint(checkpoint_path(output_directory), saved, system);
-  if (saved.scenario_toml != scenario_toml)
+  if (saved.scenario_toml != scenario_toml && !same_run_with_newer_keys(saved.scenario_toml, scenario_toml))
     throw std::runtime_error(fmt::format(
         "cannot resume in '{}': its checkpoint is of another scenario (resolved, first difference at {}); "
         "resume with the scenario it was started with",
