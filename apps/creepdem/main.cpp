@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   } catch (const creepdem::io::ScenarioError& e) {
     fmt::print(stderr, "creepdem: invalid scenario: {}\n", e.what());
     return 2;
+  } catch (const creepdem::PhysicsError& e) {
+    fmt::print(stderr, "creepdem: the run failed: {}\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     fmt::print(stderr, "creepdem: {}\n", e.what());
     return 1;

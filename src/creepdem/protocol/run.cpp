@@ -341,8 +341,17 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const auto started = std::chrono::steady_clock::now();
     const std::vector<BlockPhaseSeconds> phases_before = system.pair_scratch.phase_seconds;
     const laws::RateProcessInputs rate_before = system.model.rate_inputs;
-    const std::optional<StageOutcome> ran =
-        run_stage(system, stage, servo, reference, recorder, progress, checkpoints, resume_from);
+    std::optional<StageOutcome> ran;
+    try {
+      ran = run_stage(system, stage, servo, reference, recorder, progress, checkpoints, resume_from);
+    } catch (const PhysicsError& e) {
+      // The rows so far stay, in their .part files; run.log says what went wrong.
+      timeseries.keep_partial();
+      rates.keep_partial();
+      log.write(fmt::format("error: {}\n", e.what()));
+      io::write_file_atomically(output_directory / "run.log", log.text());
+      throw;
+    }
     if (!ran) {
       timeseries.keep_partial();  // for the resumed run to go on with
       rates.keep_partial();

@@ -1,6 +1,8 @@
 #include "creepdem/protocol/stage.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace creepdem {
@@ -109,6 +111,16 @@ double inertial_length(const Particles& particles) {
   return 2.0 * radii / static_cast<double>(particles.size()) * std::sqrt(mass / solid);
 }
 
+// What a check reads of the sample, finite or not: a NaN or infinity anywhere in the spheres
+// reaches the walls' stresses and the box within a check.
+bool finite_state(const Measurement& m) {
+  bool finite = std::isfinite(m.axial_strain) && std::isfinite(m.volumetric_strain) && std::isfinite(m.mean_stress) &&
+                std::isfinite(m.deviator_stress);
+  for (int axis = 0; axis < 3; ++axis)
+    finite = finite && std::isfinite(m.wall_stress[axis]) && std::isfinite(m.box_length[axis]);
+  return finite;
+}
+
 // Every contact counts as not yet slid (stage.reset_friction_state).
 void reset_friction_state(System& system) {
   for (ContactState& c : system.neighbours.state()) {
@@ -212,6 +224,14 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     const bool walls_alone = !output_due && !stage.stop_at_target_stress;
     Measurement m = walls_alone ? measure_walls(system, reference) : take_measurement();
     const StageClock clock = clock_now();  // the scale the steps just ran at
+    if (!finite_state(m))
+      throw PhysicsError(fmt::format(
+          "stage '{}': the sample's state is not finite at step {} of the stage (t = {:.9g} s; axial strain {}, "
+          "p = {} Pa, box {} x {} x {} m): a sphere's position, velocity or force became NaN or infinite in the "
+          "{} steps before; the outputs end at the last finite row and a checkpoint, if one was written, holds "
+          "an earlier state",
+          stage.name, step, system.time, m.axial_strain, m.mean_stress, m.box_length.x, m.box_length.y,
+          m.box_length.z, check_every_steps));
     if (check_due) {
       if (automatic)
         rate.add(physical_time, m.axial_strain, system.time - start_time);

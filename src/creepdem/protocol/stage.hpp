@@ -2,6 +2,7 @@
 // A stage of a laboratory test: a wall control per axis held until a stop condition.
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "creepdem/analysis/creep_rate.hpp"
@@ -61,6 +62,13 @@ struct Recorder {
   // end, with the system ready to be read (ParaView snapshots).
   long snapshot_every_steps = 0;
   std::function<void()> snapshot = [] {};
+};
+
+// The physics went wrong (a non-finite state): the stage stops at the check that sees it,
+// before any checkpoint could save that state.
+class PhysicsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 enum class StageEnd { target_reached, strain_reached, deviator_reached, creep_failure, duration_elapsed };
