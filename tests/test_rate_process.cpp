@@ -275,4 +275,24 @@ TEST(FrictionLanes, PaperModeMatchesItsOneContactForm) {
 }
 
 }  // namespace
+TEST(EyringSlider, NoNormalForceReleasesTheShearWithoutNaN) {
+  // A pair whose overlap rounds to 0 carries no normal force: the slider has no strength and
+  // slips its whole elastic shear in the step, |Fs| = 0 (B Fn asinh(...) = 0), slip = |Fs|/ks.
+  for (const double dt : {4e-7, 1e-9}) {
+    ContactState state;
+    state.shear_force = {3e-4, -4e-4, 0.0};  // |Fs| = 5e-4 N from when the pair was loaded
+    apply_friction(EyringSlider{paper}, state, {0.0, stiffness, dt});
+    EXPECT_EQ(state.shear_force, (Vec3{0.0, 0.0, 0.0}));
+    EXPECT_DOUBLE_EQ(state.accumulated_slip, 5e-4 / stiffness);
+    EXPECT_DOUBLE_EQ(state.sliding_speed, 5e-4 / (stiffness * dt));
+  }
+  // The same in the lanes, beside loaded contacts.
+  expect_lanes_match_one_contact_form(
+      EyringSlider{paper}, [](int c, ContactState& state, double& normal, double& speed) {
+        normal = c % 4 == 0 ? 0.0 : 0.2 * c;
+        state.shear_force = {1e-3 * c, 0.0, 0.0};
+        speed = 0.0;
+      });
+}
+
 }  // namespace creepdem::laws

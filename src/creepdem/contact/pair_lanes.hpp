@@ -7,6 +7,7 @@
 // Each lane does exactly the IEEE operations, in the order, of the one-pair formulas (the
 // Vec3 expressions in the comments), with branches as selects that pick an unchanged value,
 // so the results are the same bits as the one-pair form's (and as before these lanes existed).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -136,7 +137,8 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
     f.shear_x[c] = (unloaded ? sx : px * rescale) - (tx * time_step) * tangential_stiffness;
     f.shear_y[c] = (unloaded ? sy : py * rescale) - (ty * time_step) * tangential_stiffness;
     f.shear_z[c] = (unloaded ? sz : pz * rescale) - (tz * time_step) * tangential_stiffness;
-    f.normal_force[c] = normal_stiffness * normal_overlap;
+    // The contact test compares squares; the overlap from the root may round to 0 or below.
+    f.normal_force[c] = normal_stiffness * std::max(normal_overlap, 0.0);
     f.current_tangential_speed[c] = tangential_speed_needed ? std::sqrt(tx * tx + ty * ty + tz * tz) : 0.0;
     p.normal_x[c] = nx;
     p.normal_y[c] = ny;

@@ -100,7 +100,7 @@ inline SlowCreepStep slow_creep_step(double trial, double normal_force, double s
   const double sinh_u = 0.5 * (e.plus - e.minus), cosh_u = 0.5 * (e.plus + e.minus);
   const double p = spring * sinh_u, r = spring * cosh_u;
   const double d = -p / (r + b_fn);
-  const bool solved = (trial > 0.0) & (u0 < 700.0) & (std::abs(d) <= slow_creep_reach);
+  const bool solved = (trial > 0.0) & (b_fn > 0.0) & (u0 < 700.0) & (std::abs(d) <= slow_creep_reach);
   const double d2 = d * d;
   const double slip_rate = rate.rate_prefactor * (sinh_u * (1.0 + 0.5 * d2) + cosh_u * d * (1.0 + d2 * (1.0 / 6.0)));
   return {solved, solved ? 1.0 + b_fn * d * inverse_trial : 1.0, solved ? slip_rate : -1.0};
@@ -112,6 +112,9 @@ inline SliderSolution newton_slider_slip(double trial, double normal_force, doub
                                          double time_step, const RateProcess& rate) {
   const double a = rate.rate_prefactor;
   const double b_fn = rate.friction_scale * normal_force;
+  // No normal force (a pair whose overlap rounds to 0): a slider without strength slips the
+  // whole elastic shear at once (and the forms below would give 0 x inf).
+  if (!(b_fn > 0.0)) return {0.0, trial / (tangential_stiffness * time_step), 0};
   const double spring = tangential_stiffness * a * time_step;  // ks A dt, N
   const double inverse_product = 1.0 / (trial * b_fn);
   const double inverse_trial = b_fn * inverse_product;
