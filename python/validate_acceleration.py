@@ -9,7 +9,7 @@ For each pair: the creep strain of the auto run against brute force at 40 times 
 in log time from 1 ms to the shorter run's end (largest relative difference), the log-log
 slope m of the windowed creep rate over the decelerating part (from 10 ms to the minimum rate,
 or to the end), whether and when each run ended in creep failure (physical time, axial strain),
-and the steps each took. Prints a table and, with --csv, writes it.
+the onset of accelerating creep read the same way from both curves, and the steps each took. Prints a table and, with --csv, writes it.
 """
 import argparse
 import csv
@@ -46,6 +46,26 @@ def decelerating_slope(run, stage, first=1e-2):
     return float(np.polyfit(np.log10(t), np.log10(r), 1)[0])
 
 
+def failure_onset(t, e, span=0.05, factor=10.0, after=0.1):
+    """The same rule for both runs, whatever their rate windows: the creep rate over `span` s
+    of physical time, its minimum after `after` s, and the first time past that minimum where
+    the rate exceeds `factor` times it (NaN if never)."""
+    if t[-1] < after + 2 * span:
+        return float("nan")
+    grid = np.arange(0.0, t[-1], span / 5)
+    strain = np.interp(grid, t, e)
+    lag = 5
+    rate = (strain[lag:] - strain[:-lag]) / (grid[lag:] - grid[:-lag])
+    centre = 0.5 * (grid[lag:] + grid[:-lag])
+    usable = centre >= after
+    if not usable.any():
+        return float("nan")
+    index = np.flatnonzero(usable)
+    lowest = index[np.argmin(rate[index])]
+    past = np.flatnonzero((np.arange(len(rate)) > lowest) & (rate > factor * max(rate[lowest], 0.0)))
+    return float(centre[past[0]]) if len(past) and rate[lowest] > 0 else float("nan")
+
+
 def compare(brute_dir, auto_dir, stage_name):
     brute, auto = Run(brute_dir), Run(auto_dir)
     stage = brute.stage_index(stage_name)
@@ -73,10 +93,9 @@ def compare(brute_dir, auto_dir, stage_name):
         row[f"physical_duration_{tag}_s"] = float(s["physical_duration_s"])
         row[f"axial_strain_at_end_{tag}"] = float(s["axial_strain"])
         row[f"steps_{tag}"] = int(s["steps"])
-    if row["end_brute"] == "creep_failure" and row["end_auto"] == "creep_failure":
-        row["failure_time_difference"] = row["physical_duration_auto_s"] / row["physical_duration_brute_s"] - 1
-    else:
-        row["failure_time_difference"] = float("nan")
+    row["failure_onset_brute_s"] = failure_onset(tb, eb)
+    row["failure_onset_auto_s"] = failure_onset(ta, ea)
+    row["failure_onset_difference"] = row["failure_onset_auto_s"] / row["failure_onset_brute_s"] - 1
     return row
 
 
@@ -98,6 +117,8 @@ def main():
         print(f"  end: {r['end_auto']} after {r['physical_duration_auto_s']:.4g} s at e1 = {r['axial_strain_at_end_auto']:.4f} "
               f"({r['steps_auto']} steps) against {r['end_brute']} after {r['physical_duration_brute_s']:.4g} s at "
               f"e1 = {r['axial_strain_at_end_brute']:.4f} ({r['steps_brute']} steps)")
+        print(f"  onset of accelerating creep (rate over 50 ms > 10 x its minimum): {r['failure_onset_auto_s']:.4g} s "
+              f"against {r['failure_onset_brute_s']:.4g} s")
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
