@@ -50,3 +50,23 @@ TEST(LogTimeRate, AcceleratingCreepReadsAsFailure) {
 
 }  // namespace
 }  // namespace creepdem::analysis
+
+namespace creepdem::analysis {
+namespace {
+
+TEST(LogTimeRate, LongWindowsCloseAtTheirSimulatedLimit) {
+  // Windows a decade apart in log time would be 0.26 s long at 1 s; capped at 20 ms of
+  // simulated time, each closes within 20 ms + one feed interval (1 ms) of its start.
+  LogTimeRate rate(1e-3, 10.0, 0.02);
+  for (double t = 0.0; t <= 2.0 + 1e-9; t += 1e-3) rate.add(t, 1e-3 * t);
+  double start = 0.0;
+  for (const RateSample& s : rate.samples()) {
+    EXPECT_NEAR(s.rate, 1e-3, 1e-9);  // a steady rate reads as itself in every window
+    start = s.time;
+  }
+  EXPECT_GT(rate.samples().size(), 90u);  // 2 s / 20 ms = 100 windows, with the short ones first
+  EXPECT_GT(start, 1.9);
+}
+
+}  // namespace
+}  // namespace creepdem::analysis

@@ -160,6 +160,9 @@ std::vector<KeySpec> make_registry() {
                "length of the first window of the log-time axial strain rate (creep_rates.csv)"),
       real_key("stage.rate_windows_per_decade", "-", 10.0, {1.0, 1000.0, false},
                "windows per decade of time for the axial strain rate"),
+      real_key("stage.rate_max_window", "s", 0.02, positive,
+               "a rate window also closes once it spans this much simulated time, so that a sample that speeds up "
+               "late in a long stage (creep failure) is seen within two such windows"),
       boolean_key("stage.zero_strain", false, "measure strains from the sample's size at the start of this stage"),
       real_key("stage.temperature", "K", std::nullopt, positive, "temperature T from this stage on",
                "unchanged (contact.temperature at the start)"),

@@ -55,6 +55,7 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   s.creep_failure_rate_ratio = p.real("stage.creep_failure_rate_ratio");
   s.rate_first_window = p.real("stage.rate_first_window");
   s.rate_windows_per_decade = p.real("stage.rate_windows_per_decade");
+  s.rate_max_window = p.real("stage.rate_max_window");
   s.zero_strain = p.boolean("stage.zero_strain");
   s.temperature = p.optional_real("stage.temperature");
   s.activation_energy = p.optional_real("stage.activation_energy");
@@ -138,10 +139,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   StageOutcome outcome;
   StageSettings stage = requested;
   const bool automatic = stage.acceleration.automatic;
-  // An automatic stage counts its rate windows in physical time; one of them spans at most
-  // 20 growth times of simulated time, so that a sample speeding up is seen soon.
-  analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade,
-                             automatic ? 20.0 * stage.acceleration.growth_time : INFINITY);
+  // An automatic stage counts its rate windows in physical time.
+  analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade, stage.rate_max_window);
   AutoAcceleration acceleration(stage.acceleration, inertial_length(system.particles), stage.rate_time_scale);
   double start_time = system.time;
   double physical_time = 0.0;  // in the stage, where automatic (constant scales: S x simulated)

@@ -40,6 +40,7 @@ struct StageSettings {
   double creep_failure_rate_ratio = 10.0;
   double rate_first_window = 1e-4;  // s
   double rate_windows_per_decade = 10.0;
+  double rate_max_window = 0.02;  // s of simulated time
   bool zero_strain = false;
   std::optional<double> temperature;        // K, set from this stage on
   std::optional<double> activation_energy;  // J/mol, set from this stage on
