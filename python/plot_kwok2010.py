@@ -19,6 +19,13 @@ DESIGN predicts from time rescaling, d ln(rate) / d dF = -(1 + m) / RT (m: the r
 creep slope); prints each run's rate and m. Runs reach 10 minutes by accelerated stages
 (examples/sweeps/fig11_rate_at_10min.toml).
 
+  /usr/bin/python3 python/plot_kwok2010.py fig10 RUN [RUN ...] --out fig10.png [--time 600] [--qmax Q]
+
+fig10: (a) the axial strain rate --time seconds after the creep stage began and (b) the creep
+slope m over the decade before, against q/qmax at the start of creep (qmax: --qmax, or the
+run's stage.peak_deviator_stress); prints each run's values
+(examples/kwok2010/creep_series/fig10_10min_sweep.toml).
+
   /usr/bin/python3 python/plot_kwok2010.py peak RUN [RUN ...]
 
 peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
@@ -170,7 +177,47 @@ def fig11(runs, args):
     return fig
 
 
-FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig11": fig11}
+def stress_ratio(run, stage_name, qmax):
+    """q/qmax at the start of the creep stage; qmax from --qmax or the run's triaxial stage
+    (stage.peak_deviator_stress in its config.toml)."""
+    if qmax is None:
+        stages = tomllib.loads((run.folder / "config.toml").read_text()).get("stage", [])
+        qmax = next((s["peak_deviator_stress"] for s in stages if "peak_deviator_stress" in s), None)
+    if qmax is None:
+        raise SystemExit(f"{run.folder}: no stage.peak_deviator_stress in config.toml; give --qmax")
+    rows = run.rows(run.stage_index(stage_name))
+    return float(run.series["q_Pa"][rows][0]) / qmax
+
+
+PAPER_FIG10_POINT = (0.29, 3e-3)  # q/qmax, %/min at 10 minutes (105 kJ/mol)
+
+
+def fig10(runs, args):
+    points = []
+    for run in runs:
+        ratio = stress_ratio(run, args.stage, args.qmax)
+        rate, m = rate_at(run, args.time, args.stage)
+        points.append((ratio, rate, m))
+        print(f"{run.name}: q/qmax = {ratio:.3f}: rate {rate:.4g} /s ({rate * PER_S_TO_PERCENT_PER_MIN:.4g} %/min) at "
+              f"{args.time:g} s, m = {m:.3f}")
+    points.sort()
+    ratio = np.array([p[0] for p in points])
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    top.semilogy(ratio, [p[1] * PER_S_TO_PERCENT_PER_MIN for p in points], "o-", label="creepdem")
+    top.semilogy(*PAPER_FIG10_POINT, "s", color="k", label="Kwok & Bolton (2010), q/qmax = 0.29")
+    top.set_ylabel(f"axial strain rate at {args.time:g} s, %/min")
+    top.legend(fontsize=8)
+    top.grid(alpha=0.3, which="both")
+    bottom.plot(ratio, [p[2] for p in points], "o-")
+    bottom.axhspan(-1.0, -0.8, color="0.9", label="the paper: -1 to -0.8")
+    bottom.set_xlabel("q/qmax")
+    bottom.set_ylabel("creep slope m")
+    bottom.legend(fontsize=8)
+    bottom.grid(alpha=0.3)
+    return fig
+
+
+FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig10": fig10, "fig11": fig11}
 
 
 def peak(runs):
@@ -224,10 +271,10 @@ def main(argv=None):
     parser.add_argument("figure", choices=sorted(FIGURES) + ["peak", "creep"])
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
     parser.add_argument("--out", help="PNG file to write (figures)")
-    parser.add_argument("--qmax", type=float, default=None, help="fig6: peak deviator stress qmax, Pa")
+    parser.add_argument("--qmax", type=float, default=None, help="fig6, fig10: peak deviator stress qmax, Pa")
     parser.add_argument("--stage", default="creep", help="creep, fig11: name of the creep stage (default: creep)")
     parser.add_argument("--time", type=float, default=600.0,
-                        help="fig11: physical time after the creep stage began, s (default 600: 10 minutes)")
+                        help="fig10, fig11: physical time after the creep stage began, s (default 600: 10 minutes)")
     args = parser.parse_args(argv)
     if args.figure == "peak":
         peak([Run(folder) for folder in args.runs])

@@ -91,3 +91,14 @@ def test_fig11_rate_at_a_time_against_activation_energy(two_energies, tmp_path, 
     t, rate = t[creep] - run.physical_stage_start_time(2), rate[creep]
     near = np.abs(np.log10(t / 0.01)) < 0.15
     assert rate[near].min() / 1.5 < rates[0] < 1.5 * rate[near].max()
+
+
+def test_fig10_rate_and_slope_against_stress_ratio(small_run, tmp_path, capsys):
+    # The small low-stress creep test stops at q = 0.3 MPa: with --qmax 1.5e6 its q/qmax is 0.2.
+    out = tmp_path / "fig10.png"
+    plot_kwok2010.main(["fig10", str(small_run), "--time", "0.01", "--qmax", "1.5e6", "--out", str(out)])
+    assert out.stat().st_size > 10_000
+    line = [l for l in capsys.readouterr().out.splitlines() if "q/qmax" in l][0]
+    assert abs(float(line.split("q/qmax = ")[1].split(":")[0]) - 0.3e6 / 1.5e6) < 0.005  # q within 0.5 % of the stop
+    assert float(line.split("rate ")[1].split(" /s")[0]) > 0
+    assert float(line.split("m = ")[1]) < 0  # primary creep
