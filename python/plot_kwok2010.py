@@ -31,6 +31,13 @@ run's stage.peak_deviator_stress); prints each run's values
 peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
 peak_deviator_stress), the axial strain there, and the largest dilatancy rate -dev/de1.
 
+  /usr/bin/python3 python/plot_kwok2010.py series RUN [RUN ...] [--triaxial RUN] [--qmax Q]
+
+series: a CSV table, a row per run of a creep series: q/qmax, how the creep stage ended and
+after how much physical time, the creep strain, m over the decelerating part (windows from
+10 ms to the minimum rate), the axial strain and dilatancy rate -dev/de1 at the end, and with
+--triaxial the creep path's volumetric strain less the triaxial test's at the same e1.
+
   /usr/bin/python3 python/plot_kwok2010.py creep RUN [RUN ...] [--stage creep]
 
 creep: per stage named creep (or --stage), the axial strains, the first and last windowed strain rates and the
@@ -266,9 +273,53 @@ def creep(runs, stage_name):
                   f"over the last decade")
 
 
+def decelerating_slope(time, rate, failed):
+    """m over the windows from 10 ms on, up to the minimum rate where the stage failed."""
+    keep = (time >= 1e-2) & (rate > 0)
+    time, rate = time[keep], rate[keep]
+    if failed and time.size:
+        end = int(np.argmin(rate)) + 1
+        time, rate = time[:end], rate[:end]
+    return creep_slope(time, rate)
+
+
+def series(runs, stage_name, qmax, triaxial):
+    """Per run of a creep series: q/qmax, creep strain at the end, m over the decelerating part,
+    how and when the stage ended, the axial strain and dilatancy rate -dev/de1 there, and (with
+    a triaxial run) how far the creep path's ev lies from the triaxial test's at the same e1."""
+    reference = None
+    if triaxial:
+        tri = Run(triaxial)
+        rows = tri.series["stage"] == tri.stage_index("triaxial")
+        reference = (tri.series["axial_strain"][rows], tri.series["volumetric_strain"][rows])
+    print("run,q_over_qmax,end,physical_duration_s,creep_strain,m,axial_strain_at_end,dilatancy_rate_at_end,"
+          "ev_minus_triaxial_at_end,steps")
+    for run in runs:
+        index = run.stage_index(stage_name)
+        row = run.stages[index]
+        rows = run.rows(index)
+        e1 = run.series["axial_strain"][rows]
+        ev = run.series["volumetric_strain"][rows]
+        windows = run.rates["stage"] == index
+        t = run.rates["physical_time_in_stage_s"][windows]
+        rate = run.rates["physical_axial_strain_rate_per_s"][windows]
+        failed = row["end"] == "creep_failure"
+        # The dilatancy rate over the last fifth of the creep strain.
+        tail = e1 >= e1[0] + 0.8 * (e1[-1] - e1[0])
+        de1 = e1[tail][-1] - e1[tail][0]
+        dilatancy = -(ev[tail][-1] - ev[tail][0]) / de1 if de1 > 0 else float("nan")
+        off = float("nan")
+        if reference is not None and reference[0][0] <= e1[-1] <= reference[0][-1]:
+            off = ev[-1] - float(np.interp(e1[-1], *reference))
+        print(f"{run.name},{stress_ratio(run, stage_name, qmax):.4f},{row['end']},{float(row['physical_duration_s']):.6g},"
+              f"{e1[-1] - e1[0]:.6g},{decelerating_slope(t, rate, failed):.4f},{e1[-1]:.6g},{dilatancy:.4g},{off:.4g},"
+              f"{row['steps']}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("figure", choices=sorted(FIGURES) + ["peak", "creep"])
+    parser.add_argument("figure", choices=sorted(FIGURES) + ["peak", "creep", "series"])
+    parser.add_argument("--triaxial", help="series: a triaxial run of the same sample, for the creep paths' ev")
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
     parser.add_argument("--out", help="PNG file to write (figures)")
     parser.add_argument("--qmax", type=float, default=None, help="fig6, fig10: peak deviator stress qmax, Pa")
@@ -281,6 +332,9 @@ def main(argv=None):
         return
     if args.figure == "creep":
         creep([Run(folder) for folder in args.runs], args.stage)
+        return
+    if args.figure == "series":
+        series([Run(folder) for folder in args.runs], args.stage, args.qmax, args.triaxial)
         return
     if not args.out:
         parser.error(f"{args.figure} needs --out FILE.png")

@@ -102,3 +102,15 @@ def test_fig10_rate_and_slope_against_stress_ratio(small_run, tmp_path, capsys):
     assert abs(float(line.split("q/qmax = ")[1].split(":")[0]) - 0.3e6 / 1.5e6) < 0.005  # q within 0.5 % of the stop
     assert float(line.split("rate ")[1].split(" /s")[0]) > 0
     assert float(line.split("m = ")[1]) < 0  # primary creep
+
+
+def test_series_table_reads_each_creep_stage(small_run, capsys):
+    plot_kwok2010.main(["series", str(small_run), "--qmax", "1.5e6", "--triaxial", str(small_run)])
+    header, row = capsys.readouterr().out.strip().splitlines()
+    values = dict(zip(header.split(","), row.split(",")))
+    assert abs(float(values["q_over_qmax"]) - 0.2) < 0.005
+    assert values["end"] == "duration_elapsed"
+    run = Run(small_run)
+    creep = run.series["axial_strain"][run.rows(2)]
+    assert abs(float(values["creep_strain"]) - (creep[-1] - creep[0])) < 1e-9
+    assert float(values["m"]) < 0
