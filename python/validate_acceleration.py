@@ -7,8 +7,7 @@ creep stage, run once as they are and once with stage.auto_acceleration.
 
 For each pair: the creep strain of the auto run against brute force at 40 times evenly spaced
 in log time from 1 ms to the shorter run's end (largest relative difference), the log-log
-slope m of the windowed creep rate over the decelerating part (from 10 ms to the minimum rate,
-or to the end), whether and when each run ended in creep failure (physical time, axial strain),
+slope m of the windowed creep rate over the same span for both (10 ms to half that end), whether and when each run ended in creep failure (physical time, axial strain),
 the onset of accelerating creep read the same way from both curves, and the steps each took. Prints a table and, with --csv, writes it.
 """
 import argparse
@@ -30,20 +29,15 @@ def creep_curve(run, stage):
     return t - t[0], e - e[0]
 
 
-def decelerating_slope(run, stage, first=1e-2):
-    """m from the windowed physical rates of the stage, from `first` s to the minimum rate."""
+def slope(run, stage, first, last):
+    """m from the windowed physical rates of the stage between `first` and `last` s."""
     rows = run.rates["stage"] == stage
     t = run.rates["physical_time_in_stage_s"][rows]
     r = run.rates["physical_axial_strain_rate_per_s"][rows]
-    keep = (t >= first) & (r > 0)
-    t, r = t[keep], r[keep]
-    if len(t) < 3:
+    keep = (t >= first) & (t <= last) & (r > 0)
+    if np.count_nonzero(keep) < 3:
         return float("nan")
-    end = int(np.argmin(r)) + 1 if run.stages[stage]["end"] == "creep_failure" else len(t)
-    t, r = t[:end], r[:end]
-    if len(t) < 3:
-        return float("nan")
-    return float(np.polyfit(np.log10(t), np.log10(r), 1)[0])
+    return float(np.polyfit(np.log10(t[keep]), np.log10(r[keep]), 1)[0])
 
 
 def failure_onset(t, e, span=0.05, factor=10.0, after=0.1):
@@ -84,8 +78,9 @@ def compare(brute_dir, auto_dir, stage_name):
         "creep_strain_auto_at_end": strain_auto[-1],
         "largest_strain_difference": strain_auto[worst] / strain_brute[worst] - 1,
         "at_time_s": times[worst],
-        "m_brute": decelerating_slope(brute, stage),
-        "m_auto": decelerating_slope(auto, stage),
+        # Over the same span for both: 10 ms to half the compared time (before late events).
+        "m_brute": slope(brute, stage, 1e-2, end / 2),
+        "m_auto": slope(auto, stage, 1e-2, end / 2),
     }
     for tag, run, t, e in (("brute", brute, tb, eb), ("auto", auto, ta, ea)):
         s = run.stages[stage]
@@ -113,7 +108,7 @@ def main():
         print(f"  creep strain to {r['compared_to_s']:.4g} s: {r['creep_strain_auto_at_end']:.5g} against "
               f"{r['creep_strain_brute_at_end']:.5g}; largest difference {100 * r['largest_strain_difference']:+.2f} % "
               f"at {r['at_time_s']:.3g} s")
-        print(f"  m (decelerating part): {r['m_auto']:.3f} against {r['m_brute']:.3f}")
+        print(f"  m (10 ms to {r['compared_to_s'] / 2:.3g} s): {r['m_auto']:.3f} against {r['m_brute']:.3f}")
         print(f"  end: {r['end_auto']} after {r['physical_duration_auto_s']:.4g} s at e1 = {r['axial_strain_at_end_auto']:.4f} "
               f"({r['steps_auto']} steps) against {r['end_brute']} after {r['physical_duration_brute_s']:.4g} s at "
               f"e1 = {r['axial_strain_at_end_brute']:.4f} ({r['steps_brute']} steps)")
