@@ -122,6 +122,18 @@ bool finite_state(const Measurement& m) {
   return finite;
 }
 
+// The spheres' positions and velocities, finite or not, in one pass (a sum: a NaN or infinity
+// anywhere stays in it). One pass per check is a small fraction of the 100 steps between.
+bool finite_spheres(const Particles& particles) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Vec3& x = particles.position[i];
+    const Vec3& v = particles.velocity[i];
+    sum += (x.x + x.y + x.z) + (v.x + v.y + v.z);
+  }
+  return std::isfinite(sum);
+}
+
 // Every contact counts as not yet slid (stage.reset_friction_state).
 void reset_friction_state(System& system) {
   for (ContactState& c : system.neighbours.state()) {
@@ -223,7 +235,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     const bool walls_alone = !output_due && !stage.stop_at_target_stress;
     Measurement m = walls_alone ? measure_walls(system, reference) : take_measurement();
     const StageClock clock = clock_now();  // the scale the steps just ran at
-    if (!finite_state(m))
+    if (!finite_state(m) || !finite_spheres(system.particles))
       throw PhysicsError(fmt::format(
           "stage '{}': the sample's state is not finite at step {} of the stage (t = {:.9g} s; axial strain {}, "
           "p = {} Pa, box {} x {} x {} m): a sphere's position, velocity or force became NaN or infinite in the "
