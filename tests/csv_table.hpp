@@ -1,5 +1,6 @@
 #pragma once
 // Reads a numeric CSV with a header line, for tests that check a run's outputs.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -32,6 +33,19 @@ class CsvTable {
     for (std::size_t r = 0; r < rows_.size(); ++r)
       if (at(r, "stage") == stage) rows.push_back(r);
     return rows;
+  }
+  // Axial strain gained since the first of `rows` (timeseries rows in order) at physical time
+  // `after` s past that row, linear between rows; NaN beyond the last.
+  double strain_gained(const std::vector<std::size_t>& rows, double after) const {
+    const double t0 = at(rows.front(), "physical_time_s"), e0 = at(rows.front(), "axial_strain");
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      const double tb = at(rows[k], "physical_time_s") - t0;
+      if (tb < after) continue;
+      const double ta = at(rows[k - 1], "physical_time_s") - t0;
+      const double ea = at(rows[k - 1], "axial_strain"), eb = at(rows[k], "axial_strain");
+      return ea + (eb - ea) * (after - ta) / (tb - ta) - e0;
+    }
+    return NAN;
   }
 
  private:

@@ -103,19 +103,11 @@ io::Scenario small(const std::string& name) {
   return io::load_scenario(fs::path(CREEPDEM_SOURCE_DIR) / "examples/kwok2010/small" / (name + ".toml"));
 }
 
-// Creep strain of stage `stage` at physical time t in it, linear between rows.
+// Creep strain of stage `stage` at physical time t in it.
 double creep_strain_at(const SmallRun& r, int stage, double t) {
-  const auto rows = r.series.stage_rows(stage);
-  const double t0 = r.series.at(rows.front(), "physical_time_s"), e0 = r.series.at(rows.front(), "axial_strain");
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    const double tb = r.series.at(rows[k], "physical_time_s") - t0;
-    if (tb < t) continue;
-    const double ta = r.series.at(rows[k - 1], "physical_time_s") - t0;
-    const double ea = r.series.at(rows[k - 1], "axial_strain"), eb = r.series.at(rows[k], "axial_strain");
-    return ea + (eb - ea) * (t - ta) / (tb - ta) - e0;
-  }
-  ADD_FAILURE() << "no row at " << t;
-  return 0.0;
+  const double strain = r.series.strain_gained(r.series.stage_rows(stage), t);
+  EXPECT_TRUE(std::isfinite(strain)) << "no row at " << t;
+  return strain;
 }
 
 TEST(AutoAcceleration, FollowsBruteForceOnTheSmallSample) {

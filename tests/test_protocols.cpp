@@ -162,19 +162,11 @@ TEST(Protocols, AcceleratedCreepFollowsBruteForceInPhysicalTime) {
   const SmallRun fast = run_small("creep_low_accelerated");
   ASSERT_EQ(fast.stages.size(), 4u);
   const auto creep_strain_at = [](const SmallRun& run, double physical_time_in_creep) {
-    const auto rows = run.series.stage_rows(2);
-    std::vector<std::size_t> creep(rows.begin(), rows.end());
+    std::vector<std::size_t> creep = run.series.stage_rows(2);
     for (std::size_t r : run.series.stage_rows(3)) creep.push_back(r);
-    const double t0 = run.series.at(creep.front(), "physical_time_s"), e0 = run.series.at(creep.front(), "axial_strain");
-    for (std::size_t k = 1; k < creep.size(); ++k) {
-      const double t1 = run.series.at(creep[k], "physical_time_s") - t0;
-      if (t1 < physical_time_in_creep) continue;
-      const double ta = run.series.at(creep[k - 1], "physical_time_s") - t0;
-      const double ea = run.series.at(creep[k - 1], "axial_strain"), eb = run.series.at(creep[k], "axial_strain");
-      return ea + (eb - ea) * (physical_time_in_creep - ta) / (t1 - ta) - e0;
-    }
-    ADD_FAILURE() << "no row at " << physical_time_in_creep;
-    return 0.0;
+    const double strain = run.series.strain_gained(creep, physical_time_in_creep);
+    EXPECT_TRUE(std::isfinite(strain)) << "no row at " << physical_time_in_creep;
+    return strain;
   };
   // Physical time: the simulated time of the accelerated stage times 10, added to the rest.
   const Measurement& end = fast.stages[3].outcome.last;
