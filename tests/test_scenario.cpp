@@ -168,8 +168,12 @@ TEST(Scenario, EveryExampleValidates) {
   int checked = 0, sweeps = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(CREEPDEM_SOURCE_DIR) + "/examples")) {
     if (entry.path().extension() != ".toml") continue;
-    // examples/sweeps/ holds sweep files: each expands into scenarios that validate.
-    if (entry.path().parent_path().filename() == "sweeps") {
+    // Sweep files (in examples/sweeps/, or named *_sweep.toml beside their scenario): each
+    // expands into scenarios that validate.
+    const std::string stem = entry.path().stem().string();
+    const bool sweep = entry.path().parent_path().filename() == "sweeps" ||
+                       (stem.size() > 6 && stem.compare(stem.size() - 6, 6, "_sweep") == 0);
+    if (sweep) {
       EXPECT_GT(io::load_sweep(entry.path()).runs.size(), 1u) << entry.path();
       ++sweeps;
     } else {
@@ -178,7 +182,7 @@ TEST(Scenario, EveryExampleValidates) {
     ++checked;
   }
   EXPECT_GE(checked, 15);
-  EXPECT_GE(sweeps, 1);
+  EXPECT_GE(sweeps, 3);
 }
 
 }  // namespace
