@@ -32,9 +32,9 @@ void AutoAcceleration::check(double simulated_elapsed, double strain, double mea
   state_.physical_rate += weight * (rate_now - state_.physical_rate);
   const double burst = std::abs(rate_now) * state_.scale * per_rate;
   const double smoothed = std::abs(state_.physical_rate) * state_.scale * per_rate;
-  const double guarded_rate =
-      burst > burst_ratio * settings_.max_inertial_number ? std::abs(rate_now) : std::abs(state_.physical_rate);
-  state_.inertial_number = std::max(smoothed, burst > burst_ratio * settings_.max_inertial_number ? burst : 0.0);
+  const bool bursting = burst > burst_ratio * settings_.max_inertial_number;
+  const double guarded_rate = bursting ? std::abs(rate_now) : std::abs(state_.physical_rate);
+  state_.inertial_number = bursting ? std::max(smoothed, burst) : smoothed;
   if (!settings_.automatic) return;
   const double allowed = guarded_rate > 0.0 ? settings_.max_inertial_number / (guarded_rate * per_rate)
                                             : settings_.max_scale;
