@@ -135,6 +135,29 @@ TEST(Sweep, SharesAddUpToTheWholeAndFinishedRunsAreKept) {
   fs::remove_all(dir);
 }
 
+TEST(Sweep, StopAfterLeavesRunsToResumeToTheSameOutcome) {
+  const fs::path dir = base_scenario(test::scratch("sweep_stop_after"));
+  const io::SweepPlan plan = plan_of(dir, "[values]\n\"contact.friction_coefficient\" = [0.2, 0.4]\n");
+  std::ostringstream log;
+  const std::vector<std::string> whole = run_sweep_share(plan, dir / "whole", 0, 1, {}, log);
+
+  // No wall time at all: the first run begins and stops at its first stop check, the second is
+  // not begun.
+  const std::vector<std::string> stopped =
+      run_sweep_share(plan, dir / "parts", 0, 1, {.resume = false, .stop_after_seconds = 0.0}, log);
+  ASSERT_EQ(stopped.size(), 2u);
+  EXPECT_EQ(stopped[0], "0,run_000,0.2,stopped,,,,,,,,,,,\n");
+  EXPECT_EQ(stopped[1], "1,run_001,0.4,pending,,,,,,,,,,,\n");
+  EXPECT_TRUE(fs::exists(dir / "parts" / "run_000" / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(dir / "parts" / "run_000" / "sweep_row.csv"));
+
+  const std::vector<std::string> resumed = run_sweep_share(plan, dir / "parts", 0, 1, {.resume = true, .stop_after_seconds = {}}, log);
+  EXPECT_EQ(resumed, whole);
+  for (const io::SweepRun& run : plan.runs)
+    EXPECT_EQ(read_bytes(dir / "whole" / run.folder / "timeseries.csv"), read_bytes(dir / "parts" / run.folder / "timeseries.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(CreepSlope, PowerLawReadsItsExponent) {
   std::vector<analysis::RateSample> samples;
   for (double t = 1e-4; t < 1.0; t *= 1.5) samples.push_back({t, 0.0, 3e-3 * std::pow(t, -0.8), t, 3e-3 * std::pow(t, -0.8)});

@@ -33,12 +33,10 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", run_options.resume,
                 "Go on from the checkpoint in the output folder (same scenario): the outputs are those of a run "
                 "that never stopped");
-  double stop_after = 0.0;
-  auto* stop_option =
-      run->add_option("--stop-after", stop_after,
-                      "After this many seconds of wall time, write a checkpoint at the next stop check (every 100 "
-                      "steps) and stop (exit code 75), to resume later")
-          ->check(CLI::NonNegativeNumber);
+  run->add_option("--stop-after", run_options.stop_after_seconds,
+                  "After this many seconds of wall time, write a checkpoint at the next stop check (every 100 "
+                  "steps) and stop (exit code 75), to resume later")
+      ->check(CLI::NonNegativeNumber);
 
   auto* show_default = app.add_subcommand("default-scenario", "Print the built-in default scenario");
 
@@ -53,6 +51,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--threads,-j", threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 1024));
   sweep->add_flag("--resume", sweep_command.resume, "Runs with a checkpoint go on from it");
   sweep->add_flag("--list", sweep_command.list_only, "Print the runs and their settings; run nothing");
+  sweep->add_option("--stop-after", sweep_command.stop_after_seconds,
+                    "After this many seconds of wall time, each process stops its run at a checkpoint and begins "
+                    "no other (exit code 75); --resume goes on")
+      ->check(CLI::NonNegativeNumber);
 
   CLI11_PARSE(app, argc, argv);
 
@@ -85,7 +87,6 @@ int main(int argc, char** argv) {
         scenario_file.empty()
             ? creepdem::io::parse_scenario(creepdem::io::default_scenario_text(), "built-in default", ".")
             : creepdem::io::load_scenario(scenario_file);
-    if (*stop_option) run_options.stop_after_seconds = stop_after;
     if (!creepdem::run_scenario(scenario, output_directory, std::cout, run_options).finished)
       return 75;  // EX_TEMPFAIL: stopped on purpose, to be resumed
     fmt::print("results in {}\n", output_directory);

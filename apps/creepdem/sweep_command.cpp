@@ -56,15 +56,22 @@ int run_sweep_command(const SweepCommand& command, int* argc, char*** argv) {
         fmt::print("sweep {}: {} runs over {} process{} into {}\n", command.sweep_file, plan.runs.size(), ranks,
                    ranks == 1 ? "" : "es", command.output_directory);
       const std::vector<std::string> mine =
-          run_sweep_share(plan, command.output_directory, rank, ranks, {command.resume}, std::cout);
+          run_sweep_share(plan, command.output_directory, rank, ranks,
+                          {.resume = command.resume, .stop_after_seconds = command.stop_after_seconds}, std::cout);
       const std::vector<std::string> rows = gather_rows(mine, rank, ranks);
       if (rank == 0) {
         write_sweep_table(plan, command.output_directory, rows);
-        const auto failed = std::count_if(rows.begin(), rows.end(),
-                                          [](const std::string& r) { return r.find(",failed,") != std::string::npos; });
-        fmt::print("{} of {} runs finished; outcomes in {}/sweep.csv\n", rows.size() - static_cast<std::size_t>(failed),
+        const auto with_status = [&rows](const char* wanted) {
+          return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [wanted](const std::string& r) {
+            return r.find(fmt::format(",{},", wanted)) != std::string::npos;
+          }));
+        };
+        const std::size_t failed = with_status("failed"), unfinished = with_status("stopped") + with_status("pending");
+        fmt::print("{} of {} runs finished; outcomes in {}/sweep.csv\n", rows.size() - failed - unfinished,
                    rows.size(), command.output_directory);
-        status = failed > 0 ? 1 : 0;
+        if (unfinished > 0)
+          fmt::print("{} runs stopped or not begun (--stop-after): go on with --resume\n", unfinished);
+        status = failed > 0 ? 1 : unfinished > 0 ? 75 : 0;
       }
     }
   } catch (const io::ScenarioError& e) {

@@ -37,6 +37,15 @@ std::string finished_row(const io::SweepRun& run, const RunResult& result) {
                      m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.rates), physical_time);
 }
 
+// A run without an outcome: failed, stopped at a checkpoint, or not begun.
+std::string unfinished_row(const io::SweepRun& run, const char* status) {
+  return fmt::format("{},{},,,,,,,,,,,\n", row_start(run), status);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // The run as the sweep runs it: no progress line (runs side by side would garble the terminal).
 io::Scenario as_swept(const io::SweepRun& run) {
   io::Scenario scenario = run.scenario;
@@ -55,6 +64,8 @@ std::string sweep_table_header(const io::SweepPlan& plan) {
 std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
                                          int rank, int ranks, const SweepOptions& options, std::ostream& log) {
   std::vector<std::string> rows;
+  const auto share_started = std::chrono::steady_clock::now();
+  bool begun = false;  // the first run a share begins always begins, so that each call makes way
   for (const io::SweepRun& run : plan.runs) {
     if (static_cast<int>(run.index % static_cast<std::size_t>(ranks)) != rank) continue;
     const io::Scenario scenario = as_swept(run);
@@ -67,18 +78,35 @@ std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::f
     }
     RunOptions run_options;
     run_options.resume = options.resume && std::filesystem::exists(checkpoint_path(folder));
+    if (options.stop_after_seconds) {
+      const double left = *options.stop_after_seconds - seconds_since(share_started);
+      if (left <= 0.0 && begun) {
+        rows.push_back(unfinished_row(run, "pending"));
+        log << fmt::format("{}: not begun (--stop-after reached)\n", run.folder) << std::flush;
+        continue;
+      }
+      run_options.stop_after_seconds = std::max(left, 0.0);
+    }
+    begun = true;
     const auto started = std::chrono::steady_clock::now();
     try {
       std::ostringstream run_log;  // each run's log is its run.log
       const RunResult result = run_scenario(scenario, folder, run_log, run_options);
+      const char* resumed = run_options.resume ? " (resumed)" : "";
+      if (!result.finished) {
+        rows.push_back(unfinished_row(run, "stopped"));
+        log << fmt::format("{}: stopped with a checkpoint after {:.1f} s{}\n", run.folder, seconds_since(started),
+                           resumed)
+            << std::flush;
+        continue;
+      }
       rows.push_back(finished_row(run, result));
       io::write_file_atomically(folder / row_file, rows.back());
-      log << fmt::format("{}: {} stages in {:.1f} s{}\n", run.folder, result.stages.size(),
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-                         run_options.resume ? " (resumed)" : "")
+      log << fmt::format("{}: {} stages in {:.1f} s{}\n", run.folder, result.stages.size(), seconds_since(started),
+                         resumed)
           << std::flush;
     } catch (const std::exception& e) {
-      rows.push_back(fmt::format("{},failed,,,,,,,,,,,\n", row_start(run)));
+      rows.push_back(unfinished_row(run, "failed"));
       log << fmt::format("{}: failed: {}\n", run.folder, e.what()) << std::flush;
     }
   }

@@ -4,6 +4,7 @@
 // processes side by side, on one machine or several (MPI), split a sweep between them.
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace creepdem {
 
 struct SweepOptions {
   bool resume = false;  // runs with a checkpoint go on from it (runs already finished are always kept)
+  // Wall seconds, from the share's start, after which the running run stops at a checkpoint
+  // (row status "stopped") and the runs not yet begun are left (status "pending"); the first
+  // run the share begins always begins.
+  std::optional<double> stop_after_seconds;
 };
 
 // The header of sweep.csv: run, folder, each swept key, then the outcome's columns.
@@ -22,6 +27,7 @@ std::string sweep_table_header(const io::SweepPlan& plan);
 // after the other, printing a line each on `log`; returns their rows of sweep.csv. A run whose
 // folder holds its finished outcome for the same scenario (sweep_row.csv beside config.toml)
 // is not run again. A run that fails is reported in its row and on `log`; the others go on.
+// The row's status: finished, failed, stopped (a checkpoint to resume) or pending (not begun).
 std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
                                          int rank, int ranks, const SweepOptions& options, std::ostream& log);
 
