@@ -156,6 +156,10 @@ def rate_at(run, time, stage_name):
     return float(10 ** (intercept + m * np.log10(time))), float(m)
 
 
+# The paper's Fig. 11 as its text states it: ~3e-3 %/min at 105 kJ/mol, 5 times less at 140.
+PAPER_FIG11 = ((105e3, 3e-3), (140e3, 0.6e-3))  # J/mol, %/min at 10 minutes
+
+
 def fig11(runs, args):
     points = []
     for run in runs:
@@ -169,6 +173,9 @@ def fig11(runs, args):
     rate = np.array([p[1] for p in points])
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.semilogy(energy / 1e3, rate * PER_S_TO_PERCENT_PER_MIN, "o-", label="creepdem")
+    paper_energy = np.array([PAPER_FIG11[0][0], PAPER_FIG11[1][0]])
+    ax.semilogy(paper_energy / 1e3, [PAPER_FIG11[0][1], PAPER_FIG11[1][1]], "s:", color="k",
+                label="Kwok & Bolton (2010), q/qmax = 0.29")
     finite = np.isfinite(rate)
     if np.count_nonzero(finite) >= 2:
         m = np.nanmean([p[2] for p in points])
@@ -177,6 +184,8 @@ def fig11(runs, args):
         ax.semilogy(energy / 1e3, predicted * PER_S_TO_PERCENT_PER_MIN, "--",
                     label=f"time rescaling, -(1+m)/RT with m = {m:.2f}")
         print(f"measured over predicted, highest dF: {rate[-1] / predicted[-1]:.3g}")
+    if len(points) >= 2:
+        print(f"rate ratio, lowest over highest dF: {rate[0] / rate[-1]:.3g} (the paper: 5 from 105 to 140 kJ/mol)")
     ax.set_xlabel("activation energy dF, kJ/mol")
     ax.set_ylabel(f"axial strain rate at {args.time:g} s of creep, %/min")
     ax.grid(alpha=0.3, which="both")

@@ -14,6 +14,7 @@ set(creepdem_sources
   creepdem/measure/measurements.cpp
   creepdem/protocol/sample_generation.cpp
   creepdem/protocol/acceleration.cpp
+  creepdem/protocol/health.cpp
   creepdem/protocol/stage.cpp
   creepdem/protocol/run.cpp
   creepdem/protocol/checkpoint.cpp

@@ -56,29 +56,6 @@ TEST(RateProcessScenario, StageChangesActivationEnergyAndTemperature) {
   EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
 }
 
-TEST(StageChecks, NonFiniteStateStopsTheStageNamingStepAndTime) {
-  // One sphere of a gas given a NaN velocity: its position is NaN after the next step, and the
-  // check at step 100 stops the stage with what went wrong, where and when.
-  System s = testing::free_system();
-  testing::fill_random_gas(s, 20, 0.01, 0.01, 0.0, 5);
-  s.time_step = 1e-7;
-  s.prepare();
-  s.particles.velocity[7].y = std::nan("");
-  StageSettings stage;
-  stage.name = "gas";
-  stage.max_duration = 1e-4;  // 1000 steps
-  StrainReference reference = StrainReference::of(s.walls.box);
-  io::Progress quiet("never");
-  try {
-    run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet);
-    FAIL() << "a NaN state ran on";
-  } catch (const PhysicsError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("stage 'gas'"), std::string::npos) << what;
-    EXPECT_NE(what.find("not finite at step 100 "), std::string::npos) << what;
-  }
-}
-
 // A small paper-mode sample compressed and sheared briefly (its contacts have slid), then one
 // step with mu0 = 0 (the paper's "infinite time for creep under p0"), with or without the
 // stage's reset of the friction state.

@@ -51,27 +51,36 @@ namespace {
 
 struct Grid {
   Vec3 origin;
-  double cell_size;
+  Vec3 cell_size;  // no smaller than the cut-off on every axis
   int cells[3];
 
   int cell_coordinate(double value, int axis) const {
-    const int c = static_cast<int>(std::floor((value - origin[axis]) / cell_size));
+    const int c = static_cast<int>(std::floor((value - origin[axis]) / cell_size[axis]));
     return std::clamp(c, 0, cells[axis] - 1);
   }
 };
 
-Grid make_grid(const Particles& particles, double cell_size) {
+// Cells no smaller than the cut-off, at most 64 a sphere (or 65,536): spheres scattered by a
+// blow-up then share larger cells instead of exhausting memory.
+Grid make_grid(const Particles& particles, double cut_off) {
   Vec3 lo = particles.position[0], hi = particles.position[0];
   for (const Vec3& p : particles.position)
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], p[a]);
       hi[a] = std::max(hi[a], p[a]);
     }
-  Grid grid{lo, cell_size, {1, 1, 1}};
+  const double budget = std::max(64.0 * static_cast<double>(particles.size()), 65536.0);
+  Grid grid{lo, {cut_off, cut_off, cut_off}, {1, 1, 1}};
+  double per_axis[3];
   for (int a = 0; a < 3; ++a) {
-    // Cells no smaller than the cut-off, and a bounded count so scattered spheres cannot exhaust memory.
-    const double cells = std::floor((hi[a] - lo[a]) / cell_size);
-    grid.cells[a] = static_cast<int>(std::clamp(cells, 1.0, 1024.0));
+    const double span = hi[a] - lo[a];  // NaN or infinite after a blow-up: one cell
+    per_axis[a] = span >= cut_off && std::isfinite(span) ? std::min(std::floor(span / cut_off), budget) : 1.0;
+  }
+  const double shrink = std::cbrt(std::max(per_axis[0] * per_axis[1] * per_axis[2] / budget, 1.0));
+  for (int a = 0; a < 3; ++a) {
+    const double cells = std::max(std::floor(per_axis[a] / shrink), 1.0);
+    grid.cells[a] = static_cast<int>(cells);
+    if (cells < per_axis[a]) grid.cell_size[a] = (hi[a] - lo[a]) / cells;
   }
   return grid;
 }

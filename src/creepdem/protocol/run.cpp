@@ -65,10 +65,23 @@ GenerationSettings generation_from(const io::ParameterSet& g) {
   return s;
 }
 
+// Above this fraction of sqrt(m_min/k_max) the small packing's isotropic compression never
+// comes to rest (at 0.7 and 1.0; at 0.5 it does): worth a warning.
+constexpr double noisy_time_step_ratio = 0.5;
+
+// Explicit integration of a sphere held by several contacts is unstable beyond about
+// sqrt(m_min/k_max) (a lone pair: sqrt(2) of it): above it nothing runs.
 void set_time_step_and_skin(System& system, const io::ParameterSet& g, double smallest_diameter) {
-  system.time_step = g.optional_real("integration.time_step")
-                         .value_or(g.real("integration.time_step_safety") *
-                                   critical_time_step(system.particles, system.max_stiffness()));
+  if (system.particles.size() == 0)
+    throw io::ScenarioError("the sample has no spheres: the box is too small for the smallest sphere (or the "
+                            "sphere file is empty); enlarge sample.length_x/y/z or lower sample.diameter_min/max");
+  const double critical = critical_time_step(system.particles, system.max_stiffness());
+  system.time_step = g.optional_real("integration.time_step").value_or(g.real("integration.time_step_safety") * critical);
+  if (system.time_step > critical)
+    throw io::ScenarioError(fmt::format(
+        "integration.time_step = {:.4g} s is {:.3g} x sqrt(m_min/k_max) = {:.4g} s, above which the integration is "
+        "unstable; set it to at most {:.4g} s (0.2 x, the default of integration.time_step_safety) or leave it out",
+        system.time_step, system.time_step / critical, critical, 0.2 * critical));
   system.neighbours.set_skin(g.optional_real("integration.neighbour_skin").value_or(0.1 * smallest_diameter));
 }
 
@@ -111,9 +124,13 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
              box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
   if (system.model.friction != laws::FrictionLawKind::coulomb) log_contact_model(system.model, log);
+  const double critical = critical_time_step(system.particles, system.max_stiffness());
   fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
-             system.time_step, critical_time_step(system.particles, system.max_stiffness()),
-             system.neighbours.skin(), system.damping);
+             system.time_step, critical, system.neighbours.skin(), system.damping);
+  if (system.time_step > noisy_time_step_ratio * critical)
+    fmt::print(log, "warning: the time step is {:.3g} x sqrt(m_min/k_max); above about {} a packing does not come "
+               "to rest (integration.time_step_safety, default 0.2)\n",
+               system.time_step / critical, noisy_time_step_ratio);
   return system;
 }
 
@@ -241,6 +258,28 @@ System resumed_system(const io::Scenario& scenario, const std::string& scenario_
   return system;
 }
 
+// stages.csv: a row per finished stage, and a last row marked failed for the stage the physics
+// stopped (`failed`: its name), if any.
+void write_stage_table(const std::filesystem::path& path, const io::Scenario& scenario,
+                       const std::vector<StageReport>& reports, const std::optional<std::string>& failed) {
+  io::AtomicFile stages(path);
+  stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,"
+               "rate_time_scale,physical_start_time_s,physical_duration_s\n");
+  double start = 0.0;
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const auto& r = reports[k];
+    const Measurement& m = r.outcome.last;
+    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
+                             r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
+                             m.volumetric_strain, m.porosity, mean_rate_time_scale(scenario, k, r.outcome),
+                             physical_time_before(reports, k), r.outcome.physical_duration));
+    start += r.outcome.duration;
+  }
+  if (failed) stages.write(fmt::format("{},{},failed,{},,,,,,,,,{},\n", reports.size(), *failed, start,
+                                       physical_time_before(reports, reports.size())));
+  stages.commit();
+}
+
 }  // namespace
 
 RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory, std::ostream& out,
@@ -349,6 +388,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
       timeseries.keep_partial();
       rates.keep_partial();
       log.write(fmt::format("error: {}\n", e.what()));
+      write_stage_table(output_directory / "stages.csv", scenario, reports, stage.name);
       io::write_file_atomically(output_directory / "run.log", log.text());
       throw;
     }
@@ -391,20 +431,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   timeseries.commit();
   rates.commit();
 
-  io::AtomicFile stages(output_directory / "stages.csv");
-  stages.write("stage,name,end,start_time_s,duration_s,steps,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,"
-               "rate_time_scale,physical_start_time_s,physical_duration_s\n");
-  double start = 0.0;
-  for (std::size_t k = 0; k < reports.size(); ++k) {
-    const auto& r = reports[k];
-    const Measurement& m = r.outcome.last;
-    stages.write(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, r.name, to_string(r.outcome.end), start,
-                             r.outcome.duration, r.outcome.steps, m.mean_stress, m.deviator_stress, m.axial_strain,
-                             m.volumetric_strain, m.porosity, mean_rate_time_scale(scenario, k, r.outcome),
-                             physical_time_before(reports, k), r.outcome.physical_duration));
-    start += r.outcome.duration;
-  }
-  stages.commit();
+  write_stage_table(output_directory / "stages.csv", scenario, reports, std::nullopt);
   if (g.boolean("output.final_state"))
     io::write_sphere_file(output_directory / "final_state.csv", system.particles, system.walls.box);
   if (g.boolean("output.final_contacts")) io::write_contact_file(output_directory / "final_contacts.csv", system);

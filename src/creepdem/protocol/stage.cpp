@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "creepdem/protocol/health.hpp"
+
 namespace creepdem {
 namespace {
 
@@ -112,28 +114,6 @@ double inertial_length(const Particles& particles) {
   return 2.0 * radii / static_cast<double>(particles.size()) * std::sqrt(mass / solid);
 }
 
-// What a check reads of the sample, finite or not: a NaN or infinity anywhere in the spheres
-// reaches the walls' stresses and the box within a check.
-bool finite_state(const Measurement& m) {
-  bool finite = std::isfinite(m.axial_strain) && std::isfinite(m.volumetric_strain) && std::isfinite(m.mean_stress) &&
-                std::isfinite(m.deviator_stress);
-  for (int axis = 0; axis < 3; ++axis)
-    finite = finite && std::isfinite(m.wall_stress[axis]) && std::isfinite(m.box_length[axis]);
-  return finite;
-}
-
-// The spheres' positions and velocities, finite or not, in one pass (a sum: a NaN or infinity
-// anywhere stays in it). One pass per check is a small fraction of the 100 steps between.
-bool finite_spheres(const Particles& particles) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const Vec3& x = particles.position[i];
-    const Vec3& v = particles.velocity[i];
-    sum += (x.x + x.y + x.z) + (v.x + v.y + v.z);
-  }
-  return std::isfinite(sum);
-}
-
 // Every contact counts as not yet slid (stage.reset_friction_state).
 void reset_friction_state(System& system) {
   for (ContactState& c : system.neighbours.state()) {
@@ -235,14 +215,11 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     const bool walls_alone = !output_due && !stage.stop_at_target_stress;
     Measurement m = walls_alone ? measure_walls(system, reference) : take_measurement();
     const StageClock clock = clock_now();  // the scale the steps just ran at
-    if (!finite_state(m) || !finite_spheres(system.particles))
-      throw PhysicsError(fmt::format(
-          "stage '{}': the sample's state is not finite at step {} of the stage (t = {:.9g} s; axial strain {}, "
-          "p = {} Pa, box {} x {} x {} m): a sphere's position, velocity or force became NaN or infinite in the "
-          "{} steps before; the outputs end at the last finite row and a checkpoint, if one was written, holds "
-          "an earlier state",
-          stage.name, step, system.time, m.axial_strain, m.mean_stress, m.box_length.x, m.box_length.y,
-          m.box_length.z, check_every_steps));
+    if (const auto fault = physics_fault(system, m))
+      throw PhysicsError(fmt::format("stage '{}', step {} of the stage (t = {:.9g} s): {}. The outputs end at the "
+                                     "last sound row, within {} steps of the fault; a checkpoint, if one was written, "
+                                     "holds an earlier state",
+                                     stage.name, step, system.time, *fault, check_every_steps));
     if (check_due) {
       if (automatic)
         rate.add(physical_time, m.axial_strain, system.time - start_time);

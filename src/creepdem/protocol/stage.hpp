@@ -65,7 +65,7 @@ struct Recorder {
   std::function<void()> snapshot = [] {};
 };
 
-// The physics went wrong (a non-finite state): the stage stops at the check that sees it,
+// The physics went wrong (protocol/health.hpp): the stage stops at the check that sees it,
 // before any checkpoint could save that state.
 class PhysicsError : public std::runtime_error {
  public:

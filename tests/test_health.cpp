@@ -1,0 +1,184 @@
+// A run whose physics goes wrong stops with the reason: each fault the stop checks look for
+// (protocol/health.hpp) is found in a state built to have it and in no sound state, a stage
+// stops on it, and a scenario that cannot run sensibly is refused before the first step.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/health.hpp"
+#include "creepdem/protocol/run.hpp"
+#include "creepdem/protocol/stage.hpp"
+#include "helpers.hpp"
+
+using namespace creepdem;
+
+namespace {
+
+// 30 spheres of 0.75-1 mm at rest in a 12 mm box with walls, forces evaluated.
+System boxed_gas() {
+  System s = creepdem::testing::free_system();
+  creepdem::testing::fill_random_gas(s, 30, 0.012, 0.0, 0.0, 11);
+  s.walls.enabled = true;
+  s.walls.box = {{0.0, 0.0, 0.0}, {0.012, 0.012, 0.012}};
+  s.time_step = 1e-7;
+  s.prepare();
+  return s;
+}
+
+std::string fault_of(const System& s) {
+  const StrainReference reference = StrainReference::of(s.walls.box);
+  return physics_fault(s, measure_walls(s, reference)).value_or("");
+}
+
+}  // namespace
+
+TEST(Health, SoundStateHasNoFault) { EXPECT_EQ(fault_of(boxed_gas()), ""); }
+
+TEST(Health, NonFiniteVelocityIsAFault) {
+  System s = boxed_gas();
+  s.particles.velocity[4].x = std::numeric_limits<double>::infinity();
+  EXPECT_NE(fault_of(s).find("not finite"), std::string::npos) << fault_of(s);
+}
+
+TEST(Health, SphereCrossingATenthOfItsRadiusInAStepIsUnstable) {
+  System s = boxed_gas();
+  // The smallest radius is 1 mm at most: 0.1 of it in 1e-7 s is 1000 m/s or less.
+  s.particles.velocity[3] = {2000.0, 0.0, 0.0};
+  const std::string fault = fault_of(s);
+  EXPECT_NE(fault.find("integration is unstable: sphere 3 moves"), std::string::npos) << fault;
+  EXPECT_NE(fault.find("integration.time_step_safety"), std::string::npos) << fault;
+  // A spin does the same: the surface moves omega r, 3e6 x 0.75 mm = 2250 m/s at least.
+  System spun = boxed_gas();
+  spun.particles.angular_velocity[5] = {0.0, 3e6, 0.0};
+  EXPECT_NE(fault_of(spun).find("sphere 5 moves"), std::string::npos) << fault_of(spun);
+}
+
+TEST(Health, SphereBeyondAWallByMoreThanItsRadiusHasLeftTheBox) {
+  System s = boxed_gas();
+  const double r = s.particles.radius[2];
+  s.particles.position[2].z = s.walls.box.upper.z + 0.99 * r;  // still touching the wall: sound
+  EXPECT_EQ(fault_of(s), "");
+  s.particles.position[2].z = s.walls.box.upper.z + 1.01 * r;
+  EXPECT_NE(fault_of(s).find("sphere 2 at"), std::string::npos) << fault_of(s);
+  EXPECT_NE(fault_of(s).find("has left the box"), std::string::npos) << fault_of(s);
+}
+
+TEST(Health, CrossedWallsAndAFullBoxAreFaults) {
+  System s = boxed_gas();
+  s.walls.box.upper.y = s.walls.box.lower.y - 1e-3;
+  EXPECT_NE(fault_of(s).find("the walls crossed: the box is -0.001 m long along y"), std::string::npos) << fault_of(s);
+  // 30 spheres of at least 0.75 mm hold 5.3e-8 m^3 or more: a 3.5 mm cube (4.3e-8 m^3) is full.
+  System full = boxed_gas();
+  full.walls.box.upper = {0.0035, 0.0035, 0.0035};
+  EXPECT_NE(fault_of(full).find("the porosity is -"), std::string::npos) << fault_of(full);
+}
+
+TEST(Health, NeighbourListAboveWhatSizesAllowIsAFault) {
+  // Every sphere at the box's centre: all pairs are listed. The bound for radii 0.75-1 mm and
+  // a 0.1 mm skin is ((2 x 1 + 0.1 + 0.75) / 0.75)^3 = 54.9 pairs a sphere at most; 150
+  // spheres in one place give 74.5.
+  System s = creepdem::testing::free_system();
+  creepdem::testing::fill_random_gas(s, 150, 0.03, 0.0, 0.0, 5);
+  s.walls.enabled = true;
+  s.walls.box = {{0.0, 0.0, 0.0}, {0.03, 0.03, 0.03}};
+  s.time_step = 1e-7;
+  for (Vec3& x : s.particles.position) x = {0.015, 0.015, 0.015};
+  s.prepare();
+  for (Vec3& v : s.particles.velocity) v = {};
+  EXPECT_EQ(s.neighbours.pair_count(), 150u * 149u / 2u);
+  EXPECT_NE(fault_of(s).find("the neighbour list holds 11175 pairs"), std::string::npos) << fault_of(s);
+}
+
+// The message of the PhysicsError a 1000-step stage named "gas" stops with ("" if none).
+std::string stage_stop(System& s) {
+  StageSettings stage;
+  stage.name = "gas";
+  stage.max_duration = 1e-4;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  try {
+    run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet);
+  } catch (const PhysicsError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Health, StageStopsAtTheCheckThatSeesAFault) {
+  System fast = boxed_gas();
+  fast.particles.velocity[3] = {2000.0, 0.0, 0.0};
+  const std::string unstable = stage_stop(fast);
+  EXPECT_NE(unstable.find("stage 'gas', step 100 of the stage (t = 1e-05 s)"), std::string::npos) << unstable;
+  EXPECT_NE(unstable.find("integration is unstable"), std::string::npos) << unstable;
+  // A NaN velocity makes the position NaN after the next step; the check at step 100 sees it.
+  System broken = boxed_gas();
+  broken.particles.velocity[7].y = std::nan("");
+  const std::string not_finite = stage_stop(broken);
+  EXPECT_NE(not_finite.find("step 100 of the stage"), std::string::npos) << not_finite;
+  EXPECT_NE(not_finite.find("not finite"), std::string::npos) << not_finite;
+  System sound = boxed_gas();
+  EXPECT_EQ(stage_stop(sound), "");
+}
+
+TEST(Health, ScenariosThatCannotRunAreRefusedBeforeTheFirstStep) {
+  const auto refusal = [](const std::string& text) -> std::string {
+    try {
+      std::ostringstream log;
+      make_system(io::parse_scenario(text, "test", "."), log);
+    } catch (const io::ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string packing = std::string("[sample]\nsource = \"file\"\nfile = \"") + CREEPDEM_SOURCE_DIR +
+                              "/examples/small_packing.csv\"\n";
+  // sqrt(m_min/k_max) of the small packing is 2.167e-6 s.
+  EXPECT_NE(refusal(packing + "[integration]\ntime_step = 2.2e-5\n").find("integration.time_step = 2.2e-05 s is 10.2 x"),
+            std::string::npos);
+  EXPECT_EQ(refusal(packing + "[integration]\ntime_step = 4e-7\n"), "");
+  EXPECT_NE(refusal("[sample]\nlength_x = 0.001\nlength_y = 0.001\nlength_z = 0.001\n").find("the sample has no spheres"),
+            std::string::npos);
+}
+
+// Through the command line: platens driven at 10 m/s crush the small packing within a
+// millisecond; the run stops with exit code 3, the stage marked failed in stages.csv, the rows
+// so far kept, and in a sweep the run's row says failed.
+TEST(Health, CrushedSampleEndsTheRunWithExitCodeThreeAndAFailedStage) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "creepdem_health_crush";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "crush.toml") << "[sample]\nsource = \"file\"\nfile = \"" << CREEPDEM_SOURCE_DIR
+                                    << "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\n"
+                                       "[[stage]]\nname = \"crush\"\naxial_control = \"velocity\"\n"
+                                       "axial_velocity = 10.0\nmax_duration = 0.001\n";
+  const std::string cli = std::string(CREEPDEM_CLI) + " run " + (dir / "crush.toml").string() + " --out " +
+                          (dir / "out").string() + " > " + (dir / "terminal.txt").string() + " 2>&1";
+  const int status = std::system(cli.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream stages(dir / "out" / "stages.csv");
+  std::string header, row;
+  std::getline(stages, header);
+  std::getline(stages, row);
+  EXPECT_EQ(row.substr(0, row.find(",,")), "0,crush,failed,0") << row;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "timeseries.csv.part"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "timeseries.csv"));
+
+  std::ofstream(dir / "crush_sweep.toml") << "scenario = \"crush.toml\"\n[values]\n\"stage.crush.axial_velocity\" = [10.0]\n";
+  const std::string sweep = std::string(CREEPDEM_CLI) + " sweep " + (dir / "crush_sweep.toml").string() + " --out " +
+                            (dir / "sweep").string() + " > /dev/null 2>&1";
+  const int sweep_status = std::system(sweep.c_str());
+  ASSERT_TRUE(WIFEXITED(sweep_status));
+  EXPECT_EQ(WEXITSTATUS(sweep_status), 1);
+  std::ifstream table(dir / "sweep" / "sweep.csv");
+  std::getline(table, header);
+  std::getline(table, row);
+  EXPECT_EQ(row.substr(0, row.find(",,")), "0,run_000,10,failed") << row;
+  std::filesystem::remove_all(dir);
+}
