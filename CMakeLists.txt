@@ -16,6 +16,7 @@ option(CREEPDEM_BUILD_PYTHON "Build the Python module (pybind11, Debian's python
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoints (zlib1g-dev)
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)  # sweeps across processes and machines (Open MPI)
 if(CREEPDEM_BUILD_PYTHON)

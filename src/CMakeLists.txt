@@ -36,7 +36,7 @@ set(creepdem_sources
 function(creepdem_library name)
   add_library(${name} STATIC ${creepdem_sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus creepdem_warnings)
+  target_link_libraries(${name} PUBLIC fmt::fmt OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB creepdem_warnings)
   target_compile_definitions(${name} PUBLIC CREEPDEM_VERSION="${PROJECT_VERSION}")
 # Neither errno from math functions nor floating-point exception flags are ever read. Without
 # them sqrt inlines, dead math vanishes, and branch-free selects can vectorise (the slider's

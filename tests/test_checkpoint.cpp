@@ -190,6 +190,39 @@ TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {
   fs::remove_all(dir);
 }
 
+// A CRC-32 covers the whole checkpoint: one flipped bit anywhere, at 64 places spread over the
+// file, is refused (without it most flips in the body were read as a valid, different state).
+TEST(Checkpoint, EveryFlippedBitIsRefused) {
+  const fs::path dir = stopped_at_first_checkpoint("flipped", scenario());
+  const std::string bytes = read_bytes(checkpoint_path(dir));
+  for (int k = 0; k < 64; ++k) {
+    const std::size_t at = (bytes.size() - 1) * static_cast<std::size_t>(k) / 63;
+    std::string flipped = bytes;
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (k % 8)));
+    std::ofstream(checkpoint_path(dir), std::ios::binary) << flipped;
+    const std::string error = resume_error(dir, scenario());
+    EXPECT_NE(error.find("checkpoint"), std::string::npos) << "a flip at byte " << at << ": " << error;
+    ASSERT_TRUE(fs::exists(checkpoint_path(dir))) << "a flip at byte " << at << " of " << bytes.size() << " was resumed";
+  }
+  std::ofstream(checkpoint_path(dir), std::ios::binary) << bytes;
+  EXPECT_EQ(resume_error(dir, scenario()), "");
+  fs::remove_all(dir);
+}
+
+// The partial files' counted bytes carry a checksum too: a row changed in place, the length
+// kept, is refused.
+TEST(Checkpoint, PartialFileChangedWithinItsCountedBytesIsRefused) {
+  const fs::path dir = stopped_at_first_checkpoint("changed_rows", scenario());
+  const fs::path partial = dir / "timeseries.csv.part";
+  std::string rows = read_bytes(partial);
+  const std::size_t digit = rows.find_first_of("123456789", rows.find('\n') + 1);
+  rows[digit] = rows[digit] == '9' ? '8' : static_cast<char>(rows[digit] + 1);
+  std::ofstream(partial, std::ios::binary) << rows;
+  EXPECT_NE(resume_error(dir, scenario()).find("are not those the checkpoint counted"), std::string::npos)
+      << resume_error(dir, scenario());
+  fs::remove_all(dir);
+}
+
 // The rows written before a checkpoint stay in the run's partial files; a resume cuts them
 // back to the checkpoint's count (a killed run may have written more) and refuses files that
 // hold less.

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "creepdem/io/checksum.hpp"
+
 namespace creepdem::io {
 
 AtomicFile::AtomicFile(std::filesystem::path target)
@@ -12,7 +14,7 @@ AtomicFile::AtomicFile(std::filesystem::path target)
   if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
 }
 
-AtomicFile::AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept)
+AtomicFile::AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept, std::optional<std::uint32_t> kept_crc32)
     : target_(std::move(target)), partial_(target_.string() + ".part") {
   std::error_code missing;
   const std::uintmax_t size = std::filesystem::file_size(partial_, missing);
@@ -20,8 +22,23 @@ AtomicFile::AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept)
     throw std::runtime_error(fmt::format("cannot go on with '{}': it holds {} bytes, the checkpoint counted {}",
                                          partial_.string(), missing ? 0 : size, bytes_kept));
   std::filesystem::resize_file(partial_, bytes_kept);
+  {
+    std::ifstream kept(partial_, std::ios::binary);
+    std::string piece(std::size_t{1} << 20, '\0');
+    while (kept.read(piece.data(), static_cast<std::streamsize>(piece.size())) || kept.gcount() > 0)
+      crc_ = extend_crc32(crc_, piece.data(), static_cast<std::size_t>(kept.gcount()));
+  }
+  if (kept_crc32 && *kept_crc32 != crc_)
+    throw std::runtime_error(fmt::format("cannot go on with '{}': its first {} bytes are not those the checkpoint "
+                                         "counted (checksum {:08x}, expected {:08x}); the file was changed since",
+                                         partial_.string(), bytes_kept, crc_, *kept_crc32));
   stream_.open(partial_, std::ios::binary | std::ios::app);
   if (!stream_) throw std::runtime_error(fmt::format("cannot write '{}'", partial_.string()));
+}
+
+void AtomicFile::write(std::string_view text) {
+  stream_ << text;
+  crc_ = extend_crc32(crc_, text);
 }
 
 std::uint64_t AtomicFile::flushed_size() {

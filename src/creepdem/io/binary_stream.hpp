@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "creepdem/io/checksum.hpp"
+
 namespace creepdem::io {
 
 template <typename T>
@@ -36,10 +38,16 @@ class BinaryWriter {
     value(static_cast<std::uint64_t>(s.size()));
     bytes(s.data(), s.size());
   }
+  // CRC-32 of everything written so far.
+  std::uint32_t checksum() const { return crc_; }
 
  private:
-  void bytes(const void* data, std::size_t n) { out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(n)); }
+  void bytes(const void* data, std::size_t n) {
+    out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(n));
+    crc_ = extend_crc32(crc_, data, n);
+  }
   std::ostream& out_;
+  std::uint32_t crc_ = 0;
 };
 
 // Reads what a BinaryWriter wrote, in the same order, from a stream of `size` bytes; throws
@@ -72,12 +80,15 @@ class BinaryReader {
     return s;
   }
   bool at_end() const { return at_ == size_; }
+  // CRC-32 of everything read so far.
+  std::uint32_t checksum() const { return crc_; }
   const std::string& source() const { return source_; }
 
  private:
   void take(void* data, std::size_t n, std::string_view what) {
     if (n > size_ - at_ || !in_.read(static_cast<char*>(data), static_cast<std::streamsize>(n))) fail(what);
     at_ += n;
+    crc_ = extend_crc32(crc_, data, n);
   }
   [[noreturn]] void fail(std::string_view what) const {
     throw std::runtime_error(
@@ -88,6 +99,7 @@ class BinaryReader {
   std::uint64_t size_;
   std::string source_;
   std::uint64_t at_ = 0;
+  std::uint32_t crc_ = 0;
 };
 
 }  // namespace creepdem::io

@@ -15,7 +15,9 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-constexpr std::uint32_t format_version = 4;
+// Format 5 added the checksums; format 4 (without them) is still read.
+constexpr std::uint32_t format_version = 5;
+constexpr std::uint32_t unchecked_format_version = 4;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -24,6 +26,11 @@ struct Layout {
   std::uint32_t sizes[6] = {sizeof(double), sizeof(long), sizeof(Vec3), sizeof(ContactState), sizeof(Measurement),
                             sizeof(Walls)};
   bool operator==(const Layout&) const = default;
+  bool readable() const {
+    Layout same_machine = *this;
+    same_machine.version = format_version;
+    return same_machine == Layout{} && (version == format_version || version == unchecked_format_version);
+  }
 };
 
 static_assert(io::BinaryRecord<Measurement> && io::BinaryRecord<StrainReference> &&
@@ -110,9 +117,13 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
   for (const StageReport& r : run.finished) write_outcome(out, r);
   out.value(run.timeseries_bytes);
   out.value(run.creep_rates_bytes);
+  out.value(run.timeseries_crc32.value_or(0));
+  out.value(run.creep_rates_crc32.value_or(0));
   out.text(run.log);
   out.vector(run.snapshot_times);
   write_system_state(out, system);
+  const std::uint32_t content = out.checksum();
+  out.value(content);
   written.commit();
 }
 
@@ -126,7 +137,8 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
                                          file.string()));
   io::BinaryReader in(stream, size, file.string());
   if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
-  if (const Layout found = in.value<Layout>("its layout"); !(found == Layout{}))
+  const Layout found = in.value<Layout>("its layout");
+  if (!found.readable())
     throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
                                          "kind of machine (format {}, this build reads {})",
                                          file.string(), found.version, format_version));
@@ -145,9 +157,22 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
   for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in));
   run.timeseries_bytes = in.value<std::uint64_t>("timeseries length");
   run.creep_rates_bytes = in.value<std::uint64_t>("creep rates length");
+  const bool checked = found.version == format_version;
+  run.timeseries_crc32 = run.creep_rates_crc32 = std::nullopt;
+  if (checked) {
+    run.timeseries_crc32 = in.value<std::uint32_t>("timeseries checksum");
+    run.creep_rates_crc32 = in.value<std::uint32_t>("creep rates checksum");
+  }
   run.log = in.text("run log");
   run.snapshot_times = in.vector<double>("snapshot times");
   read_system_state(in, system);
+  if (checked) {
+    const std::uint32_t content = in.checksum();
+    if (in.value<std::uint32_t>("checksum") != content)
+      throw std::runtime_error(fmt::format("checkpoint '{}' is damaged: its CRC-32 does not match its content; "
+                                           "start the run afresh (without --resume) or restore the file",
+                                           file.string()));
+  }
   if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));
 }
 

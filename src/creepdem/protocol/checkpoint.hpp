@@ -27,6 +27,8 @@ struct RunProgress {
   std::vector<StageReport> finished;  // the stages before
   // Bytes of timeseries.csv.part and creep_rates.csv.part written so far (the files stay).
   std::uint64_t timeseries_bytes = 0, creep_rates_bytes = 0;
+  // Their CRC-32s (none in a checkpoint of format 4, which had no checksums).
+  std::optional<std::uint32_t> timeseries_crc32, creep_rates_crc32;
   std::string log;                    // run.log so far
   std::vector<double> snapshot_times;  // s, of the ParaView snapshots written so far
 };
@@ -38,7 +40,8 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
 
 // Reads a checkpoint into `run` and `system` (whose contact model comes from the scenario).
 // Throws std::runtime_error naming the file if it is missing, from another build's format or
-// machine, or damaged.
+// machine, or damaged (its CRC-32 does not match its content). Reads format 4 too (without
+// checksums), so that runs stopped by creepdem 0.1.0 go on.
 void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system);
 
 }  // namespace creepdem

@@ -316,11 +316,12 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);
   io::Progress progress(g.text("output.progress"));
   // A resumed run goes on with the partial files the stopped one left, cut back to its checkpoint.
-  const auto output_file = [&](const char* name, std::uint64_t bytes_kept) {
-    return options.resume ? io::AtomicFile(output_directory / name, bytes_kept) : io::AtomicFile(output_directory / name);
+  const auto output_file = [&](const char* name, std::uint64_t bytes_kept, std::optional<std::uint32_t> kept_crc32) {
+    return options.resume ? io::AtomicFile(output_directory / name, bytes_kept, kept_crc32)
+                          : io::AtomicFile(output_directory / name);
   };
-  io::AtomicFile timeseries = output_file("timeseries.csv", saved.timeseries_bytes);
-  io::AtomicFile rates = output_file("creep_rates.csv", saved.creep_rates_bytes);
+  io::AtomicFile timeseries = output_file("timeseries.csv", saved.timeseries_bytes, saved.timeseries_crc32);
+  io::AtomicFile rates = output_file("creep_rates.csv", saved.creep_rates_bytes, saved.creep_rates_crc32);
   if (!options.resume) {
     timeseries.write(io::timeseries_header());
     rates.write("stage,time_in_stage_s,time_s,axial_strain,axial_strain_rate_per_s,physical_time_in_stage_s,"
@@ -372,7 +373,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     checkpoints.save = [&](const StageProgress& now) {
       write_checkpoint(checkpoint_path(output_directory),
                        {scenario_toml, k, now, reference, previous, reports, timeseries.flushed_size(),
-                        rates.flushed_size(), log.text(), snapshot_times},
+                        rates.flushed_size(), timeseries.checksum(), rates.checksum(), log.text(), snapshot_times},
                        system);
       last_checkpoint = std::chrono::steady_clock::now();
       return !(options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);
