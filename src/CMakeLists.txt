@@ -21,6 +21,7 @@ set(creepdem_sources
   creepdem/io/parameters.cpp
   creepdem/io/scenario.cpp
   creepdem/io/atomic_file.cpp
+  creepdem/io/folder_lock.cpp
   creepdem/io/sphere_file.cpp
   creepdem/io/timeseries.cpp
   creepdem/io/progress.cpp

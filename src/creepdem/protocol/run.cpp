@@ -13,6 +13,7 @@
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/contact_file.hpp"
+#include "creepdem/io/folder_lock.hpp"
 #include "creepdem/io/paraview.hpp"
 #include "creepdem/io/sphere_file.hpp"
 #include "creepdem/io/timeseries.hpp"
@@ -280,6 +281,23 @@ void write_stage_table(const std::filesystem::path& path, const io::Scenario& sc
   stages.commit();
 }
 
+// A fresh run's folder holds its own outputs only: what an earlier run left (a final state
+// this run may not write, an unfinished run's checkpoint and partial files, snapshots) goes.
+void remove_earlier_outputs(const std::filesystem::path& output_directory, RunLog& log) {
+  std::vector<std::string> removed;
+  for (const char* name : {"config.toml", "timeseries.csv", "creep_rates.csv", "stages.csv", "final_state.csv",
+                           "final_contacts.csv", "run.log", "snapshots.pvd", "sweep_row.csv", "checkpoint.bin",
+                           "timeseries.csv.part", "creep_rates.csv.part", "stages.csv.part", "checkpoint.bin.part"}) {
+    std::error_code ignored;
+    if (std::filesystem::remove(output_directory / name, ignored)) removed.push_back(name);
+  }
+  if (const int snapshots = io::remove_snapshots(output_directory / snapshot_folder); snapshots > 0)
+    removed.push_back(fmt::format("{} snapshot files in {}/", snapshots, snapshot_folder));
+  if (!removed.empty())
+    log.write(fmt::format("note: removed what an earlier run left in {}: {}\n", output_directory.string(),
+                          fmt::join(removed, ", ")));
+}
+
 }  // namespace
 
 RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path& output_directory, std::ostream& out,
@@ -291,7 +309,10 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   const std::string scenario_toml = io::resolved_scenario_toml(scenario);
   RunProgress saved;
   System system;
+  std::optional<io::FolderLock> lock;
+  std::string stale_lock;
   if (options.resume) {
+    lock.emplace(output_directory, stale_lock);
     system = resumed_system(scenario, scenario_toml, output_directory, saved);
     log.continue_from(saved.log);
     log.write(fmt::format("resumed from {} in stage {} '{}' after {} of its steps, t = {:.6g} s\n",
@@ -300,17 +321,17 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   } else {
     if (std::filesystem::exists(checkpoint_path(output_directory)))
       log.write(fmt::format("note: {} holds the checkpoint of a run that did not end; this run starts afresh "
-                            "and replaces it (--resume goes on from it instead)\n",
+                            "and removes it (--resume goes on from it instead)\n",
                             output_directory.string()));
     std::ostringstream setup;
     system = make_system(scenario, setup);
     log.write(setup.str());
     std::filesystem::create_directories(output_directory);
+    lock.emplace(output_directory, stale_lock);
+    remove_earlier_outputs(output_directory, log);
     io::write_file_atomically(output_directory / "config.toml", scenario_toml);
-    if (const int removed = io::remove_snapshots(output_directory / snapshot_folder); removed > 0)
-      log.write(fmt::format("note: removed the {} snapshot files an earlier run left in {}\n", removed,
-                            (output_directory / snapshot_folder).string()));
   }
+  if (!stale_lock.empty()) log.write(stale_lock);
 
   ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
   StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);

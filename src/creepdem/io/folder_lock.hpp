@@ -1,0 +1,25 @@
+#pragma once
+// One run at a time in an output folder: a lock file holding the owner's process id and host,
+// made atomically (O_EXCL) and removed when the run ends, however it ends short of a kill. A
+// lock whose process no longer lives on this host is stale and taken over.
+#include <filesystem>
+#include <string>
+
+namespace creepdem::io {
+
+class FolderLock {
+ public:
+  // Takes the lock of `folder` (which must exist); throws std::runtime_error naming the owner
+  // if another live process holds it. `stale_note` receives a line when a stale lock was taken.
+  FolderLock(const std::filesystem::path& folder, std::string& stale_note);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+  static std::filesystem::path file_in(const std::filesystem::path& folder) { return folder / ".creepdem.lock"; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+}  // namespace creepdem::io
