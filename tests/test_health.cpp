@@ -182,3 +182,71 @@ TEST(Health, CrushedSampleEndsTheRunWithExitCodeThreeAndAFailedStage) {
   EXPECT_EQ(row.substr(0, row.find(",,")), "0,run_000,10,failed") << row;
   std::filesystem::remove_all(dir);
 }
+
+TEST(Health, RunsThatCannotBeginAreRefusedNamingTheKeys) {
+  const auto run_refusal = [](const std::string& text) -> std::string {
+    const auto out = std::filesystem::temp_directory_path() / "creepdem_health_refusal";
+    try {
+      std::ostringstream log;
+      run_scenario(io::parse_scenario(text, "test", "."), out, log);
+    } catch (const io::ScenarioError& e) {
+      std::filesystem::remove_all(out);
+      return e.what();
+    }
+    std::filesystem::remove_all(out);
+    return "";
+  };
+  const std::string packing = std::string("[sample]\nsource = \"file\"\nfile = \"") + CREEPDEM_SOURCE_DIR +
+                              "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\n";
+  EXPECT_NE(run_refusal(packing).find("the scenario has no [[stage]]"), std::string::npos);
+  // exp(-105e3 / (8.314 x 1)) underflows to 0: A = 0 and asinh(v/A) would be infinite.
+  const std::string cold = run_refusal(packing + "[contact]\nfriction_law = \"rate_process\"\ntemperature = 1.0\n"
+                                                 "[[stage]]\nname = \"s\"\nmax_duration = 1e-6\n");
+  EXPECT_NE(cold.find("contact: T = 1 K and dF = 105000 J/mol give A = 0 m/s"), std::string::npos) << cold;
+  const std::string cold_stage = run_refusal(packing + "[contact]\nfriction_law = \"rate_process\"\n"
+                                                       "[[stage]]\nname = \"s\"\nmax_duration = 1e-6\ntemperature = 1.0\n");
+  EXPECT_NE(cold_stage.find("stage 1: T = 1 K"), std::string::npos) << cold_stage;
+  // A stress target with no stress-controlled wall is refused as the scenario is read.
+  try {
+    io::parse_scenario(packing + "[[stage]]\nname = \"s\"\naxial_control = \"fixed\"\nlateral_control = \"fixed\"\n"
+                                 "stop_at_target_stress = true\n",
+                       "test", ".");
+    FAIL() << "accepted";
+  } catch (const io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'stage.stop_at_target_stress' = true needs a stress-controlled wall"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Health, NegativeStrainLimitIsReachedByExtension) {
+  // Platens drawn apart at 2 mm/s each on the 16.4 mm small packing: 0.245 /s, so -0.1 %
+  // takes 4.1 ms, about 9,400 steps of 4.33e-7 s, and a 100-step check overshoots by at most
+  // 1.1e-5. The stage ends there, not at its first check (a one-way comparison would).
+  const io::Scenario scenario = io::parse_scenario(
+      std::string("[sample]\nsource = \"file\"\nfile = \"") + CREEPDEM_SOURCE_DIR +
+          "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n"
+          "[[stage]]\nname = \"extension\"\naxial_control = \"velocity\"\naxial_velocity = -0.002\n"
+          "lateral_control = \"fixed\"\nstop_axial_strain = -0.001\nmax_duration = 0.01\n",
+      "test", ".");
+  const auto out = std::filesystem::temp_directory_path() / "creepdem_health_extension";
+  std::ostringstream log;
+  const RunResult run = run_scenario(scenario, out, log);
+  std::filesystem::remove_all(out);
+  const StageOutcome& outcome = run.stages.at(0).outcome;
+  EXPECT_EQ(outcome.end, StageEnd::strain_reached);
+  EXPECT_LE(outcome.last.axial_strain, -0.001);
+  EXPECT_GT(outcome.last.axial_strain, -0.001011);
+  EXPECT_GT(outcome.steps, 9000);
+}
+
+TEST(Health, NaNStressIsNeverATargetReached) {
+  Measurement m;
+  m.wall_stress = {std::nan(""), 1e5, 1e5};
+  m.unbalanced_force_ratio = 0.0;
+  StageSettings stage;
+  stage.controls[0] = {WallControl::stress, 1e5, 0.0, 0.0};
+  EXPECT_FALSE(stress_target_reached(m, stage));
+  m.wall_stress.x = 1e5;
+  EXPECT_TRUE(stress_target_reached(m, stage));
+}

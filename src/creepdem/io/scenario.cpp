@@ -68,6 +68,12 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "<= stage.max_rate_time_scale = {}",
                                       source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
                                       stage.real("stage.max_rate_time_scale")));
+    if (stage.boolean("stage.stop_at_target_stress") && stage.text("stage.axial_control") != "stress" &&
+        stage.text("stage.lateral_control") != "stress")
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.stop_at_target_stress' = true needs a "
+                                      "stress-controlled wall (stage.axial_control or stage.lateral_control = "
+                                      "\"stress\"): with none, no stress target can be reached",
+                                      source, k + 1, stage.text("stage.name")));
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

@@ -281,6 +281,34 @@ void write_stage_table(const std::filesystem::path& path, const io::Scenario& sc
   stages.commit();
 }
 
+// What makes a scenario impossible to run though each key is valid alone: no stage, or a
+// temperature and activation energy (of the contacts or of a stage) for which eq. (1)'s A or B
+// is not a positive finite number (exp(-dF/RT) underflows below about 1e-308).
+void check_runnable(const io::Scenario& scenario) {
+  if (scenario.stages.empty())
+    throw io::ScenarioError("the scenario has no [[stage]]: nothing would run; add stages (`creepdem "
+                            "default-scenario` prints a complete scenario)");
+  const laws::ContactModel model = contact_model_from(scenario.global);
+  if (model.friction == laws::FrictionLawKind::coulomb) return;
+  laws::RateProcessInputs inputs = model.rate_inputs;
+  for (std::size_t k = 0; k <= scenario.stages.size(); ++k) {
+    const laws::RateProcess law = laws::RateProcess::from(inputs);
+    const bool sound = std::isfinite(law.rate_prefactor) && law.rate_prefactor > 0.0 &&
+                       std::isfinite(law.friction_scale) && law.friction_scale > 0.0;
+    if (!sound)
+      throw io::ScenarioError(fmt::format(
+          "{}: T = {} K and dF = {} J/mol give A = {:.3g} m/s and B = {:.3g} in eq. (1), which the rate process "
+          "cannot use (A must be a positive number: exp(-dF/RT) = exp({:.4g}) underflows); raise the temperature "
+          "or lower the activation energy",
+          k == 0 ? std::string("contact") : fmt::format("stage {}", k), inputs.temperature, inputs.activation_energy,
+          law.rate_prefactor, law.friction_scale, -inputs.activation_energy / (constants::codata.gas_constant * inputs.temperature)));
+    if (k == scenario.stages.size()) break;
+    const io::ParameterSet& stage = scenario.stages[k];
+    if (const auto t = stage.optional_real("stage.temperature")) inputs.temperature = *t;
+    if (const auto e = stage.optional_real("stage.activation_energy")) inputs.activation_energy = *e;
+  }
+}
+
 // A fresh run's folder holds its own outputs only: what an earlier run left (a final state
 // this run may not write, an unfinished run's checkpoint and partial files, snapshots) goes.
 void remove_earlier_outputs(const std::filesystem::path& output_directory, RunLog& log) {
@@ -324,7 +352,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                             "and removes it (--resume goes on from it instead)\n",
                             output_directory.string()));
     std::ostringstream setup;
-    system = make_system(scenario, setup);
+    system = make_system(scenario, setup);  // a sample file's errors first
+    check_runnable(scenario);
     log.write(setup.str());
     std::filesystem::create_directories(output_directory);
     lock.emplace(output_directory, stale_lock);

@@ -24,7 +24,9 @@ constexpr long check_every_steps = 100;
 std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& stage,
                                     const analysis::LogTimeRate& rate) {
   if (stage.stop_at_target_stress && stress_target_reached(m, stage)) return StageEnd::target_reached;
-  if (stage.stop_axial_strain && m.axial_strain >= *stage.stop_axial_strain) return StageEnd::strain_reached;
+  if (stage.stop_axial_strain && (stage.stop_axial_strain_below ? m.axial_strain <= *stage.stop_axial_strain
+                                                                   : m.axial_strain >= *stage.stop_axial_strain))
+    return StageEnd::strain_reached;
   if (stage.stop_deviator_stress && m.deviator_stress >= *stage.stop_deviator_stress) return StageEnd::deviator_reached;
   if (stage.stop_deviator_stress_below && m.deviator_stress <= *stage.stop_deviator_stress_below)
     return StageEnd::deviator_reached;
@@ -84,9 +86,9 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
   for (int axis = 0; axis < 3; ++axis) {
     const AxisControl& c = stage.controls[axis];
     if (c.mode != WallControl::stress) continue;
-    // Relative error, with 1 Pa as the floor so a zero target stays meaningful.
+    // Relative error, with 1 Pa as the floor so a zero target stays meaningful; NaN is never near.
     const double scale = std::max(std::abs(c.target_stress), 1.0);
-    if (std::abs(m.wall_stress[axis] - c.target_stress) > stage.stress_tolerance * scale) return false;
+    if (!(std::abs(m.wall_stress[axis] - c.target_stress) <= stage.stress_tolerance * scale)) return false;
   }
   return m.unbalanced_force_ratio <= stage.unbalanced_force_tolerance;
 }
@@ -160,6 +162,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     acceleration.check(0.0, outcome.first.axial_strain, outcome.first.mean_stress);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   }
+  // A strain limit below the strain at the start is reached by extension, from above.
+  stage.stop_axial_strain_below = stage.stop_axial_strain && *stage.stop_axial_strain < outcome.first.axial_strain;
   system.model.rate_time_scale = acceleration.scale();  // for this stage alone, resumed or not
   const auto physical_now = [&] {
     return automatic ? physical_time : stage.rate_time_scale * (system.time - start_time);
