@@ -1,9 +1,15 @@
-// Sphere files: what the engine writes it reads back exactly; malformed lines are named.
+// Sphere files: what the engine writes it reads back exactly; malformed lines are named; a
+// packing the contacts cannot hold (spheres through one another or outside the box) is refused
+// and a file without a box says what the walls become.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include "creepdem/io/scenario.hpp"
 #include "creepdem/io/sphere_file.hpp"
+#include "creepdem/protocol/run.hpp"
 #include "helpers.hpp"
 
 namespace creepdem {
@@ -53,6 +59,50 @@ TEST(SphereFile, MalformedLinesAreNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos) << e.what();
   }
+}
+
+TEST(SphereFile, EmptyColumnIsAnErrorNotAShiftedColumn) {
+  try {
+    io::parse_sphere_text("x,y,z,r,vx\n0,0,0,0.001,0\n0.003,0,,0.001,0\n", "f.csv");
+    FAIL() << "a missing z was read as the radius";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.csv:3: column 3 is empty"), std::string::npos) << e.what();
+  }
+  // Blank-separated files (several blanks in a row) and a trailing comma stay readable.
+  EXPECT_EQ(io::parse_sphere_text("0  0\t0   0.001\n0.003,0,0,0.001,\n", "f").centre.size(), 2u);
+}
+
+// The log and terminal of make_system for `spheres` (a sphere file's text), or the refusal.
+std::string loaded(const std::string& spheres) {
+  const auto dir = std::filesystem::temp_directory_path() / ("creepdem_sphere_checks_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "spheres.txt") << spheres;
+  std::ostringstream log;
+  try {
+    make_system(io::parse_scenario("[sample]\nsource = \"file\"\nfile = \"spheres.txt\"\n", "t", dir), log);
+  } catch (const io::ScenarioError& e) {
+    log << "refused: " << e.what();
+  }
+  std::filesystem::remove_all(dir);
+  return log.str();
+}
+
+TEST(SphereFile, PackingsTheContactsCannotHoldAreRefused) {
+  const std::string box = "# box -0.002 0.006 -0.002 0.002 -0.002 0.002\n";
+  // 1 mm spheres 1.98 mm apart: 0.02 mm, 2 % of the radius, is a (stiffly) loaded contact.
+  EXPECT_EQ(loaded(box + "0 0 0 0.001\n0.00198 0 0 0.001\n").find("refused"), std::string::npos);
+  // 1.8 mm apart: 20 % of the radius, spheres through one another.
+  const std::string through = loaded(box + "0 0 0 0.001\n0.0018 0 0 0.001\n");
+  EXPECT_NE(through.find("overlap by 0.0002 m, 0.2 of the smaller radius"), std::string::npos) << through;
+  const std::string outside = loaded(box + "0 0 0 0.001\n0.007 0 0 0.001\n");
+  EXPECT_NE(outside.find("lies outside the box given by its '# box' line"), std::string::npos) << outside;
+}
+
+TEST(SphereFile, FileWithoutABoxSaysWhereTheWallsGo) {
+  const std::string log = loaded("0 0 0 0.001\n0.003 0 0 0.001\n");
+  EXPECT_NE(log.find("has no '# box x_min x_max y_min y_max z_min z_max' line"), std::string::npos) << log;
+  EXPECT_EQ(loaded("# box -0.002 0.005 -0.002 0.002 -0.002 0.002\n0 0 0 0.001\n0.003 0 0 0.001\n").find("no '# box"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -13,19 +13,41 @@
 namespace creepdem::io {
 namespace {
 
-std::vector<std::string> split_fields(const std::string& line) {
+// Fields separated by commas or semicolons (an empty one is an error naming its column, not a
+// shifted column), or else by blanks.
+std::vector<std::string> split_fields(const std::string& line, const std::string& where) {
+  const bool delimited = line.find_first_of(",;") != std::string::npos;
   std::vector<std::string> fields;
   std::string current;
+  std::size_t empty_column = 0;  // 1-based; 0: none
+  const auto close_field = [&] {
+    if (!current.empty())
+      fields.push_back(std::move(current));
+    else if (delimited && empty_column == 0)
+      empty_column = fields.size() + 1;
+    current.clear();
+  };
   for (char c : line) {
-    if (c == ',' || c == ' ' || c == '\t' || c == ';' || c == '\r') {
-      if (!current.empty()) fields.push_back(std::move(current));
-      current.clear();
-    } else {
+    if (c == ',' || c == ';')
+      close_field();
+    else if (c == ' ' || c == '\t' || c == '\r') {
+      if (!delimited) close_field();
+    } else
       current += c;
-    }
   }
   if (!current.empty()) fields.push_back(std::move(current));
+  if (empty_column > 0)
+    throw std::runtime_error(fmt::format("{}: column {} is empty in '{}': every column needs a number", where,
+                                         empty_column, line));
   return fields;
+}
+
+// A comment's words, blanks apart ("# box x_min x_max ...").
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> found;
+  std::istringstream in(text);
+  for (std::string word; in >> word;) found.push_back(word);
+  return found;
 }
 
 std::optional<double> to_number(const std::string& field) {
@@ -60,7 +82,7 @@ SpherePacking parse_sphere_text(const std::string& text, const std::string& sour
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos) continue;
     if (line[first] == '#') {
-      auto fields = split_fields(line.substr(first + 1));
+      const auto fields = words(line.substr(first + 1));
       if (!fields.empty() && fields[0] == "box") {
         if (fields.size() != 7)
           throw std::runtime_error(fmt::format("{}:{}: '# box' needs 6 numbers: x_min x_max y_min y_max z_min z_max",
@@ -78,7 +100,7 @@ SpherePacking parse_sphere_text(const std::string& text, const std::string& sour
       }
       continue;
     }
-    const auto fields = split_fields(line);
+    const auto fields = split_fields(line, fmt::format("{}:{}", source, line_number));
     std::optional<double> values[4];
     for (std::size_t f = 0; f < 4 && f < fields.size(); ++f) values[f] = to_number(fields[f]);
     if (!seen_data && !values[0]) {  // a CSV header line such as "x,y,z,radius"

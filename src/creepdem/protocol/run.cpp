@@ -86,6 +86,36 @@ void set_time_step_and_skin(System& system, const io::ParameterSet& g, double sm
   system.neighbours.set_skin(g.optional_real("integration.neighbour_skin").value_or(0.1 * smallest_diameter));
 }
 
+// A packing read from a file must be one the contact law can hold: no centre beyond a wall,
+// no two spheres through one another (an overlap of 5 % of the smaller radius is some 15 times
+// what 1 MPa gives the Table 1 springs).
+constexpr double max_overlap_fraction = 0.05;
+
+void check_packing(const System& system, const std::filesystem::path& file) {
+  const Particles& p = system.particles;
+  const Box& box = system.walls.box;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      if (p.position[i][a] < box.lower[a] || p.position[i][a] > box.upper[a])
+        throw io::ScenarioError(fmt::format(
+            "{}: the sphere at ({:.6g}, {:.6g}, {:.6g}) m lies outside the box given by its '# box' line "
+            "([{:.6g}, {:.6g}] along {}); correct the box or the sphere",
+            file.string(), p.position[i].x, p.position[i].y, p.position[i].z, box.lower[a], box.upper[a], "xyz"[a]));
+  const auto& first = system.neighbours.first();
+  const auto& partner = system.neighbours.partner();
+  for (std::size_t k = 0; k < partner.size(); ++k) {
+    const std::uint32_t i = first[k], j = partner[k];
+    const double overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
+    if (overlap > max_overlap_fraction * std::min(p.radius[i], p.radius[j]))
+      throw io::ScenarioError(fmt::format(
+          "{}: the spheres at ({:.6g}, {:.6g}, {:.6g}) and ({:.6g}, {:.6g}, {:.6g}) m overlap by {:.3g} m, {:.3g} of "
+          "the smaller radius (at most {} is a packing the contacts can hold); check the file's units and columns "
+          "(x y z radius, in metres)",
+          file.string(), p.position[i].x, p.position[i].y, p.position[i].z, p.position[j].x, p.position[j].y,
+          p.position[j].z, overlap, overlap / std::min(p.radius[i], p.radius[j]), max_overlap_fraction));
+  }
+}
+
 }  // namespace
 
 System make_system(const io::Scenario& scenario, std::ostream& log) {
@@ -109,8 +139,14 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     const double smallest = 2.0 * *std::min_element(packing.radius.begin(), packing.radius.end());
     set_time_step_and_skin(system, g, smallest);
     system.prepare();
+    check_packing(system, path);
     fmt::print(log, "sample: {} spheres read from {}{}\n", system.particles.size(), path.string(),
                renumbered ? ", renumbered along a Morton curve" : "");
+    if (!packing.box)
+      fmt::print(log, "note: {} has no '# box x_min x_max y_min y_max z_min z_max' line: the walls are placed at "
+                 "the spheres' bounding box, touching the outermost spheres without load (a packing that was under "
+                 "stress starts unloaded)\n",
+                 path.string());
   } else {
     const GenerationSettings settings = generation_from(g);
     const auto full_radii = place_spheres(system, settings);
