@@ -223,6 +223,33 @@ TEST(Checkpoint, PartialFileChangedWithinItsCountedBytesIsRefused) {
   fs::remove_all(dir);
 }
 
+// A checkpoint that cannot be written (here its .part name is taken by a folder, as a full
+// disk would refuse it) fails the run but leaves the previous checkpoint and the rows it counts;
+// once the cause is gone, --resume ends with the files of a run that never stopped. So does a
+// run that ended between renaming an output into place and removing its checkpoint.
+TEST(Checkpoint, FailedCheckpointWriteAndInterruptedEndStillResume) {
+  const fs::path whole = test::scratch("resume_whole");
+  std::ostringstream log;
+  ASSERT_TRUE(run_scenario(scenario(), whole, log).finished);
+
+  const fs::path dir = stopped_at_first_checkpoint("failed_write", scenario());
+  fs::create_directories(dir / "checkpoint.bin.part");
+  RunOptions again;
+  again.resume = true;
+  again.stop_after_seconds = 0.0;  // the next check writes a checkpoint, which fails
+  EXPECT_THROW(run_scenario(scenario(), dir, log, again), std::runtime_error);
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv.part"));
+  EXPECT_TRUE(fs::exists(checkpoint_path(dir)));
+  fs::remove(dir / "checkpoint.bin.part");
+  EXPECT_FALSE(run_scenario(scenario(), dir, log, again).finished);  // and again, to its next checkpoint
+
+  fs::rename(dir / "timeseries.csv.part", dir / "timeseries.csv");  // as if the run ended here
+  EXPECT_EQ(resume_error(dir, scenario()), "");
+  for (const char* file : result_files) EXPECT_EQ(read_bytes(whole / file), read_bytes(dir / file)) << file;
+  fs::remove_all(dir);
+  fs::remove_all(whole);
+}
+
 // The rows written before a checkpoint stay in the run's partial files; a resume cuts them
 // back to the checkpoint's count (a killed run may have written more) and refuses files that
 // hold less.

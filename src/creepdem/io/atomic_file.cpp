@@ -1,6 +1,8 @@
 #include "creepdem/io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +18,9 @@ AtomicFile::AtomicFile(std::filesystem::path target)
 
 AtomicFile::AtomicFile(std::filesystem::path target, std::uint64_t bytes_kept, std::optional<std::uint32_t> kept_crc32)
     : target_(std::move(target)), partial_(target_.string() + ".part") {
+  // A run that ended between renaming this file into place and removing its checkpoint: the
+  // file goes back to being partial (its checksum below says whether it is the same).
+  if (!std::filesystem::exists(partial_) && std::filesystem::exists(target_)) std::filesystem::rename(target_, partial_);
   std::error_code missing;
   const std::uintmax_t size = std::filesystem::file_size(partial_, missing);
   if (missing || size < bytes_kept)
@@ -54,12 +59,27 @@ AtomicFile::~AtomicFile() {
   std::filesystem::remove(partial_, ignored);
 }
 
+namespace {
+
+// Data and name on the disk itself, not only in the kernel's cache: a power loss after the
+// rename then finds the whole file or the earlier one.
+bool sync_path(const std::filesystem::path& path) {
+  const int fd = open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool synced = fsync(fd) == 0;
+  close(fd);
+  return synced;
+}
+
+}  // namespace
+
 void AtomicFile::commit() {
   stream_.flush();
   const bool ok = static_cast<bool>(stream_);
   stream_.close();
-  if (!ok) throw std::runtime_error(fmt::format("writing '{}' failed", partial_.string()));
+  if (!ok || !sync_path(partial_)) throw std::runtime_error(fmt::format("writing '{}' failed", partial_.string()));
   std::filesystem::rename(partial_, target_);
+  sync_path(target_.parent_path().empty() ? std::filesystem::path(".") : target_.parent_path());
   committed_ = true;
 }
 

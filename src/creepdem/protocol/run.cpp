@@ -478,6 +478,17 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
       write_stage_table(output_directory / "stages.csv", scenario, reports, stage.name);
       io::write_file_atomically(output_directory / "run.log", log.text());
       throw;
+    } catch (const std::exception& e) {
+      // A write that failed (a full disk): the last checkpoint and the rows it counts stay, so
+      // that --resume goes on once the cause is gone.
+      timeseries.keep_partial();
+      rates.keep_partial();
+      log.write(fmt::format("error: {}\n", e.what()));
+      try {
+        io::write_file_atomically(output_directory / "run.log", log.text());
+      } catch (const std::exception&) {  // the disk that failed may refuse this too
+      }
+      throw;
     }
     if (!ran) {
       timeseries.keep_partial();  // for the resumed run to go on with
