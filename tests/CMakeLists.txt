@@ -24,6 +24,7 @@ add_executable(creepdem_tests
   test_acceleration.cpp
   test_health.cpp
   test_run_folder.cpp
+  test_fuzz.cpp
 )
 target_link_libraries(creepdem_tests PRIVATE creepdem GTest::gtest_main creepdem_warnings)
 target_compile_definitions(creepdem_tests PRIVATE

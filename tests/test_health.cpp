@@ -206,6 +206,14 @@ TEST(Health, RunsThatCannotBeginAreRefusedNamingTheKeys) {
   const std::string cold_stage = run_refusal(packing + "[contact]\nfriction_law = \"rate_process\"\n"
                                                        "[[stage]]\nname = \"s\"\nmax_duration = 1e-6\ntemperature = 1.0\n");
   EXPECT_NE(cold_stage.find("stage 1: T = 1 K"), std::string::npos) << cold_stage;
+  // A 10 m box of 1.5-2 mm spheres: 2.1e11 spheres, beyond 32-bit indices and any memory.
+  const std::string big = run_refusal("[sample]\nlength_x = 10.0\nlength_y = 10.0\nlength_z = 10.0\n"
+                                      "[[stage]]\nname = \"s\"\nmax_duration = 1e-6\n");
+  EXPECT_NE(big.find("the sample would hold 2.1e+11 spheres"), std::string::npos) << big;
+  // 1e6 s at 1e-12 s a step: 1e18 steps.
+  const std::string endless = run_refusal(packing + "[integration]\ntime_step = 1e-12\n"
+                                                    "[[stage]]\nname = \"s\"\nmax_duration = 1e6\n");
+  EXPECT_NE(endless.find("is 1e+18 time steps"), std::string::npos) << endless;
   // A stress target with no stress-controlled wall is refused as the scenario is read.
   try {
     io::parse_scenario(packing + "[[stage]]\nname = \"s\"\naxial_control = \"fixed\"\nlateral_control = \"fixed\"\n"

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -86,6 +88,22 @@ void set_time_step_and_skin(System& system, const io::ParameterSet& g, double sm
   system.neighbours.set_skin(g.optional_real("integration.neighbour_skin").value_or(0.1 * smallest_diameter));
 }
 
+// A run holds about 750 bytes a sphere (docs/performance.md); 1 KiB leaves room for the
+// outputs' buffers. A sample that cannot fit in this machine's memory is refused before any
+// of it is allocated.
+constexpr double bytes_per_sphere = 1024.0;
+
+void check_memory_for(double spheres) {
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  const double needed = spheres * bytes_per_sphere;
+  // Sphere indices are 32-bit in the neighbour lists, whatever the memory.
+  if (!(needed <= memory) || !(spheres < 4e9))
+    throw io::ScenarioError(fmt::format(
+        "the sample would hold {:.3g} spheres (sample.length_x/y/z, sample.diameter_min/max and sample.porosity), "
+        "needing about {:.3g} GB, and this machine has {:.3g} GB; use a smaller box or larger spheres",
+        spheres, needed / 1e9, memory / 1e9));
+}
+
 // A packing read from a file must be one the contact law can hold: no centre beyond a wall,
 // no two spheres through one another (an overlap of 5 % of the smaller radius is some 15 times
 // what 1 MPa gives the Table 1 springs).
@@ -149,6 +167,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
                  path.string());
   } else {
     const GenerationSettings settings = generation_from(g);
+    check_memory_for(expected_sphere_count(settings));
     const auto full_radii = place_spheres(system, settings);
     set_time_step_and_skin(system, g, settings.diameter_min);
     const auto started = std::chrono::steady_clock::now();
@@ -317,13 +336,25 @@ void write_stage_table(const std::filesystem::path& path, const io::Scenario& sc
   stages.commit();
 }
 
-// What makes a scenario impossible to run though each key is valid alone: no stage, or a
-// temperature and activation energy (of the contacts or of a stage) for which eq. (1)'s A or B
+// Steps a stage may count (a long holds 9.2e18): 1e15 is 30 years at 1e6 steps a second.
+constexpr double max_stage_steps = 1e15;
+
+// What makes a scenario impossible to run though each key is valid alone: no stage, a stage
+// longer than any run can count in steps, or a temperature and activation energy (of the contacts or of a stage) for which eq. (1)'s A or B
 // is not a positive finite number (exp(-dF/RT) underflows below about 1e-308).
-void check_runnable(const io::Scenario& scenario) {
+void check_runnable(const io::Scenario& scenario, double time_step) {
   if (scenario.stages.empty())
     throw io::ScenarioError("the scenario has no [[stage]]: nothing would run; add stages (`creepdem "
                             "default-scenario` prints a complete scenario)");
+  for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+    const double steps = scenario.stages[k].real("stage.max_duration") / time_step;
+    if (!(steps <= max_stage_steps))
+      throw io::ScenarioError(fmt::format(
+          "stage {} ('{}'): stage.max_duration = {} s is {:.3g} time steps of {:.4g} s, more than any run can take "
+          "({:.0e}); shorten it or leave integration.time_step at its default",
+          k + 1, scenario.stages[k].text("stage.name"), scenario.stages[k].real("stage.max_duration"), steps,
+          time_step, max_stage_steps));
+  }
   const laws::ContactModel model = contact_model_from(scenario.global);
   if (model.friction == laws::FrictionLawKind::coulomb) return;
   laws::RateProcessInputs inputs = model.rate_inputs;
@@ -389,7 +420,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                             output_directory.string()));
     std::ostringstream setup;
     system = make_system(scenario, setup);  // a sample file's errors first
-    check_runnable(scenario);
+    check_runnable(scenario, system.time_step);
     log.write(setup.str());
     std::filesystem::create_directories(output_directory);
     lock.emplace(output_directory, stale_lock);

@@ -21,9 +21,13 @@ double mean_diameter_cubed(double a, double b) {
 
 }  // namespace
 
-std::size_t sphere_count_for_porosity(const GenerationSettings& s) {
+double expected_sphere_count(const GenerationSettings& s) {
   const double mean_volume = std::numbers::pi / 6.0 * mean_diameter_cubed(s.diameter_min, s.diameter_max);
-  return static_cast<std::size_t>(std::llround((1.0 - s.porosity) * s.box.volume() / mean_volume));
+  return (1.0 - s.porosity) * s.box.volume() / mean_volume;
+}
+
+std::size_t sphere_count_for_porosity(const GenerationSettings& s) {
+  return static_cast<std::size_t>(std::llround(expected_sphere_count(s)));
 }
 
 std::vector<double> place_spheres(System& system, const GenerationSettings& s) {

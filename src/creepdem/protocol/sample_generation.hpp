@@ -21,7 +21,9 @@ struct GenerationSettings {
   double growth_friction_coefficient = 0.0;
 };
 
-// Number of spheres whose expected solid volume fills the box to the target porosity.
+// Number of spheres whose expected solid volume fills the box to the target porosity, as a
+// real number (it may be beyond any integer for a mistaken box), and rounded.
+double expected_sphere_count(const GenerationSettings& settings);
 std::size_t sphere_count_for_porosity(const GenerationSettings& settings);
 
 // Places the spheres at reduced radii (masses are those of the full spheres) and returns
