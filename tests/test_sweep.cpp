@@ -1,6 +1,7 @@
 // Sweeps: a sweep file expands into one checked scenario a combination (every combination, the
 // first key slowest, or the k-th value of each), its errors name the key and what is wrong, the
-// runs split between processes add up to the whole, and finished runs are kept, not rerun.
+// runs shared between processes add up to the whole, finished runs are kept, not rerun, and
+// damaged ones are run again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "creepdem/analysis/creep_rate.hpp"
+#include "creepdem/io/folder_lock.hpp"
 #include "creepdem/io/sweep_file.hpp"
 #include "creepdem/protocol/sweep.hpp"
 #include "files.hpp"
@@ -106,20 +108,34 @@ TEST(Sweep, ErrorsNameTheKeyAndWhatIsAllowed) {
   fs::remove_all(dir);
 }
 
-TEST(Sweep, SharesAddUpToTheWholeAndFinishedRunsAreKept) {
+TEST(Sweep, ProcessesShareTheRunsAsTheyGoAndFinishedRunsAreKept) {
   const fs::path dir = base_scenario(test::scratch("sweep_shares"));
   const io::SweepPlan plan = plan_of(dir, "[values]\n\"contact.friction_coefficient\" = [0.2, 0.4, 0.6]\n");
   std::ostringstream log;
-  const std::vector<std::string> whole = run_sweep_share(plan, dir / "whole", 0, 1, {}, log);
-  std::vector<std::string> split = run_sweep_share(plan, dir / "split", 1, 2, {}, log);
-  ASSERT_EQ(split.size(), 1u);  // run 1 of 0-2
-  const std::vector<std::string> first = run_sweep_share(plan, dir / "split", 0, 2, {}, log);
-  split.insert(split.end(), first.begin(), first.end());
+  const std::vector<std::string> whole = run_sweep_share(plan, dir / "whole", 0, {}, log);
+  ASSERT_EQ(whole.size(), 3u);
+  // Another process is running run_001 (its claim is held): this one, starting there, passes
+  // over it and runs the other two; once the claim is gone, a second pass runs run_001 alone.
+  std::vector<std::string> split;
+  {
+    fs::create_directories(dir / "split" / "run_001");
+    std::string note;
+    const io::FolderLock claim(dir / "split" / "run_001", note, ".creepdem-sweep.claim");
+    std::ostringstream passing;
+    split = run_sweep_share(plan, dir / "split", 1, {}, passing);
+    EXPECT_NE(passing.str().find("run_001: passed over"), std::string::npos) << passing.str();
+  }
+  ASSERT_EQ(split.size(), 2u);
+  const std::vector<std::string> second = run_sweep_share(plan, dir / "split", 0, {}, log);
+  EXPECT_EQ(second.size(), 3u);  // two kept, one run: rows repeat between processes
+  split.insert(split.end(), second.begin(), second.end());
   write_sweep_table(plan, dir / "whole", whole);
   write_sweep_table(plan, dir / "split", split);
   EXPECT_EQ(read_bytes(dir / "whole" / "sweep.csv"), read_bytes(dir / "split" / "sweep.csv"));
-  for (const io::SweepRun& run : plan.runs)
+  for (const io::SweepRun& run : plan.runs) {
     EXPECT_EQ(read_bytes(dir / "whole" / run.folder / "timeseries.csv"), read_bytes(dir / "split" / run.folder / "timeseries.csv"));
+    EXPECT_FALSE(fs::exists(dir / "split" / run.folder / ".creepdem-sweep.claim"));
+  }
   const std::string table = read_bytes(dir / "whole" / "sweep.csv");
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "run,folder,contact.friction_coefficient,status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,"
@@ -129,9 +145,16 @@ TEST(Sweep, SharesAddUpToTheWholeAndFinishedRunsAreKept) {
   // Again: every run is found finished, with the same row, and not run (its files untouched).
   const auto written = fs::last_write_time(dir / "whole" / "run_001" / "timeseries.csv");
   std::ostringstream again_log;
-  EXPECT_EQ(run_sweep_share(plan, dir / "whole", 0, 1, {}, again_log), whole);
+  EXPECT_EQ(run_sweep_share(plan, dir / "whole", 0, {}, again_log), whole);
   EXPECT_EQ(fs::last_write_time(dir / "whole" / "run_001" / "timeseries.csv"), written);
   EXPECT_NE(again_log.str().find("run_001: finished before, kept"), std::string::npos);
+  // A finished run whose folder lost a table is run again, to the same bytes.
+  const std::string stages = read_bytes(dir / "whole" / "run_002" / "stages.csv");
+  fs::remove(dir / "whole" / "run_002" / "stages.csv");
+  std::ostringstream damaged_log;
+  EXPECT_EQ(run_sweep_share(plan, dir / "whole", 0, {}, damaged_log), whole);
+  EXPECT_EQ(damaged_log.str().find("run_002: finished before"), std::string::npos) << damaged_log.str();
+  EXPECT_EQ(read_bytes(dir / "whole" / "run_002" / "stages.csv"), stages);
   fs::remove_all(dir);
 }
 
@@ -139,19 +162,19 @@ TEST(Sweep, StopAfterLeavesRunsToResumeToTheSameOutcome) {
   const fs::path dir = base_scenario(test::scratch("sweep_stop_after"));
   const io::SweepPlan plan = plan_of(dir, "[values]\n\"contact.friction_coefficient\" = [0.2, 0.4]\n");
   std::ostringstream log;
-  const std::vector<std::string> whole = run_sweep_share(plan, dir / "whole", 0, 1, {}, log);
+  const std::vector<std::string> whole = run_sweep_share(plan, dir / "whole", 0, {}, log);
 
   // No wall time at all: the first run begins and stops at its first stop check, the second is
   // not begun.
   const std::vector<std::string> stopped =
-      run_sweep_share(plan, dir / "parts", 0, 1, {.resume = false, .stop_after_seconds = 0.0}, log);
+      run_sweep_share(plan, dir / "parts", 0, {.resume = false, .stop_after_seconds = 0.0}, log);
   ASSERT_EQ(stopped.size(), 2u);
   EXPECT_EQ(stopped[0], "0,run_000,0.2,stopped,,,,,,,,,,,\n");
   EXPECT_EQ(stopped[1], "1,run_001,0.4,pending,,,,,,,,,,,\n");
   EXPECT_TRUE(fs::exists(dir / "parts" / "run_000" / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(dir / "parts" / "run_000" / "sweep_row.csv"));
 
-  const std::vector<std::string> resumed = run_sweep_share(plan, dir / "parts", 0, 1, {.resume = true, .stop_after_seconds = {}}, log);
+  const std::vector<std::string> resumed = run_sweep_share(plan, dir / "parts", 0, {.resume = true, .stop_after_seconds = {}}, log);
   EXPECT_EQ(resumed, whole);
   for (const io::SweepRun& run : plan.runs)
     EXPECT_EQ(read_bytes(dir / "whole" / run.folder / "timeseries.csv"), read_bytes(dir / "parts" / run.folder / "timeseries.csv"));

@@ -56,9 +56,9 @@ int run_sweep_command(const SweepCommand& command, int* argc, char*** argv) {
         fmt::print("sweep {}: {} runs over {} process{} into {}\n", command.sweep_file, plan.runs.size(), ranks,
                    ranks == 1 ? "" : "es", command.output_directory);
       const std::vector<std::string> mine =
-          run_sweep_share(plan, command.output_directory, rank, ranks,
+          run_sweep_share(plan, command.output_directory, static_cast<std::size_t>(rank),
                           {.resume = command.resume, .stop_after_seconds = command.stop_after_seconds}, std::cout);
-      const std::vector<std::string> rows = gather_rows(mine, rank, ranks);
+      const std::vector<std::string> rows = one_row_a_run(gather_rows(mine, rank, ranks));
       if (rank == 0) {
         write_sweep_table(plan, command.output_directory, rows);
         const auto with_status = [&rows](const char* wanted) {

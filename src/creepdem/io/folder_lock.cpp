@@ -50,7 +50,8 @@ bool create_exclusively(const std::filesystem::path& file) {
 
 }  // namespace
 
-FolderLock::FolderLock(const std::filesystem::path& folder, std::string& stale_note) : file_(file_in(folder)) {
+FolderLock::FolderLock(const std::filesystem::path& folder, std::string& stale_note, const char* name)
+    : file_(folder / name) {
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (create_exclusively(file_)) return;
     const Owner owner = read_owner(file_);

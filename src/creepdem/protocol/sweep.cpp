@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "creepdem/io/atomic_file.hpp"
+#include "creepdem/io/folder_lock.hpp"
 #include "creepdem/protocol/run.hpp"
 
 namespace creepdem {
@@ -16,6 +17,18 @@ namespace {
 constexpr const char* outcome_columns =
     "status,stages,last_stage,end,time_s,p_Pa,q_Pa,axial_strain,volumetric_strain,porosity,creep_slope_m,physical_time_s";
 constexpr const char* row_file = "sweep_row.csv";  // in a run's folder once it has finished
+constexpr const char* claim_file = ".creepdem-sweep.claim";  // held by the process running the run
+
+// The row of a run finished before for this scenario, if its folder is whole: the row, the
+// same resolved scenario, every table, and no checkpoint (a run that did not end).
+std::optional<std::string> finished_before(const std::filesystem::path& folder, const io::Scenario& scenario) {
+  const std::optional<std::string> row = io::read_whole_file(folder / row_file);
+  if (!row || io::read_whole_file(folder / "config.toml") != io::resolved_scenario_toml(scenario)) return std::nullopt;
+  for (const char* table : {"timeseries.csv", "creep_rates.csv", "stages.csv", "run.log"})
+    if (!std::filesystem::exists(folder / table)) return std::nullopt;
+  if (std::filesystem::exists(folder / "checkpoint.bin")) return std::nullopt;
+  return row;
+}
 
 std::string row_start(const io::SweepRun& run) {
   std::string row = fmt::format("{},{}", run.index, run.folder);
@@ -62,18 +75,32 @@ std::string sweep_table_header(const io::SweepPlan& plan) {
 }
 
 std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
-                                         int rank, int ranks, const SweepOptions& options, std::ostream& log) {
+                                         std::size_t first_run, const SweepOptions& options, std::ostream& log) {
   std::vector<std::string> rows;
   const auto share_started = std::chrono::steady_clock::now();
   bool begun = false;  // the first run a share begins always begins, so that each call makes way
-  for (const io::SweepRun& run : plan.runs) {
-    if (static_cast<int>(run.index % static_cast<std::size_t>(ranks)) != rank) continue;
+  const std::size_t count = plan.runs.size();
+  for (std::size_t offset = 0; offset < count; ++offset) {
+    const io::SweepRun& run = plan.runs[(first_run + offset) % count];
     const io::Scenario scenario = as_swept(run);
     const std::filesystem::path folder = output_directory / run.folder;
-    const std::optional<std::string> kept_row = io::read_whole_file(folder / row_file);
-    if (kept_row && io::read_whole_file(folder / "config.toml") == io::resolved_scenario_toml(scenario)) {
+    if (const std::optional<std::string> kept_row = finished_before(folder, scenario)) {
       rows.push_back(*kept_row);
       log << fmt::format("{}: finished before, kept\n", run.folder) << std::flush;
+      continue;
+    }
+    std::filesystem::create_directories(folder);
+    std::optional<io::FolderLock> claim;
+    std::string stale_claim;
+    try {
+      claim.emplace(folder, stale_claim, claim_file);
+    } catch (const std::exception&) {
+      log << fmt::format("{}: passed over: another process has claimed it\n", run.folder) << std::flush;
+      continue;
+    }
+    // Finished by another process between the look above and the claim.
+    if (const std::optional<std::string> kept_row = finished_before(folder, scenario)) {
+      rows.push_back(*kept_row);
       continue;
     }
     RunOptions run_options;
@@ -113,13 +140,23 @@ std::vector<std::string> run_sweep_share(const io::SweepPlan& plan, const std::f
   return rows;
 }
 
-void write_sweep_table(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
-                       std::vector<std::string> rows) {
-  std::sort(rows.begin(), rows.end(), [](const std::string& a, const std::string& b) {
-    return std::stoul(a) < std::stoul(b);  // each row begins with its run's index
+std::vector<std::string> one_row_a_run(std::vector<std::string> rows) {
+  // Each row begins with its run's index; a finished row sorts first among a run's rows.
+  const auto finished = [](const std::string& row) { return row.find(",finished,") != std::string::npos; };
+  std::sort(rows.begin(), rows.end(), [&](const std::string& a, const std::string& b) {
+    const unsigned long ia = std::stoul(a), ib = std::stoul(b);
+    return ia != ib ? ia < ib : finished(a) > finished(b);
   });
+  std::vector<std::string> kept;
+  for (std::string& row : rows)
+    if (kept.empty() || std::stoul(row) != std::stoul(kept.back())) kept.push_back(std::move(row));
+  return kept;
+}
+
+void write_sweep_table(const io::SweepPlan& plan, const std::filesystem::path& output_directory,
+                       const std::vector<std::string>& rows) {
   std::string table = sweep_table_header(plan);
-  for (const std::string& row : rows) table += row;
+  for (const std::string& row : one_row_a_run(rows)) table += row;
   std::filesystem::create_directories(output_directory);
   io::write_file_atomically(output_directory / "sweep.csv", table);
 }
