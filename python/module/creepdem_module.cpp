@@ -7,6 +7,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <atomic>
+#include <cmath>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -79,23 +82,55 @@ py::dict measurement_dict(const Measurement& m) {
   return d;
 }
 
+// A system built from a scenario, with the strain reference of its build.
+struct PySystem {
+  System system;
+  StrainReference reference;
+  std::shared_ptr<std::atomic<bool>> stepping = std::make_shared<std::atomic<bool>>(false);
+};
+
+void refuse_if_busy(const PySystem& s) {
+  if (s.stepping->load())
+    throw std::runtime_error("this System is being stepped by another thread: use a System per thread");
+}
+
+// Holds a System's flag for the length of a step() (set under the GIL).
+class Stepping {
+ public:
+  explicit Stepping(const PySystem& s) : flag_(*s.stepping) {
+    if (flag_.exchange(true))
+      throw std::runtime_error("this System is being stepped by another thread: use a System per thread");
+  }
+  ~Stepping() { flag_.store(false); }
+  Stepping(const Stepping&) = delete;
+  Stepping& operator=(const Stepping&) = delete;
+
+ private:
+  std::atomic<bool>& flag_;
+};
+
 // A scenario with the text it came from (resolved), as Python holds it.
 struct PyScenario {
   io::Scenario scenario;
   std::string name;
 };
 
-// A system built from a scenario, with the strain reference of its build.
-struct PySystem {
-  System system;
-  StrainReference reference;
-};
 
 py::dict run(const PyScenario& s, const std::filesystem::path& out, int threads, bool resume,
              std::optional<double> stop_after_seconds, bool echo) {
+  if (threads < 1) throw py::value_error("threads must be >= 1");
+  if (stop_after_seconds && !(*stop_after_seconds >= 0.0))
+    throw py::value_error("stop_after_seconds must be a number >= 0");
   RunOptions options;
   options.resume = resume;
   options.stop_after_seconds = stop_after_seconds;
+  // Ctrl-C: the run stops at its next check with a checkpoint, then KeyboardInterrupt is raised.
+  bool interrupted = false;
+  options.stop_requested = [&interrupted] {
+    py::gil_scoped_acquire python;
+    interrupted = interrupted || PyErr_CheckSignals() != 0;
+    return interrupted;
+  };
   std::ostringstream log;
   RunResult result;
   {
@@ -104,6 +139,7 @@ py::dict run(const PyScenario& s, const std::filesystem::path& out, int threads,
     result = run_scenario(s.scenario, out, log, options);
   }
   if (echo) py::print(log.str(), py::arg("end") = "");
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
   py::list stages;
   for (const StageReport& r : result.stages) {
     py::dict d = measurement_dict(r.outcome.last);
@@ -225,20 +261,20 @@ PYBIND11_MODULE(creepdem, m) {
              return PySystem{std::move(system), reference};
            }),
            py::arg("scenario"))
-      .def_property_readonly("size", [](const PySystem& s) { return s.system.particles.size(); })
-      .def_property_readonly("time", [](const PySystem& s) { return s.system.time; }, "s")
-      .def_property_readonly("time_step", [](const PySystem& s) { return s.system.time_step; }, "s")
-      .def_property_readonly("step_count", [](const PySystem& s) { return s.system.step_count; })
-      .def_property_readonly("positions", [](const PySystem& s) { return rows_of_three(s.system.particles.position); },
+      .def_property_readonly("size", [](const PySystem& s) { refuse_if_busy(s); return s.system.particles.size(); })
+      .def_property_readonly("time", [](const PySystem& s) { refuse_if_busy(s); return s.system.time; }, "s")
+      .def_property_readonly("time_step", [](const PySystem& s) { refuse_if_busy(s); return s.system.time_step; }, "s")
+      .def_property_readonly("step_count", [](const PySystem& s) { refuse_if_busy(s); return s.system.step_count; })
+      .def_property_readonly("positions", [](const PySystem& s) { refuse_if_busy(s); return rows_of_three(s.system.particles.position); },
                              "(n, 3) sphere centres, m")
-      .def_property_readonly("velocities", [](const PySystem& s) { return rows_of_three(s.system.particles.velocity); },
+      .def_property_readonly("velocities", [](const PySystem& s) { refuse_if_busy(s); return rows_of_three(s.system.particles.velocity); },
                              "(n, 3), m/s")
       .def_property_readonly("angular_velocities",
-                             [](const PySystem& s) { return rows_of_three(s.system.particles.angular_velocity); },
+                             [](const PySystem& s) { refuse_if_busy(s); return rows_of_three(s.system.particles.angular_velocity); },
                              "(n, 3), rad/s")
-      .def_property_readonly("forces", [](const PySystem& s) { return rows_of_three(s.system.particles.force); },
+      .def_property_readonly("forces", [](const PySystem& s) { refuse_if_busy(s); return rows_of_three(s.system.particles.force); },
                              "(n, 3) sum of contact forces of the last step, N")
-      .def_property_readonly("radii", [](const PySystem& s) { return array_of(s.system.particles.radius); }, "m")
+      .def_property_readonly("radii", [](const PySystem& s) { refuse_if_busy(s); return array_of(s.system.particles.radius); }, "m")
       .def_property_readonly("box",
                              [](const PySystem& s) {
                                return py::make_tuple(triple(s.system.walls.box.lower), triple(s.system.walls.box.upper));
@@ -247,7 +283,9 @@ PYBIND11_MODULE(creepdem, m) {
       .def(
           "set_wall_inward_speed",
           [](PySystem& s, int axis, double speed) {
+            refuse_if_busy(s);
             if (axis < 0 || axis > 2) throw py::value_error("axis must be 0 (x), 1 (y) or 2 (z)");
+            if (!std::isfinite(speed)) throw py::value_error("speed must be a finite number (m/s)");
             s.system.walls.set_inward_speed(axis, speed);
           },
           py::arg("axis"), py::arg("speed"), "Both walls of an axis move towards each other at `speed` (m/s; < 0: apart).")
@@ -255,6 +293,7 @@ PYBIND11_MODULE(creepdem, m) {
           "step",
           [](PySystem& s, long steps) {
             if (steps < 0) throw py::value_error("steps must be >= 0");
+            const Stepping one_thread(s);
             py::gil_scoped_release free_python;
             for (long k = 0; k < steps; ++k) s.system.step();
           },
@@ -262,22 +301,26 @@ PYBIND11_MODULE(creepdem, m) {
       .def(
           "measure",
           [](const PySystem& s) {
+            refuse_if_busy(s);
             refuse_if_ahead(s.system);
             return measurement_dict(measure(s.system, s.reference));
           },
           "Stresses, strains (from the state the system was built in), packing, contacts and energies.")
       .def(
-          "contacts", [](const PySystem& s) { return contacts(s.system); },
+          "contacts", [](const PySystem& s) { refuse_if_busy(s); return contacts(s.system); },
           "The touching sphere pairs: sphere_i, sphere_j, normal and shear force, sliding speed, accumulated slip.")
       .def(
           "write_snapshot",
           [](const PySystem& s, const std::filesystem::path& folder, long index) {
+            refuse_if_busy(s);
+            if (index < 0) throw py::value_error("index must be >= 0");
             io::write_snapshot(folder, index, s.system);
           },
           py::arg("folder"), py::arg("index"), "ParaView snapshot files spheres/contacts/walls_NNNNNN.vtp.")
       .def(
           "write_sphere_file",
           [](const PySystem& s, const std::filesystem::path& file) {
+            refuse_if_busy(s);
             io::write_sphere_file(file, s.system.particles, s.system.walls.box);
           },
           py::arg("file"), "A sphere file (final_state.csv format) a scenario can load with sample.source = 'file'.");

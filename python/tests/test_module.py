@@ -83,3 +83,53 @@ def test_system_holds_the_sample_and_steps_on_its_clock(tmp_path):
     again = creepdem.System(creepdem.Scenario.from_text(
         f'[sample]\nsource = "file"\nfile = "{tmp_path / "state.csv"}"\nnumbering = "file"\n[[stage]]\nmax_duration = 0.001\n'))
     assert np.array_equal(again.positions, system.positions)
+
+
+def _long_hold(packing):
+    """The small packing held between fixed walls for 0.2 s: about 460,000 steps, seconds of work."""
+    return creepdem.Scenario.from_text(
+        f'[sample]\nsource = "file"\nfile = "{packing}"\n[output]\nprogress = "never"\n'
+        '[[stage]]\nname = "hold"\naxial_control = "fixed"\nlateral_control = "fixed"\nmax_duration = 0.2\n')
+
+
+def test_a_system_stepped_by_one_thread_refuses_the_others():
+    import threading
+    system = creepdem.System(_long_hold(ROOT / "examples" / "small_packing.csv"))
+    worker = threading.Thread(target=system.step, args=(300000,))
+    worker.start()
+    refused = []
+    while worker.is_alive() and not refused:
+        try:
+            system.step(1)
+        except RuntimeError as e:
+            refused.append(str(e))
+    worker.join()
+    assert refused and "another thread" in refused[0]
+    system.step(1)  # free again once the other thread is done
+    assert system.step_count == 300001
+
+
+def test_values_the_command_line_refuses_are_refused(tmp_path):
+    scenario = _long_hold(ROOT / "examples" / "small_packing.csv")
+    with pytest.raises(ValueError, match="threads"):
+        creepdem.run(scenario, tmp_path / "a", threads=0)
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match="stop_after_seconds"):
+            creepdem.run(scenario, tmp_path / "b", stop_after_seconds=bad)
+    system = creepdem.System(scenario)
+    with pytest.raises(ValueError, match="finite"):
+        system.set_wall_inward_speed(2, float("nan"))
+    with pytest.raises(ValueError, match="index"):
+        system.write_snapshot(tmp_path / "snapshots", -1)
+
+
+def test_ctrl_c_stops_a_run_at_a_checkpoint(tmp_path):
+    import _thread
+    import threading
+    scenario = _long_hold(ROOT / "examples" / "small_packing.csv")
+    threading.Timer(0.5, _thread.interrupt_main).start()
+    with pytest.raises(KeyboardInterrupt):
+        creepdem.run(scenario, tmp_path / "run")
+    assert (tmp_path / "run" / "checkpoint.bin").exists()
+    resumed = creepdem.run(scenario, tmp_path / "run", resume=True)
+    assert resumed["finished"] and resumed["stages"][0]["end"] == "duration_elapsed"

@@ -460,6 +460,13 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
+  // Asked once per check; once true it stays true (the stop it asked for is under way).
+  bool stopping = false;
+  const auto stop_now = [&] {
+    stopping = stopping || (options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds) ||
+               (options.stop_requested && options.stop_requested());
+    return stopping;
+  };
   for (std::size_t k = options.resume ? saved.stage : 0; k < scenario.stages.size(); ++k) {
     const StageSettings stage = StageSettings::from(scenario.stages[k]);
     const StageProgress* resume_from = options.resume && k == saved.stage ? &saved.within_stage : nullptr;
@@ -485,7 +492,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     // A stop after a wall time is a checkpoint due then, whatever the intervals.
     checkpoints.due_by_time = [&] {
       return (checkpoint_seconds > 0.0 && seconds_since(last_checkpoint) >= checkpoint_seconds) ||
-             (options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);
+             stop_now();
     };
     checkpoints.save = [&](const StageProgress& now) {
       write_checkpoint(checkpoint_path(output_directory),
@@ -493,7 +500,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
                         rates.flushed_size(), timeseries.checksum(), rates.checksum(), log.text(), snapshot_times},
                        system);
       last_checkpoint = std::chrono::steady_clock::now();
-      return !(options.stop_after_seconds && seconds_since(run_started) >= *options.stop_after_seconds);
+      return !stop_now();
     };
     const auto started = std::chrono::steady_clock::now();
     const std::vector<BlockPhaseSeconds> phases_before = system.pair_scratch.phase_seconds;

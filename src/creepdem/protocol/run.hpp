@@ -1,6 +1,7 @@
 #pragma once
 // A whole scenario: build or load the sample, run its stages, write the run folder.
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <vector>
@@ -25,6 +26,9 @@ struct RunOptions {
   // Wall seconds after which the run stops at its next stop check (every 100 steps), writing a
   // checkpoint there, to be resumed later (batch queues).
   std::optional<double> stop_after_seconds;
+  // Asked at each stop check (every 100 steps): true stops the run there with a checkpoint, as
+  // stop_after_seconds does (an interrupt from Python, say).
+  std::function<bool()> stop_requested;
 };
 
 struct RunResult {
