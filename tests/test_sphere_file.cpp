@@ -94,6 +94,9 @@ TEST(SphereFile, PackingsTheContactsCannotHoldAreRefused) {
   // 1.8 mm apart: 20 % of the radius, spheres through one another.
   const std::string through = loaded(box + "0 0 0 0.001\n0.0018 0 0 0.001\n");
   EXPECT_NE(through.find("overlap by 0.0002 m, 0.2 of the smaller radius"), std::string::npos) << through;
+  // Two 1 mm spheres (8.4e-9 m^3) in a 1.9 mm cube (6.9e-9 m^3), each centre inside it.
+  const std::string full = loaded("# box -0.0003 0.0016 -0.0003 0.0016 -0.0003 0.0016\n0 0 0 0.001\n0.0013 0.0013 0.0013 0.001\n");
+  EXPECT_NE(full.find("outside (0, 1)"), std::string::npos) << full;
   const std::string outside = loaded(box + "0 0 0 0.001\n0.007 0 0 0.001\n");
   EXPECT_NE(outside.find("lies outside the box given by its '# box' line"), std::string::npos) << outside;
 }

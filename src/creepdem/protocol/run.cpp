@@ -119,6 +119,11 @@ void check_packing(const System& system, const std::filesystem::path& file) {
             "{}: the sphere at ({:.6g}, {:.6g}, {:.6g}) m lies outside the box given by its '# box' line "
             "([{:.6g}, {:.6g}] along {}); correct the box or the sphere",
             file.string(), p.position[i].x, p.position[i].y, p.position[i].z, box.lower[a], box.upper[a], "xyz"[a]));
+  const double porosity = 1.0 - p.solid_volume() / box.volume();
+  if (!(porosity > 0.0 && porosity < 1.0))
+    throw io::ScenarioError(fmt::format("{}: the spheres fill {:.4g} of the box's volume (porosity {:.4g}, outside "
+                                        "(0, 1)); correct the '# box' line or the radii",
+                                        file.string(), 1.0 - porosity, porosity));
   const auto& first = system.neighbours.first();
   const auto& partner = system.neighbours.partner();
   for (std::size_t k = 0; k < partner.size(); ++k) {
