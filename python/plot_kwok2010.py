@@ -302,7 +302,7 @@ def series(runs, stage_name, qmax, triaxial):
         rows = tri.series["stage"] == tri.stage_index("triaxial")
         reference = (tri.series["axial_strain"][rows], tri.series["volumetric_strain"][rows])
     print("run,q_over_qmax,end,physical_duration_s,creep_strain,m,axial_strain_at_end,dilatancy_rate_at_end,"
-          "ev_minus_triaxial_at_end,steps")
+          "ev_minus_triaxial_at_end,steps,onset_time_s,axial_strain_at_onset,dilatancy_rate_at_onset")
     for run in runs:
         index = run.stage_index(stage_name)
         row = run.stages[index]
@@ -320,9 +320,26 @@ def series(runs, stage_name, qmax, triaxial):
         off = float("nan")
         if reference is not None and reference[0][0] <= e1[-1] <= reference[0][-1]:
             off = ev[-1] - float(np.interp(e1[-1], *reference))
+        onset = tertiary_onset(run, rows, t, rate) if failed else (float("nan"),) * 3
         print(f"{run.name},{stress_ratio(run, stage_name, qmax):.4f},{row['end']},{float(row['physical_duration_s']):.6g},"
               f"{e1[-1] - e1[0]:.6g},{decelerating_slope(t, rate, failed):.4f},{e1[-1]:.6g},{dilatancy:.4g},{off:.4g},"
-              f"{row['steps']}")
+              f"{row['steps']},{onset[0]:.6g},{onset[1]:.6g},{onset[2]:.4g}")
+
+
+def tertiary_onset(run, rows, t, rate):
+    """Where a failed creep stage's rate was lowest (the end of decelerating creep, the onset of
+    failure): its physical time, the axial strain there and the dilatancy rate -dev/de1 over
+    the rows around it (a tenth of the stage's strain)."""
+    lowest = int(np.argmin(rate))
+    onset_time = float(t[lowest])
+    elapsed = run.series["physical_time_s"][rows] - run.series["physical_time_s"][rows][0]
+    e1 = run.series["axial_strain"][rows]
+    ev = run.series["volumetric_strain"][rows]
+    strain = float(np.interp(onset_time, elapsed, e1))
+    near = np.abs(e1 - strain) <= 0.05 * (e1[-1] - e1[0])
+    de1 = e1[near][-1] - e1[near][0]
+    dilatancy = -(ev[near][-1] - ev[near][0]) / de1 if de1 > 0 else float("nan")
+    return onset_time, strain, dilatancy
 
 
 def main(argv=None):

@@ -114,3 +114,21 @@ def test_series_table_reads_each_creep_stage(small_run, capsys):
     creep = run.series["axial_strain"][run.rows(2)]
     assert abs(float(values["creep_strain"]) - (creep[-1] - creep[0])) < 1e-9
     assert float(values["m"]) < 0
+
+
+def test_tertiary_onset_is_where_the_rate_is_lowest():
+    """A creep curve e1 = 0.01 + 1e-3 ((t - 1)^3 + t) (rate 3(t-1)^2 + 1, lowest at t = 1) with
+    ev = -0.5 (e1 - 0.01): the onset at t = 1, e1 = 0.011, dilatancy rate 0.5."""
+    class Fake:
+        pass
+    t = np.linspace(0.0, 2.0, 2001)
+    e1 = 0.01 + 1e-3 * ((t - 1.0) ** 3 + t)
+    fake = Fake()
+    fake.series = {"physical_time_s": t + 5.0, "axial_strain": e1, "volumetric_strain": -0.5 * (e1 - 0.01)}
+    rows = np.ones_like(t, dtype=bool)
+    windows = np.linspace(0.05, 1.95, 39)
+    rate = 1e-3 * (3.0 * (windows - 1.0) ** 2 + 1.0)
+    onset_time, strain, dilatancy = plot_kwok2010.tertiary_onset(fake, rows, windows, rate)
+    assert onset_time == pytest.approx(1.0)
+    assert strain == pytest.approx(0.011, rel=1e-6)
+    assert dilatancy == pytest.approx(0.5, rel=1e-9)
