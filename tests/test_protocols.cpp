@@ -227,3 +227,40 @@ TEST(Protocols, RateIndependentStrengthRisesWithFrictionAndDenseSamplesDilate) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// A small sample grown, settled and compressed to 200 kPa with the given time-step fraction and
+// preparation keys; the stage's outcome.
+StageOutcome prepared(double time_step_safety, const std::string& preparation) {
+  const std::string text = "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = 7\n" + preparation +
+                           "\n[integration]\ntime_step_safety = " + std::to_string(time_step_safety) +
+                           "\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n"
+                           "[[stage]]\nname = \"isotropic\"\naxial_stress = 2e5\nlateral_stress = 2e5\n"
+                           "stop_at_target_stress = true\nmax_duration = 0.2\n";
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("creepdem_preparation_" + std::to_string(getpid()) + "_" + std::to_string(time_step_safety));
+  std::ostringstream log;
+  const RunResult run = run_scenario(io::parse_scenario(text, "preparation", "."), out, log);
+  std::filesystem::remove_all(out);
+  return run.stages.at(0).outcome;
+}
+
+}  // namespace
+
+// Preparation in simulated time (growth, settling, the servo's time constant) gives the same
+// sample at half the time step, to the scatter of a chaotic packing: measured 0.4548 and 0.4539
+// porosity at 200 kPa, 5.2 and 5.5 ms to get there; in steps the growth takes half as long at
+// half the step and the porosities differ by 0.0046.
+TEST(SamplePreparation, InSimulatedTimeTheSampleDoesNotDependOnTheTimeStep) {
+  const std::string in_time = "growth_time = 2.2e-3\nsettle_time = 8.8e-4\n[servo]\ntime_constant = 8.67e-7";
+  const StageOutcome coarse = prepared(0.2, in_time), fine = prepared(0.1, in_time);
+  EXPECT_EQ(coarse.end, StageEnd::target_reached);
+  EXPECT_EQ(fine.end, StageEnd::target_reached);
+  EXPECT_NEAR(coarse.last.porosity, fine.last.porosity, 0.002);
+  EXPECT_NEAR(fine.duration / coarse.duration, 1.0, 0.25);
+  EXPECT_NEAR(static_cast<double>(fine.steps) / static_cast<double>(coarse.steps), 2.0, 0.5);
+}
+
+}  // namespace creepdem

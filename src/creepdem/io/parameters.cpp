@@ -64,6 +64,11 @@ std::vector<KeySpec> make_registry() {
                "radii at placement as a fraction of the final radii"),
       integer_key("sample.growth_steps", 20000, {1, 1e9, false}, "time steps over which radii grow to full size"),
       integer_key("sample.settle_steps", 10000, {0, 1e9, false}, "time steps of rest after growth, walls fixed"),
+      real_key("sample.growth_time", "s", std::nullopt, positive,
+               "simulated time over which radii grow (instead of growth_steps: the same sample at any time step)",
+               "growth_steps time steps"),
+      real_key("sample.settle_time", "s", std::nullopt, {0.0, 1e9, false},
+               "simulated time of rest after growth (instead of settle_steps)", "settle_steps time steps"),
       real_key("sample.growth_friction_coefficient", "-", 0.0, {0.0, 10.0, false},
                "contact friction while the radii grow (0 gives a dense sample)"),
 
@@ -99,6 +104,10 @@ std::vector<KeySpec> make_registry() {
 
       // Servo-controlled walls.
       real_key("servo.gain_factor", "-", 0.5, {0.0, 1.0, true}, "fraction of the stress error a servo wall removes per step"),
+      real_key("servo.time_constant", "s", std::nullopt, positive,
+               "time in which a servo wall would remove its stress error (instead of gain_factor: the same "
+               "response at any time step)",
+               "time_step / gain_factor"),
       real_key("servo.max_wall_speed", "m/s", 0.2, positive,
                "cap on the speed of a servo wall (room for creep failure at ~10/s strain rate)"),
 

@@ -171,10 +171,14 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
                  "stress starts unloaded)\n",
                  path.string());
   } else {
-    const GenerationSettings settings = generation_from(g);
+    GenerationSettings settings = generation_from(g);
     check_memory_for(expected_sphere_count(settings));
     const auto full_radii = place_spheres(system, settings);
     set_time_step_and_skin(system, g, settings.diameter_min);
+    // Preparation in simulated time, where asked: the steps it takes at this time step.
+    const auto steps_in = [&](double time) { return static_cast<long>(std::llround(time / system.time_step)); };
+    if (const auto growth = g.optional_real("sample.growth_time")) settings.growth_steps = std::max(steps_in(*growth), 1L);
+    if (const auto settle = g.optional_real("sample.settle_time")) settings.settle_steps = steps_in(*settle);
     const auto started = std::chrono::steady_clock::now();
     grow_to_full_size(system, settings, full_radii);
     fmt::print(log, "sample: {} spheres generated (seed {}) by radius expansion in {:.1f} s\n",
@@ -434,7 +438,8 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
   }
   if (!stale_lock.empty()) log.write(stale_lock);
 
-  ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed")};
+  ServoSettings servo{g.real("servo.gain_factor"), g.real("servo.max_wall_speed"),
+                      g.optional_real("servo.time_constant").value_or(0.0)};
   StrainReference reference = options.resume ? saved.reference : StrainReference::of(system.walls.box);
   io::Progress progress(g.text("output.progress"));
   // A resumed run goes on with the partial files the stopped one left, cut back to its checkpoint.

@@ -11,7 +11,8 @@ double servo_inward_speed(const Walls& walls, int axis, double target_stress, co
       0.5 * (walls.loads.stiffness[wall_index(axis, 0)] + walls.loads.stiffness[wall_index(axis, 1)]);
   double speed;
   if (pair_stiffness > 0.0) {
-    speed = servo.gain_factor * walls.box.face_area(axis) * error / (pair_stiffness * time_step);
+    const double gain = servo.time_constant > 0.0 ? std::min(time_step / servo.time_constant, 1.0) : servo.gain_factor;
+    speed = gain * walls.box.face_area(axis) * error / (pair_stiffness * time_step);
   } else {
     // No contact yet: close in (or open out) at the cap until contacts form.
     speed = error > 0.0 ? servo.max_speed : (error < 0.0 ? -servo.max_speed : 0.0);

@@ -19,6 +19,7 @@ struct AxisControl {
 struct ServoSettings {
   double gain_factor = 0.5;   // alpha_servo: fraction of the stress error removed per step
   double max_speed = 0.2;     // m/s, cap on a servo wall's speed
+  double time_constant = 0.0;  // s; > 0: the gain is time_step / time_constant (at most 1) instead
 };
 
 // PFC-style servo: v = G (sigma_target - sigma), G = alpha A / (K dt), K the wall pair's mean
