@@ -80,12 +80,19 @@ def fig5(runs, args):
     return fig
 
 
+def label_of(run):
+    """A creep run's legend: its stress level (stage.stop_mobilisation) where it has one."""
+    stages = tomllib.loads((run.folder / "config.toml").read_text()).get("stage", [])
+    level = next((s["stop_mobilisation"] for s in stages if "stop_mobilisation" in s), None)
+    return f"q/qmax = {level:g} ({run.name})" if level is not None else run.name
+
+
 def fig6(runs, args):
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
     for run in runs:
         mask, _, _ = from_triaxial(run)
         e1 = 100 * run.series["axial_strain"][mask]
-        top.plot(e1, run.series["q_Pa"][mask] / args.qmax, label=run.name)
+        top.plot(e1, run.series["q_Pa"][mask] / args.qmax, label=label_of(run))
         bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
     top.set_ylabel("q / qmax")
     top.legend(fontsize=8)
@@ -116,7 +123,7 @@ def fig7(runs, args):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for run in runs:
         t, rate = rate_history(run)
-        ax.loglog(t, rate * PER_S_TO_PERCENT_PER_MIN, ".-", ms=3, label=run.name)
+        ax.loglog(t, rate * PER_S_TO_PERCENT_PER_MIN, ".-", ms=3, label=label_of(run))
     ax.set_xlabel("time since start of triaxial compression, s")
     ax.set_ylabel("axial strain rate, %/min")
     ax.legend(fontsize=8)
@@ -130,7 +137,7 @@ def fig8(runs, args):
         mask, time, _ = from_triaxial(run)
         e1 = run.series["axial_strain"][mask]
         keep = (time > 0) & (e1 > 0)
-        ax.loglog(time[keep], 100 * e1[keep], label=run.name)
+        ax.loglog(time[keep], 100 * e1[keep], label=label_of(run))
     ax.set_xlabel("time since start of triaxial compression, s")
     ax.set_ylabel("axial strain, %")
     ax.legend(fontsize=8)
