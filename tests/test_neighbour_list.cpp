@@ -56,7 +56,10 @@ TEST_P(NeighbourListTest, SameContactsAsBruteForceAcrossRebuilds) {
   int rebuilds = 0;
   for (int step = 0; step < 300; ++step) {
     for (auto& x : p.position) x += Vec3{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} * 1e-5;
-    rebuilds += list.update(p) ? 1 : 0;
+    if (list.needs_rebuild(p)) {
+      list.build(p);
+      ++rebuilds;
+    }
     ASSERT_EQ(listed_contacts(list, p), brute_force_contacts(p)) << "step " << step;
     ASSERT_EQ(first_mismatch(list, p.size()), -1) << "step " << step;
   }

@@ -13,7 +13,7 @@ namespace creepdem {
 
 std::size_t NeighbourList::memory_bytes() const {
   return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(first_) + capacity_bytes(state_) +
-         capacity_bytes(column_start_) + capacity_bytes(column_pair_) + capacity_bytes(reference_position_) +
+         capacity_bytes(reference_position_) +
          capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
          capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) +
          capacity_bytes(new_state_);
@@ -35,16 +35,6 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
 void NeighbourList::build_first(std::size_t n) {
   first_.resize(partner_.size());
   for (std::uint32_t i = 0; i < n; ++i) std::fill(first_.begin() + row_start_[i], first_.begin() + row_start_[i + 1], i);
-}
-
-void NeighbourList::build_columns(std::size_t n) {
-  // Counting sort of pairs by partner; pairs are visited in ascending k, so columns are sorted.
-  column_start_.assign(n + 1, 0);
-  for (std::uint32_t j : partner_) ++column_start_[j + 1];
-  for (std::size_t j = 0; j < n; ++j) column_start_[j + 1] += column_start_[j];
-  column_pair_.resize(partner_.size());
-  std::vector<std::uint32_t> fill(column_start_.begin(), column_start_.end() - 1);
-  for (std::uint32_t k = 0; k < partner_.size(); ++k) column_pair_[fill[partner_[k]]++] = k;
 }
 
 namespace {
@@ -153,7 +143,6 @@ void NeighbourList::build(const Particles& particles) {
   // The old history (48 bytes a pair) is not kept between builds: it would be a fifth of the
   // memory per sphere. Allocating it at the next build costs little beside the build.
   std::vector<ContactState>().swap(new_state_);
-  build_columns(n);
   build_first(n);
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;

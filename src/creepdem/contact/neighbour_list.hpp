@@ -44,12 +44,6 @@ class NeighbourList {
   // Rebuilds the list from a cell grid in O(N) and carries each surviving pair's history over.
   void build(const Particles& particles);
 
-  // Rebuilds only when needed; returns true when it rebuilt.
-  bool update(const Particles& particles) {
-    if (!needs_rebuild(particles)) return false;
-    build(particles);
-    return true;
-  }
 
   std::size_t pair_count() const { return partner_.size(); }
   std::size_t memory_bytes() const;
@@ -61,15 +55,10 @@ class NeighbourList {
   // Pair k's first sphere, the row it is in: the pair loop runs over pairs without nesting a
   // loop over each row's few pairs, whose ends the branch predictor cannot foresee.
   const std::vector<std::uint32_t>& first() const { return first_; }
-  // Column j: the pairs k (ascending) in which sphere j is the partner, at
-  // column_pair[column_start[j] .. column_start[j+1]). Lets each sphere gather its forces.
-  const std::vector<std::uint32_t>& column_start() const { return column_start_; }
-  const std::vector<std::uint32_t>& column_pair() const { return column_pair_; }
   std::vector<ContactState>& state() { return state_; }
   const std::vector<ContactState>& state() const { return state_; }
 
  private:
-  void build_columns(std::size_t sphere_count);
   void build_first(std::size_t sphere_count);
 
   double skin_;
@@ -78,7 +67,6 @@ class NeighbourList {
   std::vector<std::uint32_t> partner_;
   std::vector<std::uint32_t> first_;
   std::vector<ContactState> state_;
-  std::vector<std::uint32_t> column_start_, column_pair_;
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
   // Scratch reused between builds.
