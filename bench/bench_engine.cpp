@@ -174,7 +174,7 @@ BENCHMARK(BM_Growth)
 // holds for the packing tiled n x n x n (`System::memory_bytes`, lists built, not settled),
 // once a "step". It is the least memory traffic a step can cause when every sphere and contact
 // changes every step; the pass's cost a sphere at each size, beside BM_Growth's, shows which
-// part of the growth the memory hierarchy alone would cause (docs/performance.md, session 19).
+// part of the growth the memory hierarchy alone would cause (docs/performance.md).
 void BM_StateStream(benchmark::State& state) {
   const System s = tiled_sample(dense_packing(), static_cast<int>(state.range(0)), 2650.0,
                                 paper_generation().diameter_max);
@@ -265,8 +265,8 @@ std::vector<int> two_cpus() {
 // How long a cache line takes to go from cpus[0] to cpus[1] and back (ns): a counter handed
 // back and forth between two threads pinned there, `exchanges` times after 100 to start. The
 // two threads' speed follows it, as the VM places its two vCPUs nearer or farther apart from
-// minute to minute (session 18: round trips of 186-192 ns while two threads read 1.84-1.86 of
-// one, 436-498 ns in phases where they read 1.3-1.5).
+// minute to minute (round trips of 186-192 ns while two threads read 1.84-1.86 of one, 436-498
+// ns in phases where they read 1.3-1.5).
 double line_round_trip_ns(const std::vector<int>& cpus, long exchanges) {
   constexpr long warm_up = 100;
   alignas(64) std::atomic<long> turn{0};
@@ -349,8 +349,8 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
   // Both copies at once, copy k on CPU k: each one's time a step. First the team's idle thread
   // is let fall asleep: after a parallel region it spins for a while (libgomp's GOMP_SPINCOUNT,
   // by default milliseconds), and spinning beside the copies it slowed the one on the first CPU
-  // by 30-40% (session 16: 233-279 us a step against 168-212 alone; with GOMP_SPINCOUNT=10000,
-  // 170-223 against 165-221), which made the ceiling read 1.7 where it was 2.0.
+  // by 30-40% (233-279 us a step against 168-212 alone; with GOMP_SPINCOUNT=10000, 170-223
+  // against 165-221), which made the ceiling read 1.7 where it was 2.0.
   const auto copies_at_once = [&](long steps) {
     std::this_thread::sleep_for(team_falls_asleep);
     std::array<double, 2> step{};

@@ -64,24 +64,18 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* fi
 
 // A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
 // the pair loop asks for the partner's data of the pair this many listed pairs ahead (~260
-// spheres). At 218,944 spheres, one thread, one run at a time (session 14, three rounds): 512
-// ahead 1.05x 128, 1024 ahead 1.07x, 2048 ahead 1.05x; at 27,368 spheres 1024 and 128 read alike.
+// spheres): at large sizes 1024 ahead beat 128, 512 and 2048 (docs/performance.md).
 constexpr std::uint32_t partner_prefetch_distance = 1024;
 // The histories are read in list order, so they need less lead; fetched 1024 pairs (48 KB,
-// the L1's size) ahead they would leave it before use. 128 ahead: 1.03x at 218,944 spheres
-// (median of 10 pairs, one run at a time, 7 faster).
+// the L1's size) ahead they would leave it before use (docs/performance.md).
 constexpr std::uint32_t history_prefetch_distance = 128;
 // Below this many spheres their data and histories stay near the 1 MB L2, and fetching ahead
-// costs more than it saves (session 14, one thread, one run at a time: 0.96x at 3421 spheres,
-// ~1 MB, median of 6 pairs; 1.05x at 27,368, ~8 MB, median of 18, 13 of them faster; 1.27x at
-// 218,944 in session 5).
+// costs more than it saves (docs/performance.md).
 constexpr std::size_t prefetch_from_spheres = 16384;
 // The cross pairs' histories are fetched this many cross pairs ahead, at any size: they lie among
 // the other thread's rows, whose histories it has just written, and a line comes over from its
-// core in ~95-225 ns. At 3421 spheres on two threads, in a phase with the cores far apart, the
-// cross pairs took 8.4-8.9 us a step with the fetches against 16-31 without (session 18; with
-// the cores near, both read 8-9 us). Their row spheres are read from the copies
-// (PairContributions::ghost_*), in order.
+// core in ~95-225 ns, which fetching ahead hides (docs/performance.md). Their row
+// spheres are read from the copies (PairContributions::ghost_*), in order.
 constexpr std::uint32_t cross_prefetch_distance = 16;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of

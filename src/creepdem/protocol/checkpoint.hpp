@@ -1,6 +1,6 @@
 #pragma once
 // A run's checkpoint: everything needed to go on with a scenario from one of its stages'
-// checks as if it had never stopped (the brief's "a resumed run equals an uninterrupted one").
+// checks as if it had never stopped: a resumed run equals an uninterrupted one, bit for bit.
 // One binary file, written whole or not at all, for the machine that wrote it.
 #include <filesystem>
 #include <optional>
