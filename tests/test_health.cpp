@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/health.hpp"
@@ -257,4 +258,25 @@ TEST(Health, NaNStressIsNeverATargetReached) {
   EXPECT_FALSE(stress_target_reached(m, stage));
   m.wall_stress.x = 1e5;
   EXPECT_TRUE(stress_target_reached(m, stage));
+}
+
+TEST(Health, StageWhoseLimitHeldAtItsStartSaysSo) {
+  // A squeeze to 0.1 % axial strain, then a stage to 0.05 %: it ends at its first check.
+  const io::Scenario scenario = io::parse_scenario(
+      std::string("[sample]\nsource = \"file\"\nfile = \"") + CREEPDEM_SOURCE_DIR +
+          "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n"
+          "[[stage]]\nname = \"squeeze\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+          "stop_axial_strain = 0.001\nmax_duration = 0.01\n"
+          "[[stage]]\nname = \"again\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+          "stop_axial_strain = 0.0005\nmax_duration = 0.01\n",
+      "test", ".");
+  const auto out = std::filesystem::temp_directory_path() / ("creepdem_health_at_once_" + std::to_string(getpid()));
+  std::ostringstream log;
+  const RunResult run = run_scenario(scenario, out, log);
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(run.stages.at(1).outcome.steps, 100);
+  EXPECT_NE(log.str().find("warning: stage 1 'again' ended at once: stage.stop_axial_strain = 0.0005 was already passed"),
+            std::string::npos)
+      << log.str();
+  EXPECT_EQ(log.str().find("stage 0 'squeeze' ended at once"), std::string::npos);
 }

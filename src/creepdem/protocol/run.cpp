@@ -385,6 +385,24 @@ void check_runnable(const io::Scenario& scenario, double time_step) {
   }
 }
 
+// A stage whose strain or deviator limit already held at its start ends at its first check,
+// which is seldom what was meant (a limit counted from another reference, a sign): said so.
+std::string met_at_once_warning(std::size_t k, const StageSettings& stage, const StageOutcome& outcome) {
+  const Measurement& first = outcome.first;
+  const bool extension = stage.stop_axial_strain && *stage.stop_axial_strain < 0.0;
+  if (outcome.end == StageEnd::strain_reached && stage.stop_axial_strain &&
+      (extension ? first.axial_strain <= *stage.stop_axial_strain : first.axial_strain >= *stage.stop_axial_strain))
+    return fmt::format("warning: stage {} '{}' ended at once: stage.stop_axial_strain = {} was already passed at its "
+                       "start (axial strain {:.6g}; strains count from the run's start unless stage.zero_strain)\n",
+                       k, stage.name, *stage.stop_axial_strain, first.axial_strain);
+  if (outcome.end == StageEnd::deviator_reached && stage.stop_deviator_stress &&
+      first.deviator_stress >= *stage.stop_deviator_stress)
+    return fmt::format("warning: stage {} '{}' ended at once: its deviator stress limit {:.6g} Pa was already "
+                       "passed at its start (q = {:.6g} Pa)\n",
+                       k, stage.name, *stage.stop_deviator_stress, first.deviator_stress);
+  return "";
+}
+
 // A fresh run's folder holds its own outputs only: what an earlier run left (a final state
 // this run may not write, an unfinished run's checkpoint and partial files, snapshots) goes.
 void remove_earlier_outputs(const std::filesystem::path& output_directory, RunLog& log) {
@@ -570,6 +588,7 @@ RunResult run_scenario(const io::Scenario& scenario, const std::filesystem::path
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const long steps_timed = outcome.steps - (resume_from ? resume_from->step : 0);
     log.write(stage_summary(k, stage, outcome, wall, steps_timed, system.particles.size()));
+    log.write(met_at_once_warning(k, stage, outcome));
     if (stage.rate_time_scale != 1.0 || stage.acceleration.automatic) log.write(accelerated_stage_summary(k, stage, outcome));
     log.write(stage_time_breakdown(k, stage, phases_before, system.pair_scratch.phase_seconds, wall));
     reports.push_back({stage.name, outcome});

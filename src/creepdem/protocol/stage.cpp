@@ -162,8 +162,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     acceleration.check(0.0, outcome.first.axial_strain, outcome.first.mean_stress);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   }
-  // A strain limit below the strain at the start is reached by extension, from above.
-  stage.stop_axial_strain_below = stage.stop_axial_strain && *stage.stop_axial_strain < outcome.first.axial_strain;
+  // A negative strain limit is one of extension, reached from above.
+  stage.stop_axial_strain_below = stage.stop_axial_strain && *stage.stop_axial_strain < 0.0;
   system.model.rate_time_scale = acceleration.scale();  // for this stage alone, resumed or not
   const auto physical_now = [&] {
     return automatic ? physical_time : stage.rate_time_scale * (system.time - start_time);

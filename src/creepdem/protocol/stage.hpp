@@ -34,7 +34,7 @@ struct StageSettings {
   double stress_tolerance = 0.005;
   double unbalanced_force_tolerance = 1e-3;
   std::optional<double> stop_axial_strain;
-  bool stop_axial_strain_below = false;  // set at the start: the limit is below the strain there
+  bool stop_axial_strain_below = false;  // set at the start: a negative limit, reached by extension
   std::optional<double> stop_deviator_stress;        // Pa, q rising to it
   std::optional<double> stop_deviator_stress_below;  // Pa, q falling to it
   bool stop_at_creep_failure = false;
