@@ -15,7 +15,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"creepdem: discrete element simulation of thermally activated creep in granular soils"};
-  app.set_version_flag("--version", std::string("creepdem ") + CREEPDEM_VERSION);
+  app.set_version_flag("--version", std::string("creepdem ") + CREEPDEM_VERSION + " (commit " + CREEPDEM_COMMIT + ")");
   bool help_keys = false;
   app.add_flag("--help-keys", help_keys, "List every scenario key with its type, unit, default, range and meaning");
   app.require_subcommand(0, 1);
