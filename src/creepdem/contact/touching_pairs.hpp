@@ -3,6 +3,7 @@
 // report (not the hot loop, which tests the overlap in lanes).
 #include <cstdint>
 
+#include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/simulation/system.hpp"
 
 namespace creepdem {
@@ -23,7 +24,7 @@ void for_each_touching_pair(const System& s, Visit&& visit) {
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = s.neighbours.partner()[k];
-      const double normal_overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
+      const double normal_overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
       if (normal_overlap <= 0.0) continue;
       const ContactState& state = s.neighbours.state()[k];
       visit(TouchingPair{i, j, laws::normal_force(s.model.normal, normal_overlap), norm(state.shear_force), state});

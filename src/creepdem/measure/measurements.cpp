@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "creepdem/geometry/sphere_pair.hpp"
+
 namespace creepdem {
 namespace {
 
@@ -30,9 +32,7 @@ void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums&
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
-      const Vec3 branch = p.position[j] - p.position[i];
-      const double distance = norm(branch);
-      const double normal_overlap = p.radius[i] + p.radius[j] - distance;
+      const auto [branch, distance, normal_overlap] = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
       if (normal_overlap <= 0.0) continue;
       const Vec3 unit_normal = branch * (1.0 / distance);
       const double normal_force = laws::normal_force(s.model.normal, normal_overlap);

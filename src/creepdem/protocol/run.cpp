@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/contact_file.hpp"
@@ -128,7 +129,7 @@ void check_packing(const System& system, const std::filesystem::path& file) {
   const auto& partner = system.neighbours.partner();
   for (std::size_t k = 0; k < partner.size(); ++k) {
     const std::uint32_t i = first[k], j = partner[k];
-    const double overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
+    const double overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
     if (overlap > max_overlap_fraction * std::min(p.radius[i], p.radius[j]))
       throw io::ScenarioError(fmt::format(
           "{}: the spheres at ({:.6g}, {:.6g}, {:.6g}) and ({:.6g}, {:.6g}, {:.6g}) m overlap by {:.3g} m, {:.3g} of "
