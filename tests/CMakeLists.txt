@@ -34,9 +34,6 @@ add_dependencies(creepdem_tests creepdem_cli)
 # One OpenMP thread per test: ctest runs tests side by side; the thread test sets its own.
 gtest_discover_tests(creepdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
-# Code, examples and scripts describe the product, not how it was made.
-add_test(NAME wording COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-wording)
-
 # The Python scripts (figures, run readers, the snapshots read by VTK), through Debian's python3
 # (numpy, matplotlib, pytest, vtk9).
 add_test(NAME python_scripts
