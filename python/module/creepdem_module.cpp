@@ -89,17 +89,17 @@ struct PySystem {
   std::shared_ptr<std::atomic<bool>> stepping = std::make_shared<std::atomic<bool>>(false);
 };
 
+constexpr const char* busy_message = "this System is being stepped by another thread: use a System per thread";
+
 void refuse_if_busy(const PySystem& s) {
-  if (s.stepping->load())
-    throw std::runtime_error("this System is being stepped by another thread: use a System per thread");
+  if (s.stepping->load()) throw std::runtime_error(busy_message);
 }
 
 // Holds a System's flag for the length of a step() (set under the GIL).
 class Stepping {
  public:
   explicit Stepping(const PySystem& s) : flag_(*s.stepping) {
-    if (flag_.exchange(true))
-      throw std::runtime_error("this System is being stepped by another thread: use a System per thread");
+    if (flag_.exchange(true)) throw std::runtime_error(busy_message);
   }
   ~Stepping() { flag_.store(false); }
   Stepping(const Stepping&) = delete;
