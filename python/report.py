@@ -194,7 +194,7 @@ def report(folder):
     log = run.folder / "run.log"
     if log.exists():
         parts.append("<h2>run.log</h2><pre>" + html.escape(log.read_text()) + "</pre>")
-    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>creepdem: {html.escape(run.name)}</title>"
+    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\"><title>creepdem: {html.escape(run.name)}</title>"
             f"<style>{STYLE}</style></head><body>\n" + "\n".join(parts) + "\n</body></html>\n")
 
 
@@ -248,7 +248,7 @@ def sweep_report(folder):
             curves.append((f"{r['folder']}: " + ", ".join(f"{k} = {r[k]}" for k in swept), run, first))
     if curves:
         parts.append("<h2>Creep</h2>" + png(sweep_creep_figure(curves)))
-    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>creepdem sweep: {html.escape(folder.name)}"
+    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\"><title>creepdem sweep: {html.escape(folder.name)}"
             f"</title><style>{STYLE}</style></head><body>\n" + "\n".join(parts) + "\n</body></html>\n")
 
 

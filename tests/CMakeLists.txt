@@ -44,3 +44,16 @@ if(CREEPDEM_BUILD_PYTHON)
 endif()
 set_tests_properties(python_scripts PROPERTIES
                      ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>;${python_module_environment}" TIMEOUT 300)
+
+# The documents: wording, sizes, links, licence (git and Debian's python3 with pytest).
+add_test(NAME documents
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/documents)
+set_tests_properties(documents PROPERTIES TIMEOUT 120 ENVIRONMENT "CREEPDEM_CLI=$<TARGET_FILE:creepdem_cli>")
+
+# The install step, into a prefix of its own (the Debian package in a clean root: scripts/check-package).
+if(CREEPDEM_BUILD_PYTHON)
+  add_test(NAME install_tree
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${PROJECT_BINARY_DIR}/install-check
+                   -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.cmake)
+  set_tests_properties(install_tree PROPERTIES TIMEOUT 120)
+endif()

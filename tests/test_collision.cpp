@@ -46,7 +46,7 @@ TEST(Collision, TwoSpheresHeadOnMatchSpringPeriodAndRestitution) {
       s, [&] { return norm(s.particles.position[1] - s.particles.position[0]) - r1 - r2; },
       [&] { return s.particles.velocity[1].x - s.particles.velocity[0].x; });
   const double expected = M_PI * std::sqrt(m_eff / s.model.normal.stiffness);
-  // The duration is resolved to one step (0.03% of it); 1% is the bound.
+  // The duration is resolved to one step (0.03% of it); 1% is the bound asked for.
   EXPECT_NEAR(result.duration / expected, 1.0, 0.01);
   EXPECT_NEAR(result.restitution, 1.0, 0.005);
   // A head-on impact carries no tangential force: no spin.

@@ -52,7 +52,7 @@ TEST(Stress, WallAndContactStressAgreeInStaticIsotropicState) {
     // Stage tolerance is 0.5% on each wall stress.
     EXPECT_NEAR(m.wall_stress[a], 1e6, 0.005 * 1e6) << "axis " << a;
     // In equilibrium the boundary and volume averages coincide; unbalanced force 1e-4 leaves
-    // far less than the 1% the issue allows.
+    // far less than the 1% allowed.
     EXPECT_NEAR(m.contact_stress[a] / m.wall_stress[a], 1.0, 0.01) << "axis " << a;
   }
 }

@@ -65,7 +65,7 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
   // The run did something: the platens moved and contacts slid.
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
-  // The speed issue's memory target, contacts and threads' workspace included: under 1 KiB a
+  // The memory target, contacts and threads' workspace included: under 1 KiB a
   // sphere (capacities of every per-sphere and per-pair array; ~770-810 bytes when written).
   const double spheres = static_cast<double>(start.particles.size());
   EXPECT_LT(static_cast<double>(one.memory_bytes()) / spheres, 1024.0);

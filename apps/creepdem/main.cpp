@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("creepdem ") + CREEPDEM_VERSION + " (commit " + CREEPDEM_COMMIT + ")");
   bool help_keys = false;
   app.add_flag("--help-keys", help_keys, "List every scenario key with its type, unit, default, range and meaning");
+  bool help_keys_markdown = false;
+  app.add_flag("--help-keys-markdown", help_keys_markdown, "The same as Markdown tables (docs/keys.md)");
   app.require_subcommand(0, 1);
 
   auto* run = app.add_subcommand("run", "Run a scenario (the built-in default if no file is given)");
@@ -58,6 +60,10 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
 
+  if (help_keys_markdown) {
+    std::cout << creepdem::io::describe_keys_markdown();
+    return 0;
+  }
   if (help_keys) {
     std::cout << creepdem::io::describe_keys();
     return 0;

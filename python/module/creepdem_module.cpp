@@ -186,6 +186,7 @@ void refuse_if_ahead(const System& s) {
 PYBIND11_MODULE(creepdem, m) {
   m.doc() = "creepdem: DEM of granular soils with thermally activated (rate-process) contact friction";
   m.attr("__version__") = CREEPDEM_VERSION;
+  m.attr("__license__") = "MIT";
   py::register_exception<io::ScenarioError>(m, "ScenarioError", PyExc_ValueError);
 
   m.def("default_scenario", [] { return std::string(io::default_scenario_text()); },

@@ -298,4 +298,41 @@ std::string describe_keys() {
   return out;
 }
 
+namespace {
+// A table cell: pipes would end the cell, newlines the row.
+std::string markdown_cell(std::string text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+}  // namespace
+
+std::string describe_keys_markdown() {
+  std::string out =
+      "# Key reference\n\n"
+      "Every scenario key with its unit, default, allowed values and meaning, as `creepdem --help-keys` prints "
+      "them (this page is `creepdem --help-keys-markdown`). Keys are written `section.name`: in a scenario, "
+      "`name = value` under `[section]`; stage keys go in each `[[stage]]` table, and a sweep sets them as "
+      "`stage.NAME.key` or `stage.N.key`. SI units; compression positive.\n";
+  std::string section;
+  for (const KeySpec& spec : key_specs()) {
+    const std::string head = spec.key.substr(0, spec.key.find('.'));
+    if (head != section) {
+      section = head;
+      out += fmt::format("\n## {}\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n",
+                         head == "stage" ? "[[stage]]" : "[" + head + "]");
+    }
+    const std::string default_text =
+        spec.default_value ? format_value(*spec.default_value) : fmt::format("({})", spec.default_note);
+    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", spec.key, markdown_cell(spec.unit),
+                       markdown_cell(default_text), markdown_cell(allowed_values(spec)),
+                       markdown_cell(spec.description));
+  }
+  return out;
+}
+
 }  // namespace creepdem::io

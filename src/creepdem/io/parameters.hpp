@@ -65,5 +65,7 @@ class ParameterSet {
 
 // Prints the registry as a table for --help-keys.
 std::string describe_keys();
+// The same as Markdown tables, one a section (docs/keys.md).
+std::string describe_keys_markdown();
 
 }  // namespace creepdem::io
