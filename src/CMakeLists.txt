@@ -46,10 +46,9 @@ function(creepdem_library name)
 # -ffp-contract=off: no fused multiply-add unless written, so the vector clones of the slider
 # batch (AVX-512 brings FMA) round exactly as the baseline build does (g++ contracts by default).
 # -falign-functions=64 -falign-loops=64: every function and loop starts a cache line, so the
-# hot loops sit the same way in the instruction cache whatever code comes before them. Without
-# it, unrelated changes (a benchmark's setup code) moved the engine benchmark by 7% (0.925x
-# side by side, same library code); with it, such a change measured 1.01x. Padding only: no
-# instruction and no result changes.
+# hot loops sit the same way in the instruction cache whatever code comes before them, so that
+# unrelated changes (a benchmark's setup code) do not move the engine benchmarks. Padding only:
+# no instruction and no result changes.
   target_compile_options(${name} PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off
                                           -falign-functions=64 -falign-loops=64)
 endfunction()
@@ -60,7 +59,7 @@ if(CREEPDEM_BUILD_PYTHON)
 endif()
 # The contact lanes read the spheres' data by index. g++ 12's generic tuning builds such reads
 # from scalar loads; these tuning switches let the AVX2 and AVX-512 clones use the gather
-# instructions instead (1.17x the whole benchmark, side by side, on this project's Intel VM).
+# instructions instead (faster on Intel, BM_Coulomb; engineering notes).
 # The same values are loaded either way, so results do not change, and the choice is made at
 # build time for every machine alike (tuning, not -march).
 include(CheckCXXCompilerFlag)

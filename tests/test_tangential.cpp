@@ -57,11 +57,13 @@ TEST(Tangential, StickThenSlipAtCoulombLimit) {
 
 TEST(Tangential, RigidRotationOfPairKeepsShearMagnitude) {
   // Rotating the contact normal must turn the stored force, not shrink or grow it.
-  Vec3 shear{0, 2.0, 0};
   const Vec3 tilted_normal{std::cos(0.1), std::sin(0.1), 0};
-  laws::rotate_into_tangent_plane(shear, tilted_normal);
+  const Vec3 shear = laws::rotated_into_tangent_plane({0, 2.0, 0}, tilted_normal);
   EXPECT_NEAR(norm(shear), 2.0, 1e-15);
   EXPECT_NEAR(dot(shear, tilted_normal), 0.0, 1e-15);
+  // No force stays none; a force along the normal has nothing left in the plane.
+  EXPECT_EQ(laws::rotated_into_tangent_plane({}, tilted_normal), Vec3{});
+  EXPECT_EQ(norm(laws::rotated_into_tangent_plane({1.0, 0, 0}, {1.0, 0, 0})), 0.0);
 }
 
 }  // namespace

@@ -8,8 +8,10 @@ import contextlib
 import functools
 import http.server
 import json
+import os
 import pathlib
 import shutil
+import signal
 import subprocess
 import tempfile
 import threading
@@ -45,13 +47,13 @@ def served(folder):
 
 class Browser:
     def __init__(self):
-        self.profile = tempfile.TemporaryDirectory(prefix="creepdem-chromium-")
+        self.profile = tempfile.mkdtemp(prefix="creepdem-chromium-")
         self.process = subprocess.Popen(
             [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-extensions",
              "--disable-background-networking", "--remote-debugging-port=0",
-             f"--user-data-dir={self.profile.name}", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        port_file = pathlib.Path(self.profile.name) / "DevToolsActivePort"
+             f"--user-data-dir={self.profile}", "about:blank"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, process_group=0)
+        port_file = pathlib.Path(self.profile) / "DevToolsActivePort"
         for _ in range(300):
             if port_file.exists() and len(port_file.read_text().split()) >= 2:
                 break
@@ -125,14 +127,24 @@ class Browser:
         return faults, images["result"].get("value", 0)
 
     def close(self):
+        # The browser and its helper processes (one process group), then its profile, which the
+        # helpers may still be writing into as they exit.
+        with contextlib.suppress(Exception):
+            self.call("Browser.close")
         with contextlib.suppress(Exception):
             self.socket.close()
-        self.process.terminate()
         try:
             self.process.wait(timeout=10)
         except subprocess.TimeoutExpired:
-            self.process.kill()
-        self.profile.cleanup()
+            pass
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(self.process.pid, signal.SIGKILL)
+        self.process.wait()
+        for _ in range(50):
+            shutil.rmtree(self.profile, ignore_errors=True)
+            if not os.path.exists(self.profile):
+                break
+            time.sleep(0.1)
 
 
 def open_pages(urls):

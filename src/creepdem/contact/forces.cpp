@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/contact/pair_test.hpp"
 #include "creepdem/integrate/integrator.hpp"
@@ -26,20 +27,13 @@ double wall_seconds() {
 #endif
 }
 
-// Velocity of the second body's contact point relative to the first's.
-inline Vec3 relative_contact_velocity(const Vec3& v_first, const Vec3& w_first, double lever_first,
-                                      const Vec3& v_second, const Vec3& w_second, double lever_second,
-                                      const Vec3& unit_normal) {
-  return v_second - v_first - cross(lever_first * w_first + lever_second * w_second, unit_normal);
-}
-
 // The elastic trial of one contact this step: history turned into the tangent plane, then the
 // spring loaded by the tangential displacement. Returns the tangential relative velocity.
 inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tangential, const Vec3& unit_normal,
                           const Vec3& relative_velocity, double time_step) {
-  const Vec3 tangential_velocity = relative_velocity - dot(relative_velocity, unit_normal) * unit_normal;
-  laws::rotate_into_tangent_plane(state.shear_force, unit_normal);
-  laws::add_elastic_increment(tangential, state.shear_force, tangential_velocity * time_step);
+  const Vec3 tangential_velocity = tangential_part(relative_velocity, unit_normal);
+  state.shear_force = laws::elastic_trial_force(
+      tangential, laws::rotated_into_tangent_plane(state.shear_force, unit_normal), tangential_velocity, time_step);
   return tangential_velocity;
 }
 
@@ -64,17 +58,17 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* fi
 
 // A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
 // the pair loop asks for the partner's data of the pair this many listed pairs ahead (~260
-// spheres): at large sizes 1024 ahead beat 128, 512 and 2048 (docs/performance.md).
+// spheres), far enough to cover a trip to memory (BM_Growth/4, engineering notes).
 constexpr std::uint32_t partner_prefetch_distance = 1024;
-// The histories are read in list order, so they need less lead; fetched 1024 pairs (48 KB,
-// the L1's size) ahead they would leave it before use (docs/performance.md).
+// The histories are read in list order, so they need less lead; fetched as far ahead as the
+// partners (48 KB, the L1's size) they would leave it before use.
 constexpr std::uint32_t history_prefetch_distance = 128;
-// Below this many spheres their data and histories stay near the 1 MB L2, and fetching ahead
-// costs more than it saves (docs/performance.md).
+// Below this many spheres their data and histories stay near the L2, and fetching ahead
+// costs more than it saves (BM_Growth).
 constexpr std::size_t prefetch_from_spheres = 16384;
 // The cross pairs' histories are fetched this many cross pairs ahead, at any size: they lie among
-// the other thread's rows, whose histories it has just written, and a line comes over from its
-// core in ~95-225 ns, which fetching ahead hides (docs/performance.md). Their row
+// the other thread's rows, whose histories it has just written, and a line's trip from its
+// core is what fetching ahead hides (BM_TwoThreadsOverOne). Their row
 // spheres are read from the copies (PairContributions::ghost_*), in order.
 constexpr std::uint32_t cross_prefetch_distance = 16;
 
@@ -126,8 +120,8 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
     const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
     const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
     // Both spheres through memory, the first too: its sums kept in registers over its row
-    // needed a branch where each row ends, which the predictor could not foresee (through
-    // memory, side by side: 1.06x Coulomb, 1.23x slider). Its row's pairs are consecutive.
+    // needed a branch where each row ends, which the predictor could not foresee (BM_Coulomb,
+    // BM_RateProcessSlider). Its row's pairs are consecutive.
     if constexpr (cross) {
       const std::uint32_t slot = out.cross_slot[k];
       out.cross_force_on_second[slot] = on_second;
@@ -200,8 +194,7 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
                                                     const Vec3& second_position, double radius_first,
                                                     double radius_second, bool counted) {
   const Vec3 branch = second_position - first_position;
-  const double touch = radius_first + radius_second;
-  const bool in_contact = !(norm_squared(branch) >= touch * touch);
+  const bool in_contact = spheres_touch(norm_squared(branch), radius_first + radius_second);
   lanes.pair[contacts] = k;
   lanes.first[contacts] = first_noted;
   lanes.second[contacts] = j;
@@ -258,8 +251,8 @@ template <bool cross, typename FrictionLaw>
 // from end_row on), which their partners' block takes: each noted (note_one_pair), full lanes
 // resolved, a full separated list cleared. Locals only in the loop, so that they stay in
 // registers. One flat loop over the pairs, each pair's row from the list's `first`: a loop over
-// each row's ~4 pairs ended at lengths the branch predictor could not foresee (flat, side by
-// side: 1.09x Coulomb, 1.10x slider). With AVX-512 the pairs go eight at a time
+// each row's ~4 pairs ended at lengths the branch predictor could not foresee (BM_Coulomb,
+// BM_RateProcessSlider). With AVX-512 the pairs go eight at a time
 // (note_contacts_by_eight), and this loop takes the last few of the block; it writes the same notes.
 template <bool fetch_ahead, typename FrictionLaw>
 inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,

@@ -63,7 +63,7 @@ struct PairContributions {
   // Per sphere of spheres_with_cross_pairs: a copy of its position, radius, velocity and spin
   // (copy_ghosts), written by the thread that has just moved it, which the cross pairs' thread
   // reads in place of the sphere's own arrays: a few contiguous lines from the other core instead
-  // of three scattered ones a sphere (a line travels between these cores in ~220 ns).
+  // of three scattered ones a sphere, each a line's trip between the cores.
   std::vector<Vec3> ghost_position, ghost_velocity, ghost_spin;
   std::vector<double> ghost_radius;
   std::vector<std::uint32_t> cross_ghost;  // per slot: its row sphere's place in the copies

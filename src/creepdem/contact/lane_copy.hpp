@@ -18,6 +18,8 @@ namespace creepdem {
 template <int size>
 struct Vec3Lanes {
   double x[size], y[size], z[size];
+
+  [[gnu::always_inline]] Vec3 at(int c) const { return {x[c], y[c], z[c]}; }
 };
 
 // out[f][c] = base[stride * index[c] + f] for c < count and f < fields (3 or 4). Picks the

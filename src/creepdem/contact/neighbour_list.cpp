@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "creepdem/contact/history_carry.hpp"
+#include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/simulation/memory.hpp"
 #include "creepdem/simulation/parallel.hpp"
 
@@ -117,7 +118,7 @@ void NeighbourList::build(const Particles& particles) {
               const std::uint32_t j = cell_members_[k];
               if (j <= i) continue;
               const double reach = ri + particles.radius[j] + skin_;
-              if (norm_squared(particles.position[j] - pi) < reach * reach) new_partner_.push_back(j);
+              if (within_reach(norm_squared(particles.position[j] - pi), reach)) new_partner_.push_back(j);
             }
           }
       // Sorted rows make the list independent of cell order and let history merge in one pass.

@@ -4,17 +4,19 @@
 // laws' lanes are. The pair loop notes each contact's pair and spheres in a lane, runs
 // `contact_kinematics`, a friction law and `contact_loads` over the lanes, then scatters.
 //
-// Each lane does exactly the IEEE operations, in the order, of the one-pair formulas (the
-// Vec3 expressions in the comments), with branches as selects that pick an unchanged value,
-// so the results are the same bits as the one-pair form's (and as before these lanes existed).
+// Each lane calls the one-contact kernels, whose branches are selects that pick an unchanged
+// value, so the lanes give the same bits as the walls and outputs that call them one by one.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
+#include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/lane_copy.hpp"
+#include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
+#include "creepdem/laws/linear_spring.hpp"
 #include "creepdem/laws/registry.hpp"
 
 namespace creepdem {
@@ -88,63 +90,44 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
 
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
-// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed. The
-// branch and radii come from the contact test, the spheres' velocities and spins and the shear
-// histories from the lanes (copy_into_lanes); the contact point's last speed is read by index,
-// which the vector clones do with a gather. Always inlined: out of line it is compiled for the
-// baseline only.
+// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed: the
+// kernels of geometry/sphere_pair.hpp, contact/contact_point.hpp and laws/linear_spring.hpp,
+// lane by lane. The branch and radii come from the contact test, the spheres' velocities and
+// spins and the shear histories from the lanes (copy_into_lanes); the contact point's last
+// speed is read by index, which the vector clones do with a gather. Always inlined: out of
+// line it is compiled for the baseline only.
 [[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const ContactState* __restrict state,
                                                       const laws::ContactModel& model, double time_step,
                                                       bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
-  const double normal_stiffness = model.normal.stiffness, tangential_stiffness = model.tangential.stiffness;
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
   static_assert(offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
   for (int c = 0; c < f.count; ++c) {
     const std::int64_t k = 6 * static_cast<std::int64_t>(p.pair[c]);
     const double radius_first = p.radius_first[c], radius_second = p.radius_second[c];
-    const double bx = p.branch_x[c], by = p.branch_y[c], bz = p.branch_z[c];  // x_second - x_first
-    // unit_normal = branch * (1 / |branch|); overlap = r1 + r2 - |branch|
-    const double distance = std::sqrt(bx * bx + by * by + bz * bz);
-    const double inverse_distance = 1.0 / distance;
-    const double nx = bx * inverse_distance, ny = by * inverse_distance, nz = bz * inverse_distance;
-    const double normal_overlap = (radius_first + radius_second) - distance;
-    // Both lever arms end at the same contact point, mid-way through the overlap.
-    const double lever_first = radius_first - 0.5 * normal_overlap;
-    const double lever_second = radius_second - 0.5 * normal_overlap;
-    // relative = (v2 - v1) - (l1 w1 + l2 w2) x n
-    const double ax = p.first_spin.x[c] * lever_first + p.second_spin.x[c] * lever_second;
-    const double ay = p.first_spin.y[c] * lever_first + p.second_spin.y[c] * lever_second;
-    const double az = p.first_spin.z[c] * lever_first + p.second_spin.z[c] * lever_second;
-    const double rx = (p.second_velocity.x[c] - p.first_velocity.x[c]) - (ay * nz - az * ny);
-    const double ry = (p.second_velocity.y[c] - p.first_velocity.y[c]) - (az * nx - ax * nz);
-    const double rz = (p.second_velocity.z[c] - p.first_velocity.z[c]) - (ax * ny - ay * nx);
-    // tangential = relative - (relative . n) n
-    const double along_normal = rx * nx + ry * ny + rz * nz;
-    const double tx = rx - nx * along_normal, ty = ry - ny * along_normal, tz = rz - nz * along_normal;
-    // laws::rotate_into_tangent_plane: Fs - (Fs . n) n, rescaled to |Fs| (unchanged if Fs = 0).
-    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
+    const SpherePair pair = sphere_pair_of_branch({p.branch_x[c], p.branch_y[c], p.branch_z[c]}, radius_first,
+                                                  radius_second);
+    const Vec3& n = pair.unit_normal;
+    const ContactLevers levers = contact_levers(radius_first, radius_second, pair.overlap);
+    const Vec3 relative = relative_contact_velocity(p.first_velocity.at(c), p.first_spin.at(c), levers.first,
+                                                    p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
+    const Vec3 tangential = tangential_part(relative, n);
     f.tangential_speed[c] = h[k + 5];
-    const double before = sx * sx + sy * sy + sz * sz;
-    const double shear_along_normal = sx * nx + sy * ny + sz * nz;
-    const double px = sx - nx * shear_along_normal, py = sy - ny * shear_along_normal,
-                 pz = sz - nz * shear_along_normal;
-    const double after = px * px + py * py + pz * pz;
-    const double rescale = after > 0.0 ? std::sqrt(before / after) : 1.0;
-    const bool unloaded = before == 0.0;
-    // laws::add_elastic_increment: Fs -= ks (v_t dt)
-    f.shear_x[c] = (unloaded ? sx : px * rescale) - (tx * time_step) * tangential_stiffness;
-    f.shear_y[c] = (unloaded ? sy : py * rescale) - (ty * time_step) * tangential_stiffness;
-    f.shear_z[c] = (unloaded ? sz : pz * rescale) - (tz * time_step) * tangential_stiffness;
+    const Vec3 shear = laws::elastic_trial_force(
+        model.tangential, laws::rotated_into_tangent_plane({f.shear_x[c], f.shear_y[c], f.shear_z[c]}, n),
+        tangential, time_step);
+    f.shear_x[c] = shear.x;
+    f.shear_y[c] = shear.y;
+    f.shear_z[c] = shear.z;
     // The contact test compares squares; the overlap from the root may round to 0 or below.
-    f.normal_force[c] = normal_stiffness * std::max(normal_overlap, 0.0);
-    f.current_tangential_speed[c] = tangential_speed_needed ? std::sqrt(tx * tx + ty * ty + tz * tz) : 0.0;
-    p.normal_x[c] = nx;
-    p.normal_y[c] = ny;
-    p.normal_z[c] = nz;
-    p.lever_first[c] = lever_first;
-    p.lever_second[c] = lever_second;
+    f.normal_force[c] = laws::normal_force(model.normal, std::max(pair.overlap, 0.0));
+    f.current_tangential_speed[c] = tangential_speed_needed ? norm(tangential) : 0.0;
+    p.normal_x[c] = n.x;
+    p.normal_y[c] = n.y;
+    p.normal_z[c] = n.z;
+    p.lever_first[c] = levers.first;
+    p.lever_second[c] = levers.second;
   }
 }
 
@@ -153,15 +136,16 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
 [[gnu::always_inline]] inline void contact_loads(PairLanes& p) {
   const laws::FrictionLanes& f = p.friction;
   for (int c = 0; c < f.count; ++c) {
-    const double nx = p.normal_x[c], ny = p.normal_y[c], nz = p.normal_z[c];
-    const double sx = f.shear_x[c], sy = f.shear_y[c], sz = f.shear_z[c];
-    const double fn = f.normal_force[c];
-    p.force_x[c] = nx * fn + sx;
-    p.force_y[c] = ny * fn + sy;
-    p.force_z[c] = nz * fn + sz;
-    p.moment_x[c] = ny * sz - nz * sy;
-    p.moment_y[c] = nz * sx - nx * sz;
-    p.moment_z[c] = nx * sy - ny * sx;
+    const Vec3 n{p.normal_x[c], p.normal_y[c], p.normal_z[c]};
+    const Vec3 shear{f.shear_x[c], f.shear_y[c], f.shear_z[c]};
+    const Vec3 force = contact_force(n, f.normal_force[c], shear);
+    const Vec3 moment = cross(n, shear);
+    p.force_x[c] = force.x;
+    p.force_y[c] = force.y;
+    p.force_z[c] = force.z;
+    p.moment_x[c] = moment.x;
+    p.moment_y[c] = moment.y;
+    p.moment_z[c] = moment.z;
   }
 }
 

@@ -47,8 +47,7 @@ struct FetchAhead {
 
 // Pair p + distance's partner and pair p + history_distance's history, fetched into the cache
 // (both forms of the test call it). Always inlined: as a function of its own g++ deemed it
-// free of side effects (a prefetch has none it counts) and dropped its calls; none were left
-// in the binary, and 219k spheres ran at 6.1 M particle-steps/s against 10.5 M.
+// free of side effects (a prefetch has none it counts) and dropped its calls (BM_Growth/4).
 [[gnu::always_inline]] inline void fetch_pair_ahead(const FetchAhead& ahead, const std::uint32_t* partner,
                                                     std::uint32_t p) {
   const std::uint32_t later_pair = p + ahead.distance < ahead.last_pair ? p + ahead.distance : ahead.last_pair;

@@ -63,7 +63,7 @@ bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, c
   for (std::uint32_t begin = first; begin < last; begin += closing_chunk) {
     const std::uint32_t end = std::min(begin + closing_chunk, last);
     // This step's close and the next one's open in one pass. The drift and the clearing stay
-    // loops of their own: fused into it, each ran at 0.64-0.65x the speed (BM_Coulomb).
+    // loops of their own: fused into it, the pass ran slower (BM_Coulomb).
     kick_spheres_twice(particles, begin, end, half_step, closing.damping);
     exceeded = drift_spheres(particles, begin, end, closing.time_step, *closing.next_reference) || exceeded;
     // Nothing reads these forces again: cleared now for the next step's sums, while in cache.

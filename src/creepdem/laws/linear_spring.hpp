@@ -1,6 +1,7 @@
 #pragma once
 // Linear normal and incremental linear tangential springs (Table 1 of the paper).
-// Stateless kernels over a parameter struct and a per-contact state.
+// Stateless kernels over a parameter struct, written once for the pair loop's lanes, the walls
+// and the outputs; always inlined, so that the lanes' vector clones compile them at their width.
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/contact_state.hpp"
 
@@ -11,7 +12,9 @@ struct LinearNormal {
 };
 
 // Normal contact force magnitude (N); no tension, so callers pass overlap > 0.
-inline double normal_force(const LinearNormal& law, double normal_overlap) { return law.stiffness * normal_overlap; }
+[[gnu::always_inline]] inline double normal_force(const LinearNormal& law, double normal_overlap) {
+  return law.stiffness * normal_overlap;
+}
 
 // Elastic energy stored in the normal spring (J).
 inline double normal_energy(const LinearNormal& law, double normal_overlap) {
@@ -22,20 +25,23 @@ struct LinearTangential {
   double stiffness;  // ks, N/m
 };
 
-// Turns the stored shear force into the current tangent plane, keeping its magnitude,
-// so that a rigid rotation of the pair neither creates nor destroys shear force.
-inline void rotate_into_tangent_plane(Vec3& shear_force, const Vec3& unit_normal) {
+// The stored shear force turned into the current tangent plane, keeping its magnitude, so that
+// a rigid rotation of the pair neither creates nor destroys shear force. Branch-free (selects
+// of unchanged values), so the lanes vectorise it: a zero force stays zero, one along the
+// normal loses it.
+[[gnu::always_inline]] inline Vec3 rotated_into_tangent_plane(const Vec3& shear_force, const Vec3& unit_normal) {
   const double before = norm_squared(shear_force);
-  if (before == 0.0) return;
-  shear_force -= dot(shear_force, unit_normal) * unit_normal;
-  const double after = norm_squared(shear_force);
-  if (after > 0.0) shear_force *= std::sqrt(before / after);
+  const Vec3 turned = shear_force - unit_normal * dot(shear_force, unit_normal);
+  const double after = norm_squared(turned);
+  const double rescale = after > 0.0 ? std::sqrt(before / after) : 1.0;
+  return before == 0.0 ? shear_force : turned * rescale;
 }
 
-// Elastic trial: Fs += -ks * du_s, du_s the tangential displacement of the second body
+// Elastic trial: Fs - ks du_s, du_s = v_t dt the tangential displacement of the second body
 // relative to the first over the step.
-inline void add_elastic_increment(const LinearTangential& law, Vec3& shear_force, const Vec3& tangential_displacement) {
-  shear_force -= law.stiffness * tangential_displacement;
+[[gnu::always_inline]] inline Vec3 elastic_trial_force(const LinearTangential& law, const Vec3& shear_force,
+                                                        const Vec3& tangential_velocity, double time_step) {
+  return shear_force - (tangential_velocity * time_step) * law.stiffness;
 }
 
 // Elastic energy stored in the tangential spring (J).

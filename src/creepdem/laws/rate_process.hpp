@@ -152,11 +152,15 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   return newton_slider_slip(trial, normal_force, tangential_stiffness, time_step, rate);
 }
 
+// A slider with no shear force has nothing to relax, and in no time it cannot: it stays.
+[[gnu::always_inline]] inline bool slider_idle(double trial, double time_step) {
+  return trial == 0.0 || time_step <= 0.0;
+}
+
 inline bool apply_friction(const EyringSlider& law, ContactState& state, const FrictionInput& in) {
-  const double trial_squared = norm_squared(state.shear_force);
-  if (trial_squared == 0.0 || in.time_step <= 0.0) return false;  // nothing to relax, or no time to do it in
-  const SliderSolution s =
-      solve_slider_slip(std::sqrt(trial_squared), in.normal_force, in.tangential_stiffness, in.time_step, law.rate);
+  const double trial = std::sqrt(norm_squared(state.shear_force));
+  if (slider_idle(trial, in.time_step)) return false;
+  const SliderSolution s = solve_slider_slip(trial, in.normal_force, in.tangential_stiffness, in.time_step, law.rate);
   state.shear_force *= s.force_scale;
   state.accumulated_slip += s.slip_rate * in.time_step;
   state.sliding_speed = s.slip_rate;
@@ -176,9 +180,15 @@ struct RateProcessPaper {
   double initial_friction_coefficient;  // mu of a contact that has not slid yet
 };
 
+// Paper mode's coefficient: mu(sdot) at last step's tangential speed once the contact has slid,
+// the initial coefficient before.
+[[gnu::always_inline]] inline double paper_friction_coefficient(const RateProcessPaper& law, double accumulated_slip,
+                                                                 double tangential_speed) {
+  return accumulated_slip > 0.0 ? mobilised_friction(law.rate, tangential_speed) : law.initial_friction_coefficient;
+}
+
 inline bool apply_friction(const RateProcessPaper& law, ContactState& state, const FrictionInput& in) {
-  const double mu = state.accumulated_slip > 0.0 ? mobilised_friction(law.rate, state.tangential_speed)
-                                                 : law.initial_friction_coefficient;
+  const double mu = paper_friction_coefficient(law, state.accumulated_slip, state.tangential_speed);
   state.tangential_speed = in.tangential_speed;
   return apply_friction(Coulomb{mu}, state, in);
 }
@@ -189,8 +199,7 @@ inline void apply_friction_lanes(const RateProcessPaper& law, FrictionLanes& lan
                                  double time_step) {
   double friction[contact_lanes];
   for (int c = 0; c < lanes.count; ++c)
-    friction[c] = lanes.accumulated_slip[c] > 0.0 ? mobilised_friction(law.rate, lanes.tangential_speed[c])
-                                                  : law.initial_friction_coefficient;
+    friction[c] = paper_friction_coefficient(law, lanes.accumulated_slip[c], lanes.tangential_speed[c]);
   for (int c = 0; c < lanes.count; ++c) lanes.tangential_speed[c] = lanes.current_tangential_speed[c];
   coulomb_cap_lanes(lanes, [&friction](int c) { return friction[c]; }, tangential_stiffness, time_step);
 }

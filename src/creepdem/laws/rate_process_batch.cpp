@@ -27,7 +27,7 @@ void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double 
   const int scanned = unsolved > 0 ? count : 0;
   for (int c = 0; c < scanned; ++c) {
     if (slip_rate[c] >= 0.0) continue;
-    if (trial[c] == 0.0 || time_step <= 0.0) {  // nothing to relax, or no time to do it in
+    if (slider_idle(trial[c], time_step)) {
       slip_rate[c] = 0.0;
       continue;
     }

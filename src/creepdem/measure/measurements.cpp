@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "creepdem/contact/contact_point.hpp"
 #include "creepdem/geometry/sphere_pair.hpp"
 
 namespace creepdem {
@@ -32,11 +33,12 @@ void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums&
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
-      const auto [branch, distance, normal_overlap] = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
+      const SpherePair pair = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
+      const double normal_overlap = pair.overlap;
       if (normal_overlap <= 0.0) continue;
-      const Vec3 unit_normal = branch * (1.0 / distance);
+      const Vec3& branch = pair.branch;
       const double normal_force = laws::normal_force(s.model.normal, normal_overlap);
-      const Vec3 force_on_j = normal_force * unit_normal + state[k].shear_force;
+      const Vec3 force_on_j = contact_force(pair.unit_normal, normal_force, state[k].shear_force);
       add_outer(sums.fabric_stress, branch, force_on_j);
       ++sums.sphere_contacts;
       if (state[k].sliding_speed > sliding_threshold) ++sums.sliding;
@@ -65,7 +67,7 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
         const Vec3 shear = history != nullptr ? history->shear_force : Vec3{};
         const double normal_force = laws::normal_force(s.model.wall_normal, normal_overlap);
         // The wall is the "second body": branch from the centre to the contact point on the wall plane.
-        const Vec3 force_on_wall = normal_force * unit_normal + shear;
+        const Vec3 force_on_wall = contact_force(unit_normal, normal_force, shear);
         add_outer(sums.fabric_stress, gap * unit_normal, force_on_wall);
         ++sums.wall_contacts;
         sums.force_magnitude += norm(force_on_wall);

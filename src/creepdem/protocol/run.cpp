@@ -153,8 +153,8 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     for (std::size_t i = 0; i < packing.centre.size(); ++i)
       system.particles.add_sphere(packing.centre[i], packing.radius[i], g.real("sample.density"));
     system.walls.box = packing.walls();
-    // As generated samples are: a file from another code may list its spheres in any order
-    // (in random order, one thread: 1.17x slower at 27,368 spheres, 2.4x at 218,944).
+    // As generated samples are: a file from another code may list its spheres in any order,
+    // which scatters each sphere's partners through memory (engineering notes).
     const bool renumbered = g.text("sample.numbering") == "spatial";
     if (renumbered) {
       const double largest = 2.0 * *std::max_element(packing.radius.begin(), packing.radius.end());

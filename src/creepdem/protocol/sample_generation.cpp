@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/particles/spatial_order.hpp"
 #include "creepdem/protocol/random.hpp"
 
@@ -59,7 +60,7 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
             if (it == grid.end()) continue;
             for (std::uint32_t j : it->second) {
               const double reach = reduced + particles.radius[j];
-              if (norm_squared(particles.position[j] - centre) < reach * reach) { overlaps = true; break; }
+              if (within_reach(norm_squared(particles.position[j] - centre), reach)) { overlaps = true; break; }
             }
           }
       if (overlaps) continue;

@@ -1,0 +1,172 @@
+// The pair loop's lanes against the one-contact kernels they are built from: on random contacts,
+// for every friction law, the lanes give the same bits as the kernels applied contact by
+// contact (geometry, contact-point velocity, elastic trial, friction, loads), as the walls and
+// outputs apply them.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <random>
+#include <type_traits>
+#include <vector>
+
+#include "creepdem/contact/contact_point.hpp"
+#include "creepdem/contact/pair_lanes.hpp"
+#include "creepdem/geometry/sphere_pair.hpp"
+#include "creepdem/laws/registry.hpp"
+
+namespace creepdem {
+namespace {
+
+struct RandomContact {
+  Vec3 branch, first_velocity, second_velocity, first_spin, second_spin;
+  double first_radius, second_radius;
+  ContactState state;
+};
+
+// Contacts of the Table 1 sample's kind: radii 0.75-1 mm, overlaps up to 1e-5 m, speeds of
+// shearing and of the dynamics, shear histories from none to past the friction limit, with
+// and without slip so far (paper mode's two branches).
+std::vector<RandomContact> random_contacts(int count, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  const auto vector_of = [&](double scale) { return Vec3{unit(random), unit(random), unit(random)} * scale; };
+  std::vector<RandomContact> contacts;
+  for (int c = 0; c < count; ++c) {
+    RandomContact k;
+    k.first_radius = 7.5e-4 + 2.5e-4 * fraction(random);
+    k.second_radius = 7.5e-4 + 2.5e-4 * fraction(random);
+    Vec3 direction = vector_of(1.0);
+    direction = direction * (1.0 / norm(direction));
+    const double overlap = 1e-5 * fraction(random);
+    k.branch = direction * (k.first_radius + k.second_radius - overlap);
+    k.first_velocity = vector_of(1e-3);
+    k.second_velocity = vector_of(1e-3);
+    k.first_spin = vector_of(1.0);
+    k.second_spin = vector_of(1.0);
+    const double normal_force = 1e6 * overlap;
+    const bool unloaded = c % 7 == 0;
+    k.state.shear_force = unloaded ? Vec3{} : vector_of(1.2 * normal_force);
+    k.state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-6 * fraction(random);
+    k.state.sliding_speed = 0.0;
+    k.state.tangential_speed = 1e-3 * fraction(random);
+    contacts.push_back(k);
+  }
+  return contacts;
+}
+
+struct Loads {
+  Vec3 trial;  // N, the elastic trial before friction
+  ContactState state;
+  Vec3 force, moment;
+  double normal_force;
+};
+
+// One contact by the kernels, as the walls do it.
+template <typename FrictionLaw>
+Loads one_by_one(const RandomContact& k, const laws::ContactModel& model, const FrictionLaw& law, double time_step) {
+  const SpherePair pair = sphere_pair_of_branch(k.branch, k.first_radius, k.second_radius);
+  const ContactLevers levers = contact_levers(k.first_radius, k.second_radius, pair.overlap);
+  const Vec3 relative = relative_contact_velocity(k.first_velocity, k.first_spin, levers.first, k.second_velocity,
+                                                  k.second_spin, levers.second, pair.unit_normal);
+  const Vec3 tangential = tangential_part(relative, pair.unit_normal);
+  Loads out{{}, k.state, {}, {}, laws::normal_force(model.normal, pair.overlap)};
+  out.trial = laws::elastic_trial_force(
+      model.tangential, laws::rotated_into_tangent_plane(k.state.shear_force, pair.unit_normal), tangential, time_step);
+  out.state.shear_force = out.trial;
+  laws::apply_friction(law, out.state, {out.normal_force, model.tangential.stiffness, time_step, norm(tangential)});
+  out.force = contact_force(pair.unit_normal, out.normal_force, out.state.shear_force);
+  out.moment = cross(pair.unit_normal, out.state.shear_force);
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+template <typename FrictionLaw>
+void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionLaw& law, std::uint64_t seed) {
+  constexpr double time_step = 4.33e-7;
+  const std::vector<RandomContact> contacts = random_contacts(PairLanes::size, seed);
+  std::vector<ContactState> states;
+  std::vector<Vec3> first_velocity, first_spin, second_velocity, second_spin;
+  PairLanes lanes;
+  clear_overflow(lanes);
+  for (int c = 0; c < PairLanes::size; ++c) {
+    const RandomContact& k = contacts[static_cast<std::size_t>(c)];
+    states.push_back(k.state);
+    first_velocity.push_back(k.first_velocity);
+    first_spin.push_back(k.first_spin);
+    second_velocity.push_back(k.second_velocity);
+    second_spin.push_back(k.second_spin);
+    lanes.pair[c] = lanes.first[c] = lanes.second[c] = static_cast<std::uint32_t>(c);
+    lanes.branch_x[c] = k.branch.x;
+    lanes.branch_y[c] = k.branch.y;
+    lanes.branch_z[c] = k.branch.z;
+    lanes.radius_first[c] = k.first_radius;
+    lanes.radius_second[c] = k.second_radius;
+  }
+  lanes.friction.count = PairLanes::size;
+  copy_into_lanes(lanes, first_velocity.data(), first_spin.data(), second_velocity.data(), second_spin.data(),
+                  states.data());
+  contact_kinematics(lanes, states.data(), model, time_step, true);
+  laws::apply_friction_lanes(law, lanes.friction, model.tangential.stiffness, time_step);
+  contact_loads(lanes);
+
+  int sliding = 0, newton = 0;
+  for (int c = 0; c < PairLanes::size; ++c) {
+    const Loads one = one_by_one(contacts[static_cast<std::size_t>(c)], model, law, time_step);
+    const ContactState lane = lanes.friction.state(c);
+    SCOPED_TRACE(testing::Message() << "contact " << c);
+    EXPECT_TRUE(same_bits(lanes.friction.normal_force[c], one.normal_force));
+    EXPECT_TRUE(same_bits(lane.shear_force.x, one.state.shear_force.x));
+    EXPECT_TRUE(same_bits(lane.shear_force.y, one.state.shear_force.y));
+    EXPECT_TRUE(same_bits(lane.shear_force.z, one.state.shear_force.z));
+    EXPECT_TRUE(same_bits(lane.accumulated_slip, one.state.accumulated_slip));
+    EXPECT_TRUE(same_bits(lane.sliding_speed, one.state.sliding_speed));
+    EXPECT_TRUE(same_bits(lane.tangential_speed, one.state.tangential_speed));
+    EXPECT_TRUE(same_bits(lanes.force_x[c], one.force.x));
+    EXPECT_TRUE(same_bits(lanes.force_y[c], one.force.y));
+    EXPECT_TRUE(same_bits(lanes.force_z[c], one.force.z));
+    EXPECT_TRUE(same_bits(lanes.moment_x[c], one.moment.x));
+    EXPECT_TRUE(same_bits(lanes.moment_y[c], one.moment.y));
+    EXPECT_TRUE(same_bits(lanes.moment_z[c], one.moment.z));
+    sliding += one.state.sliding_speed > 0.0 ? 1 : 0;
+    if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
+      const double spring = model.tangential.stiffness * law.rate.rate_prefactor * time_step;
+      newton += laws::slow_creep_step(norm(one.trial), one.normal_force, spring, law.rate).solved ? 0 : 1;
+    }
+  }
+  // Both sides of a cap's branch were met: some contacts slid, some did not (under the slider
+  // every loaded contact creeps).
+  EXPECT_GT(sliding, 0);
+  if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
+    // The slider's contacts met both of its solutions: the one-step one and Newton's.
+    EXPECT_TRUE(newton > 0 && newton < PairLanes::size) << newton;
+  } else {
+    EXPECT_LT(sliding, PairLanes::size);
+  }
+}
+
+laws::ContactModel table1_model() {
+  laws::ContactModel model;
+  model.rate_inputs = {293.0, 2.8e-10, 1e9, 105e3};
+  return model;
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsWithCoulomb) {
+  const laws::ContactModel model = table1_model();
+  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::Coulomb{0.5}, seed);
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsWithTheEyringSlider) {
+  const laws::ContactModel model = table1_model();
+  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::EyringSlider{model.rate_process()}, seed);
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsInPaperMode) {
+  const laws::ContactModel model = table1_model();
+  for (std::uint64_t seed : {1, 2, 3})
+    expect_lanes_match_kernels(model, laws::RateProcessPaper{model.rate_process(), 0.5}, seed);
+}
+
+}  // namespace
+}  // namespace creepdem
