@@ -2,7 +2,7 @@ set(creepdem_sources
   creepdem/particles/spatial_order.cpp
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
-  creepdem/contact/avx512_rows.cpp
+  creepdem/platform/avx512_rows.cpp
   creepdem/contact/lane_copy.cpp
   creepdem/contact/pair_test.cpp
   creepdem/contact/wall_neighbours.cpp
@@ -10,7 +10,7 @@ set(creepdem_sources
   creepdem/walls/servo.cpp
   creepdem/integrate/integrator.cpp
   creepdem/simulation/system.cpp
-  creepdem/simulation/system_state.cpp
+  creepdem/io/system_state.cpp
   creepdem/measure/measurements.cpp
   creepdem/protocol/sample_generation.cpp
   creepdem/protocol/acceleration.cpp

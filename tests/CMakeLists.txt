@@ -58,3 +58,7 @@ if(CREEPDEM_BUILD_PYTHON)
                    -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.cmake)
   set_tests_properties(install_tree PROPERTIES TIMEOUT 120)
 endif()
+
+# The library's layers point one way (Debian's python3 with pytest).
+add_test(NAME architecture
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/architecture)

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/platform/avx512_rows.hpp"
 #include "creepdem/contact/lane_copy.hpp"
 #include "creepdem/contact/pair_test.hpp"
 

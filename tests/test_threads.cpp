@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/platform/avx512_rows.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
 #include "creepdem/particles/spatial_order.hpp"

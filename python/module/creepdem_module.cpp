@@ -13,7 +13,7 @@
 #include <optional>
 #include <sstream>
 
-#include "creepdem/contact/touching_pairs.hpp"
+#include "creepdem/measure/touching_pairs.hpp"
 #include "creepdem/io/paraview.hpp"
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/io/sphere_file.hpp"

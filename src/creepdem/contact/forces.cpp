@@ -4,13 +4,13 @@
 #include <cmath>
 #include <type_traits>
 
-#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/platform/avx512_rows.hpp"
 #include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/contact/pair_test.hpp"
 #include "creepdem/integrate/integrator.hpp"
-#include "creepdem/simulation/parallel.hpp"
-#include "creepdem/simulation/vector_clones.hpp"
+#include "creepdem/platform/parallel.hpp"
+#include "creepdem/platform/vector_clones.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -1,6 +1,6 @@
 #include "creepdem/contact/lane_copy.hpp"
 
-#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/platform/avx512_rows.hpp"
 
 namespace creepdem {
 

@@ -7,8 +7,8 @@
 
 #include "creepdem/contact/history_carry.hpp"
 #include "creepdem/geometry/sphere_pair.hpp"
-#include "creepdem/simulation/memory.hpp"
-#include "creepdem/simulation/parallel.hpp"
+#include "creepdem/platform/memory.hpp"
+#include "creepdem/platform/parallel.hpp"
 
 namespace creepdem {
 

@@ -6,24 +6,10 @@
 #include <vector>
 
 #include "creepdem/laws/contact_state.hpp"
+#include "creepdem/particles/list_reference.hpp"
 #include "creepdem/particles/particles.hpp"
 
 namespace creepdem {
-
-// Where a list was built, for its rebuild rule: a sphere that has moved, or grown, by more
-// than half the skin since then may meet a sphere the list does not pair it with.
-struct ListReference {
-  const Vec3* position;  // m, per sphere
-  const double* radius;  // m, per sphere
-  double half_skin;      // m
-
-  // Two spheres can close their gap by at most the sum of their moves and growths.
-  bool broken_by(std::size_t i, const Vec3& position_now, double radius_now) const {
-    const double moved = norm(position_now - position[i]);
-    const double grown = radius_now - radius[i];
-    return moved + std::max(grown, 0.0) > half_skin;
-  }
-};
 
 class NeighbourList {
  public:

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "creepdem/contact/history_carry.hpp"
-#include "creepdem/simulation/memory.hpp"
+#include "creepdem/platform/memory.hpp"
 
 namespace creepdem {
 

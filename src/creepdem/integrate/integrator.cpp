@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "creepdem/simulation/vector_clones.hpp"
+#include "creepdem/platform/vector_clones.hpp"
 
 namespace creepdem {
 

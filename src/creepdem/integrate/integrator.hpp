@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "creepdem/contact/neighbour_list.hpp"
+#include "creepdem/particles/list_reference.hpp"
 #include "creepdem/particles/particles.hpp"
 
 namespace creepdem {

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "creepdem/contact/touching_pairs.hpp"
+#include "creepdem/measure/touching_pairs.hpp"
 #include "creepdem/io/atomic_file.hpp"
 
 namespace creepdem::io {

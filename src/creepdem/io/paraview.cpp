@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "creepdem/contact/touching_pairs.hpp"
+#include "creepdem/measure/touching_pairs.hpp"
 #include "creepdem/io/atomic_file.hpp"
 
 namespace creepdem::io {

@@ -1,8 +1,8 @@
 // The Eyring slider over lanes of contacts, compiled as vector clones
-// (simulation/vector_clones.hpp): the same bits on every CPU, more lanes where it has them.
+// (platform/vector_clones.hpp): the same bits on every CPU, more lanes where it has them.
 // tests/test_rate_process.cpp checks the lanes against the one-contact path bit for bit.
 #include "creepdem/laws/rate_process.hpp"
-#include "creepdem/simulation/vector_clones.hpp"
+#include "creepdem/platform/vector_clones.hpp"
 
 namespace creepdem::laws {
 

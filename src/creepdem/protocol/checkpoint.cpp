@@ -8,7 +8,7 @@
 
 #include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/binary_stream.hpp"
-#include "creepdem/simulation/system_state.hpp"
+#include "creepdem/io/system_state.hpp"
 
 namespace creepdem {
 namespace {

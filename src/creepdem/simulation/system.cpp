@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "creepdem/integrate/integrator.hpp"
-#include "creepdem/simulation/memory.hpp"
-#include "creepdem/simulation/parallel.hpp"
+#include "creepdem/platform/memory.hpp"
+#include "creepdem/platform/parallel.hpp"
 
 namespace creepdem {
 namespace {

@@ -1,4 +1,4 @@
-#include "creepdem/contact/avx512_rows.hpp"
+#include "creepdem/platform/avx512_rows.hpp"
 
 namespace creepdem {
 namespace {

@@ -1,4 +1,4 @@
-#include "creepdem/simulation/system_state.hpp"
+#include "creepdem/io/system_state.hpp"
 
 #include <algorithm>
 #include <stdexcept>
