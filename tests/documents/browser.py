@@ -50,7 +50,7 @@ class Browser:
         self.profile = tempfile.mkdtemp(prefix="creepdem-chromium-")
         self.process = subprocess.Popen(
             [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-extensions",
-             "--disable-background-networking", "--remote-debugging-port=0",
+             "--disable-background-networking", "--remote-debugging-port=0", "--remote-allow-origins=*",
              f"--user-data-dir={self.profile}", "about:blank"],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, process_group=0)
         port_file = pathlib.Path(self.profile) / "DevToolsActivePort"
@@ -63,7 +63,8 @@ class Browser:
         else:
             raise RuntimeError("chromium did not open its DevTools port within 30 s")
         port, path = port_file.read_text().split()[:2]
-        self.socket = websocket.create_connection(f"ws://127.0.0.1:{port}{path}", timeout=30)
+        self.socket = websocket.create_connection(f"ws://127.0.0.1:{port}{path}", timeout=30,
+                                                  suppress_origin=True)
         self.next_id = 0
         self.events = []
         target = self.call("Target.createTarget", url="about:blank")["targetId"]
