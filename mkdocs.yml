@@ -18,6 +18,7 @@ nav:
   - Key reference: keys.md
   - Physics: physics.md
   - Design conventions: DESIGN.md
+  - The engine: engine.md
   - Results: results.md
   - Performance: performance.md
   - Engineering notes: engineering-notes.md

@@ -42,7 +42,7 @@ def site(tmp_path_factory):
 
 def test_the_site_builds_with_every_page(site):
     pages = {p.name for p in site.glob("*.html")}
-    for page in ("index", "guide", "keys", "physics", "results", "performance", "engineering-notes"):
+    for page in ("index", "guide", "keys", "physics", "engine", "results", "performance", "engineering-notes"):
         assert f"{page}.html" in pages, f"{page}.html missing from the built site: {sorted(pages)}"
     assert (site / "figures" / "creep_series_40s_fig7.png").exists()
 
