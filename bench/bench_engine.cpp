@@ -46,7 +46,7 @@ GenerationSettings paper_generation() {
 const System& dense_packing() {
   static const System packed = [] {
     System s;
-    s.model.coulomb.friction_coefficient = 0.5;
+    s.model.friction_values.set("contact.friction_coefficient", 0.5);
     const GenerationSettings g = paper_generation();
     const auto radii = place_spheres(s, g);
     s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
@@ -103,7 +103,7 @@ void compress_by_platens(System& s, long steps) {
 }
 
 // Runs the timed compression with the given friction law on a copy of the packing.
-void platen_compression(benchmark::State& state, laws::FrictionLawKind friction) {
+void platen_compression(benchmark::State& state, int friction) {
   System s = dense_packing();
   s.model.friction = friction;
   const long steps = state.range(0);
@@ -198,40 +198,40 @@ BENCHMARK(BM_StateStream)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)
 // The slider's friction step alone, over the contacts of the platen-compression packing
 // (their normal forces and mobilised friction after 200 steps), in lanes of
 // laws::contact_lanes as the force loop calls it. Reports nanoseconds per contact.
-void BM_SliderBatch(benchmark::State& state) {
+void BM_SliderLanes(benchmark::State& state) {
   System s = dense_packing();
-  s.model.friction = laws::FrictionLawKind::rate_process;
+  s.model.friction = laws::friction_law_index<laws::EyringSlider>;
   for (int k = 0; k < 200; ++k) s.step();
-  std::vector<laws::FrictionLanes> batches;
+  std::vector<laws::FrictionLanes> lane_sets;
   std::size_t contacts = 0;
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     for (std::uint32_t k = s.neighbours.row_start()[i]; k < s.neighbours.row_start()[i + 1]; ++k) {
       const std::uint32_t j = s.neighbours.partner()[k];
       const double overlap = s.particles.radius[i] + s.particles.radius[j] - norm(s.particles.position[j] - s.particles.position[i]);
       if (overlap <= 0.0) continue;
-      if (batches.empty() || batches.back().count == laws::contact_lanes) batches.emplace_back().count = 0;
-      laws::FrictionLanes& lanes = batches.back();
+      if (lane_sets.empty() || lane_sets.back().count == laws::contact_lanes) lane_sets.emplace_back().count = 0;
+      laws::FrictionLanes& lanes = lane_sets.back();
       lanes.load(lanes.count, s.neighbours.state()[k]);
       lanes.normal_force[lanes.count] = laws::normal_force(s.model.normal, overlap);
       ++lanes.count;
       ++contacts;
     }
-  if (!batches.empty() && batches.back().count < laws::contact_lanes) {  // full lanes only, as in a run
-    contacts -= static_cast<std::size_t>(batches.back().count);
-    batches.pop_back();
+  if (!lane_sets.empty() && lane_sets.back().count < laws::contact_lanes) {  // full lanes only, as in a run
+    contacts -= static_cast<std::size_t>(lane_sets.back().count);
+    lane_sets.pop_back();
   }
-  const laws::EyringSlider slider{s.model.rate_process()};
+  const laws::EyringSlider slider = laws::EyringSlider::from(s.model.friction_values, 1.0);
   for (auto _ : state) {  // the contacts creep on from iteration to iteration, as in a run
-    for (laws::FrictionLanes& lanes : batches)
+    for (laws::FrictionLanes& lanes : lane_sets)
       laws::apply_friction_lanes(slider, lanes, s.model.tangential.stiffness, s.time_step);
-    benchmark::DoNotOptimize(batches.data());
+    benchmark::DoNotOptimize(lane_sets.data());
   }
   // An inverted rate of 1e-9 x contacts per second reads as nanoseconds per contact.
   state.counters["ns_per_contact"] = benchmark::Counter(
       static_cast<double>(contacts) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["contacts"] = static_cast<double>(contacts);
 }
-BENCHMARK(BM_SliderBatch)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SliderLanes)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // Runs the calling thread on one CPU while it lives, then restores where it was allowed to run.
 class PinnedTo {
@@ -412,10 +412,10 @@ void BM_TwoThreadsOverOne(benchmark::State& state) {
 }
 BENCHMARK(BM_TwoThreadsOverOne)->Arg(100)->Iterations(200)->Unit(benchmark::kMillisecond);
 
-void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::coulomb); }
-void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::FrictionLawKind::rate_process); }
+void BM_Coulomb(benchmark::State& state) { platen_compression(state, laws::friction_law_index<laws::Coulomb>); }
+void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, laws::friction_law_index<laws::EyringSlider>); }
 void BM_RateProcessPaper(benchmark::State& state) {
-  platen_compression(state, laws::FrictionLawKind::rate_process_paper);
+  platen_compression(state, laws::friction_law_index<laws::RateProcessPaper>);
 }
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);

@@ -2,11 +2,14 @@ set(creepdem_sources
   creepdem/particles/spatial_order.cpp
   creepdem/contact/neighbour_list.cpp
   creepdem/contact/forces.cpp
-  creepdem/platform/avx512_rows.cpp
+  creepdem/contact/pair_sweep.cpp
+  creepdem/contact/row_partition.cpp
+  creepdem/contact/wall_forces.cpp
+  creepdem/platform/avx512_records.cpp
   creepdem/contact/lane_copy.cpp
-  creepdem/contact/pair_test.cpp
+  creepdem/contact/pair_notes.cpp
   creepdem/contact/wall_neighbours.cpp
-  creepdem/laws/rate_process_batch.cpp
+  creepdem/laws/rate_process_lanes.cpp
   creepdem/walls/servo.cpp
   creepdem/integrate/integrator.cpp
   creepdem/simulation/system.cpp
@@ -17,6 +20,9 @@ set(creepdem_sources
   creepdem/protocol/health.cpp
   creepdem/protocol/stage.cpp
   creepdem/protocol/run.cpp
+  creepdem/protocol/run_log.cpp
+  creepdem/protocol/stage_tables.cpp
+  creepdem/protocol/system_setup.cpp
   creepdem/protocol/checkpoint.cpp
   creepdem/io/parameters.cpp
   creepdem/io/scenario.cpp
@@ -65,6 +71,6 @@ endif()
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather" CREEPDEM_HAS_GATHER_TUNING)
 if(CREEPDEM_HAS_GATHER_TUNING)
-  set_source_files_properties(creepdem/contact/forces.cpp PROPERTIES
+  set_source_files_properties(creepdem/contact/pair_sweep.cpp PROPERTIES
     COMPILE_OPTIONS "-mtune-ctrl=use_gather_2parts,use_gather_4parts,use_gather")
 endif()

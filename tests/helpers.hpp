@@ -15,7 +15,7 @@ inline System free_system(double friction_coefficient = 0.0) {
   System s;
   s.walls.enabled = false;
   s.damping = 0.0;
-  s.model.coulomb.friction_coefficient = friction_coefficient;
+  s.model.friction_values.set("contact.friction_coefficient", friction_coefficient);
   s.neighbours.set_skin(1e-4);
   return s;
 }

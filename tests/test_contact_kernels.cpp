@@ -148,7 +148,8 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
 
 laws::ContactModel table1_model() {
   laws::ContactModel model;
-  model.rate_inputs = {293.0, 2.8e-10, 1e9, 105e3};
+  laws::set_rate_inputs(model.friction_values, {293.0, 2.8e-10, 1e9, 105e3});
+  model.friction_values.set("contact.initial_friction_coefficient", 0.5);
   return model;
 }
 
@@ -159,13 +160,13 @@ TEST(ContactKernels, LanesGiveTheOneContactBitsWithCoulomb) {
 
 TEST(ContactKernels, LanesGiveTheOneContactBitsWithTheEyringSlider) {
   const laws::ContactModel model = table1_model();
-  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::EyringSlider{model.rate_process()}, seed);
+  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::EyringSlider::from(model.friction_values, 1.0), seed);
 }
 
 TEST(ContactKernels, LanesGiveTheOneContactBitsInPaperMode) {
   const laws::ContactModel model = table1_model();
   for (std::uint64_t seed : {1, 2, 3})
-    expect_lanes_match_kernels(model, laws::RateProcessPaper{model.rate_process(), 0.5}, seed);
+    expect_lanes_match_kernels(model, laws::RateProcessPaper::from(model.friction_values, 1.0), seed);
 }
 
 }  // namespace

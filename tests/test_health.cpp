@@ -260,23 +260,47 @@ TEST(Health, NaNStressIsNeverATargetReached) {
   EXPECT_TRUE(stress_target_reached(m, stage));
 }
 
-TEST(Health, StageWhoseLimitHeldAtItsStartSaysSo) {
-  // A squeeze to 0.1 % axial strain, then a stage to 0.05 %: it ends at its first check.
+// The small packing run through `stages` ([[stage]] tables), into a folder removed after: what
+// the run returned, and its log.
+std::pair<RunResult, std::string> run_small_packing(const std::string& stages) {
   const io::Scenario scenario = io::parse_scenario(
       std::string("[sample]\nsource = \"file\"\nfile = \"") + CREEPDEM_SOURCE_DIR +
-          "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n"
-          "[[stage]]\nname = \"squeeze\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
-          "stop_axial_strain = 0.001\nmax_duration = 0.01\n"
-          "[[stage]]\nname = \"again\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
-          "stop_axial_strain = 0.0005\nmax_duration = 0.01\n",
+          "/examples/small_packing.csv\"\n[output]\nprogress = \"never\"\nfinal_state = false\nfinal_contacts = false\n" +
+          stages,
       "test", ".");
-  const auto out = std::filesystem::temp_directory_path() / ("creepdem_health_at_once_" + std::to_string(getpid()));
+  const auto out = std::filesystem::temp_directory_path() / ("creepdem_health_log_" + std::to_string(getpid()));
   std::ostringstream log;
   const RunResult run = run_scenario(scenario, out, log);
   std::filesystem::remove_all(out);
+  return {run, log.str()};
+}
+
+TEST(Health, StageWhoseLimitHeldAtItsStartSaysSo) {
+  // A squeeze to 0.1 % axial strain, then a stage to 0.05 %: it ends at its first check.
+  const auto [run, log] = run_small_packing(
+      "[[stage]]\nname = \"squeeze\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+      "stop_axial_strain = 0.001\nmax_duration = 0.01\n"
+      "[[stage]]\nname = \"again\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+      "stop_axial_strain = 0.0005\nmax_duration = 0.01\n");
   EXPECT_EQ(run.stages.at(1).outcome.steps, 100);
-  EXPECT_NE(log.str().find("warning: stage 1 'again' ended at once: stage.stop_axial_strain = 0.0005 was already passed"),
+  EXPECT_NE(log.find("warning: stage 1 'again' ended at once: stage.stop_axial_strain = 0.0005 was already passed"),
             std::string::npos)
-      << log.str();
-  EXPECT_EQ(log.str().find("stage 0 'squeeze' ended at once"), std::string::npos);
+      << log;
+  EXPECT_EQ(log.find("stage 0 'squeeze' ended at once"), std::string::npos);
+}
+
+TEST(Health, StageThatNeverReachedItsDeviatorLimitSaysSo) {
+  // A loading stage asked for a q the small packing cannot carry in 5 ms: it runs out of time,
+  // and a creep stage after it would hold whatever q it reached.
+  const auto [run, log] = run_small_packing(
+      "[[stage]]\nname = \"load\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+      "stop_deviator_stress = 1e9\nmax_duration = 0.005\n"
+      "[[stage]]\nname = \"short\"\naxial_control = \"velocity\"\naxial_velocity = 0.002\n"
+      "stop_deviator_stress = 1e9\nstop_axial_strain = 0.5\nmax_duration = 0.0001\n");
+  ASSERT_EQ(run.stages.size(), 2u);
+  EXPECT_EQ(run.stages[0].outcome.end, StageEnd::duration_elapsed);
+  EXPECT_NE(log.find("warning: stage 0 'load' ran its whole duration (0.00500014 s) without q reaching its limit 1e+09 Pa"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("warning: stage 1 'short' ran its whole duration"), std::string::npos) << log;
 }

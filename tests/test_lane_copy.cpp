@@ -1,6 +1,6 @@
 // The AVX-512 lane copy and contact test against their portable definitions: the same values
 // in the same lanes, the same pairs noted in the same order, for every count and at the
-// boundaries (a last row at the array's end, spheres exactly touching, a NaN position).
+// boundaries (a last record at the array's end, spheres exactly touching, a NaN position).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,34 +9,34 @@
 #include <random>
 #include <vector>
 
-#include "creepdem/platform/avx512_rows.hpp"
+#include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/contact/lane_copy.hpp"
-#include "creepdem/contact/pair_test.hpp"
+#include "creepdem/contact/pair_notes.hpp"
 
 namespace creepdem {
 namespace {
 
-std::vector<double> random_rows(std::size_t doubles, unsigned seed) {
+std::vector<double> random_records(std::size_t doubles, unsigned seed) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> value(-1.0, 1.0);
-  std::vector<double> rows(doubles);
-  for (double& v : rows) v = value(random);
-  return rows;
+  std::vector<double> records(doubles);
+  for (double& v : records) v = value(random);
+  return records;
 }
 
-// Copies `count` rows (stride, fields) picked at random, the array's last row among them.
+// Copies `count` records (stride, fields) picked at random, the array's last record among them.
 void expect_same_copies(std::size_t stride, int fields, int count) {
-  const std::size_t rows = 50;
-  const std::vector<double> data = random_rows(rows * stride, 3);
+  const std::size_t records = 50;
+  const std::vector<double> data = random_records(records * stride, 3);
   std::mt19937 random(static_cast<unsigned>(count));
   std::vector<std::uint32_t> index(static_cast<std::size_t>(count));
-  for (auto& i : index) i = static_cast<std::uint32_t>(random() % rows);
-  if (count > 0) index.back() = rows - 1;
+  for (auto& i : index) i = static_cast<std::uint32_t>(random() % records);
+  if (count > 0) index.back() = records - 1;
   std::vector<double> portable(4 * 64, -7.0), vector(4 * 64, -7.0);
   double* const to_portable[4] = {&portable[0], &portable[64], &portable[128], &portable[192]};
   double* const to_vector[4] = {&vector[0], &vector[64], &vector[128], &vector[192]};
-  copy_rows_into_lanes_portable(data.data(), stride, index.data(), count, fields, to_portable);
-  copy_rows_into_lanes_avx512(data.data(), stride, index.data(), count, fields, to_vector);
+  copy_records_into_lanes_portable(data.data(), stride, index.data(), count, fields, to_portable);
+  copy_records_into_lanes_avx512(data.data(), stride, index.data(), count, fields, to_vector);
   EXPECT_EQ(portable, vector) << "stride " << stride << ", fields " << fields << ", count " << count;
   for (int c = 0; c < count; ++c)  // the definition itself
     ASSERT_EQ(portable[64 * (fields - 1) + static_cast<std::size_t>(c)],

@@ -19,19 +19,21 @@ TEST(RateProcessScenario, KeysReachTheContactModel) {
       "bonds_per_newton = 2e9\nactivation_energy = 140e3\ninitial_friction_coefficient = 0.9\n",
       "t", ".");
   const laws::ContactModel model = contact_model_from(s.global);
-  EXPECT_EQ(model.friction, laws::FrictionLawKind::rate_process_paper);
-  EXPECT_EQ(model.rate_inputs.temperature, 300.0);
-  EXPECT_EQ(model.rate_inputs.flow_unit, 3e-10);
-  EXPECT_EQ(model.rate_inputs.bonds_per_newton, 2e9);
-  EXPECT_EQ(model.rate_inputs.activation_energy, 140e3);
-  EXPECT_EQ(model.initial_friction_coefficient, 0.9);
+  EXPECT_EQ(model.friction, laws::friction_law_index<laws::RateProcessPaper>);
+  const laws::RateProcessPaper law = laws::RateProcessPaper::from(model.friction_values, 1.0);
+  EXPECT_EQ(model.friction_values.real("contact.temperature"), 300.0);
+  EXPECT_EQ(model.friction_values.real("contact.flow_unit"), 3e-10);
+  EXPECT_EQ(model.friction_values.real("contact.bonds_per_newton"), 2e9);
+  EXPECT_EQ(model.friction_values.real("contact.activation_energy"), 140e3);
+  EXPECT_EQ(law.initial_friction_coefficient, 0.9);
   // B = 2 k T n1 / lambda from these inputs.
-  EXPECT_NEAR(model.rate_process().friction_scale, 2 * constants::boltzmann * 300.0 * 2e9 / 3e-10, 1e-15);
+  EXPECT_NEAR(law.rate.friction_scale, 2 * constants::boltzmann * 300.0 * 2e9 / 3e-10, 1e-15);
 }
 
 TEST(RateProcessScenario, StageChangesActivationEnergyAndTemperature) {
   System s = testing::free_system();
-  s.model.friction = laws::FrictionLawKind::rate_process;
+  s.model.friction = laws::friction_law_index<laws::EyringSlider>;
+  const auto rate_of = [](const System& system) { return laws::rate_process_of(system.model.friction_values, 1.0); };
   s.particles.add_sphere({0, 0, 0}, 1e-3, testing::density);
   s.time_step = 1e-7;
   s.prepare();
@@ -41,19 +43,37 @@ TEST(RateProcessScenario, StageChangesActivationEnergyAndTemperature) {
   stage.temperature = 310.0;
   StrainReference reference = StrainReference::of(s.walls.box);
   io::Progress quiet("never");
-  const double rate_before = s.model.rate_process().rate_prefactor;
+  const double rate_before = rate_of(s).rate_prefactor;
   run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet);
-  EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
-  EXPECT_EQ(s.model.rate_inputs.temperature, 310.0);
+  EXPECT_EQ(s.model.friction_values.real("contact.activation_energy"), 140e3);
+  EXPECT_EQ(s.model.friction_values.real("contact.temperature"), 310.0);
   // A = lambda 2kT/h exp(-dF/RT): the ratio of two states is closed-form.
   const double R = constants::gas_constant;
   const double expected = (310.0 / 293.0) * std::exp(-140e3 / (R * 310.0) + 105e3 / (R * 293.0));
-  EXPECT_NEAR(s.model.rate_process().rate_prefactor / rate_before, expected, 1e-12 * expected);
+  EXPECT_NEAR(rate_of(s).rate_prefactor / rate_before, expected, 1e-12 * expected);
   // A later stage without the keys keeps them.
   StageSettings plain;
   plain.max_duration = 1e-6;
   run_stage(s, plain, ServoSettings{}, reference, Recorder{}, quiet);
-  EXPECT_EQ(s.model.rate_inputs.activation_energy, 140e3);
+  EXPECT_EQ(s.model.friction_values.real("contact.activation_energy"), 140e3);
+}
+
+// An accelerated stage ended by a physics error leaves the contacts at eq. (1)'s pace, as a
+// finished or stopped one does: a caller that goes on (the Python module) steps unaccelerated.
+TEST(RateProcessScenario, AStageEndedByAnErrorLeavesTheContactsUnaccelerated) {
+  System s = testing::free_system();
+  s.model.friction = laws::friction_law_index<laws::EyringSlider>;
+  s.particles.add_sphere({0, 0, 0}, 1e-3, testing::density);
+  s.time_step = 1e-7;
+  s.prepare();
+  s.particles.velocity[0] = {std::nan(""), 0.0, 0.0};
+  StageSettings stage;
+  stage.max_duration = 1e-5;
+  stage.rate_time_scale = 10.0;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  EXPECT_THROW(run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet), PhysicsError);
+  EXPECT_EQ(s.model.rate_time_scale, 1.0);
 }
 
 // A small paper-mode sample compressed and sheared briefly (its contacts have slid), then one

@@ -20,7 +20,7 @@ System small_sample(double friction) {
   g.seed = 3;
   g.growth_steps = 5000;
   g.settle_steps = 2000;
-  s.model.coulomb.friction_coefficient = friction;
+  s.model.friction_values.set("contact.friction_coefficient", friction);
   const auto radii = place_spheres(s, g);
   s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
   s.neighbours.set_skin(1.5e-4);

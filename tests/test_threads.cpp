@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "creepdem/platform/avx512_rows.hpp"
+#include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
 #include "creepdem/particles/spatial_order.hpp"
@@ -20,7 +20,7 @@
 namespace creepdem {
 namespace {
 
-System dense_sample(laws::FrictionLawKind friction) {
+System dense_sample(int friction) {
   System s;
   GenerationSettings g;
   g.box = {{0, 0, 0}, {0.02, 0.02, 0.04}};  // Table 1: 3353 spheres
@@ -52,7 +52,8 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-class ThreadCount : public ::testing::TestWithParam<laws::FrictionLawKind> {};
+// Every friction law of the list, by its place there.
+class ThreadCount : public ::testing::TestWithParam<int> {};
 
 TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   const System start = dense_sample(GetParam());
@@ -78,8 +79,8 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
 // and on two, with the same bits. The tiles' seams are not in equilibrium: 60 steps are enough
 // to move every sphere without letting the seams' overlaps grow.
 TEST(ThreadCount, LargeSampleAgreesOnOneAndTwoThreads) {
-  const System start = tiled_sample(dense_sample(laws::FrictionLawKind::rate_process), 2, 2650.0, 2e-3);
-  ASSERT_GE(start.particles.size(), 16384u);  // forces.cpp's prefetch_from_spheres
+  const System start = tiled_sample(dense_sample(laws::friction_law_index<laws::EyringSlider>), 2, 2650.0, 2e-3);
+  ASSERT_GE(start.particles.size(), 16384u);  // pair_sweep.cpp's prefetch_from_spheres
   const System one = compress(start, 1, 60);
   const System two = compress(start, 2, 60);
   ASSERT_FALSE(two.pair_scratch.cross_pair.empty());
@@ -114,7 +115,7 @@ TEST_P(ThreadCount, PortableAndAvx512PathsAgreeBitForBit) {
 // the pairs are such pairs, and with
 // three threads on two cores the blocks are more than the cores: still the same bits.
 TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
-  System start = dense_sample(laws::FrictionLawKind::coulomb);
+  System start = dense_sample(laws::friction_law_index<laws::Coulomb>);
   std::vector<std::uint32_t> order(start.particles.size());
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), std::mt19937(5));
@@ -143,7 +144,7 @@ TEST(ThreadCount, AnyNumberingAndThreeThreadsAgreeBitForBit) {
 // the same bits. A skin ten times thinner rebuilds the lists far more often, so this also
 // checks that the rebuild rule never lets a contact go unlisted.
 TEST(NeighbourSkin, ChangesNoResult) {
-  const System start = dense_sample(laws::FrictionLawKind::rate_process);
+  const System start = dense_sample(laws::friction_law_index<laws::EyringSlider>);
   System thin = start;
   thin.neighbours.set_skin(start.neighbours.skin() / 10);  // rebuilt at the next step
   const long builds_before = thin.neighbours.build_count();
@@ -173,7 +174,7 @@ System compress_step_by_step(System s, int threads, int steps) {
 // one pass: the same operations in the same order as two plain steps, so the same bits. A thin
 // skin makes the fused drift decide many rebuilds of the list.
 TEST(StepOpeningNext, ChangesNoBitOfPlainSteps) {
-  System start = dense_sample(laws::FrictionLawKind::rate_process);
+  System start = dense_sample(laws::friction_law_index<laws::EyringSlider>);
   start.neighbours.set_skin(start.neighbours.skin() / 10);  // rebuilt at the next step
   const long builds_before = start.neighbours.build_count();
   for (int threads : {1, 2}) {
@@ -205,10 +206,8 @@ TEST(StepOpeningNext, ChangesNoBitOfPlainSteps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Laws, ThreadCount,
-                         ::testing::Values(laws::FrictionLawKind::coulomb, laws::FrictionLawKind::rate_process,
-                                           laws::FrictionLawKind::rate_process_paper),
-    [](const auto& law) { return std::string(laws::friction_laws[static_cast<int>(law.param)].name); });
+    Laws, ThreadCount, ::testing::Range(0, static_cast<int>(laws::FrictionLaws::size)),
+    [](const auto& law) { return std::string(laws::FrictionLaws::names[static_cast<std::size_t>(law.param)]); });
 
 }  // namespace
 }  // namespace creepdem

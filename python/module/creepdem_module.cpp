@@ -17,6 +17,7 @@
 #include "creepdem/io/paraview.hpp"
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/io/sphere_file.hpp"
+#include "creepdem/io/timeseries.hpp"
 #include "creepdem/measure/measurements.hpp"
 #include "creepdem/protocol/run.hpp"
 
@@ -55,30 +56,19 @@ const char* type_name(io::ValueType type) {
   return "?";
 }
 
+// The time series' measurement columns, by the same names, and the stresses, sizes and strains
+// also as tuples.
 py::dict measurement_dict(const Measurement& m) {
   py::dict d;
-  d["time_s"] = m.time;
-  d["step"] = m.step;
+  for (const auto& [name, value] : io::measurement_values(m)) d[py::str(name)] = value;
+  d["step"] = m.step;  // an integer here
   d["wall_stress_Pa"] = triple(m.wall_stress);
   d["contact_stress_Pa"] = py::make_tuple(m.contact_stress[0], m.contact_stress[1], m.contact_stress[2],
                                           m.contact_stress[3], m.contact_stress[4], m.contact_stress[5]);
-  d["p_Pa"] = m.mean_stress;
-  d["q_Pa"] = m.deviator_stress;
   d["box_length_m"] = triple(m.box_length);
-  d["volume_m3"] = m.volume;
-  d["porosity"] = m.porosity;
   d["strain"] = triple(m.strain);
-  d["axial_strain"] = m.axial_strain;
-  d["volumetric_strain"] = m.volumetric_strain;
   d["sphere_contacts"] = m.sphere_contacts;
   d["wall_contacts"] = m.wall_contacts;
-  d["coordination_number"] = m.coordination_number;
-  d["sliding_fraction"] = m.sliding_fraction;
-  d["mean_sliding_speed_m_per_s"] = m.mean_sliding_speed;
-  d["mean_mobilised_friction"] = m.mean_mobilised_friction;
-  d["kinetic_energy_J"] = m.kinetic_energy;
-  d["elastic_energy_J"] = m.elastic_energy;
-  d["unbalanced_force_ratio"] = m.unbalanced_force_ratio;
   return d;
 }
 

@@ -34,6 +34,13 @@ def test_run_writes_the_files_of_the_command_line(tmp_path):
     assert [s["end"] for s in result["stages"]] == [r[2] for r in rows]
     assert [s["q_Pa"] for s in result["stages"]] == [float(r[7]) for r in rows]
     assert "stage 0 'isotropic'" in result["log"]
+    # A stage's measurement has every column of timeseries.csv that reads the measurement alone.
+    header = (tmp_path / "cli" / "timeseries.csv").read_text().splitlines()[0].split(",")
+    of_the_stage = {"stage", "time_in_stage_s", "q_over_p0", "axial_strain_rate_per_s", "physical_time_s",
+                    "rate_time_scale", "inertial_number"}
+    last = result["stages"][-1]
+    assert set(header) - of_the_stage <= set(last)
+    assert last["wall_stress_zz_Pa"] == last["wall_stress_Pa"][2]
 
 
 def test_bad_scenario_names_key_value_and_allowed():

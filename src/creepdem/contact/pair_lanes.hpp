@@ -81,7 +81,7 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
   static_assert(sizeof(ContactState) == 6 * sizeof(double) &&
                 offsetof(ContactState, accumulated_slip) == 3 * sizeof(double));
   double* const history[4] = {f.shear_x, f.shear_y, f.shear_z, f.accumulated_slip};
-  copy_rows_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
+  copy_records_into_lanes(&state[0].shear_force.x, 6, p.pair, count, 4, history);
   copy_into_lanes(first_velocity, p.first, count, p.first_velocity);
   copy_into_lanes(velocity, p.second, count, p.second_velocity);
   copy_into_lanes(first_spin, p.first, count, p.first_spin);

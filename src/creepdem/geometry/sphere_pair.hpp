@@ -27,7 +27,7 @@ struct SpherePair {
 
 // The pair loop's contact test, on squares (no square root): a NaN branch counts as touching,
 // so that a blow-up reaches the force law and the stop checks rather than vanishing. The
-// AVX-512 test of eight pairs (contact/pair_test.cpp) is the same comparison, unordered.
+// AVX-512 test of eight pairs (contact/pair_notes.cpp) is the same comparison, unordered.
 [[gnu::always_inline]] inline bool spheres_touch(double branch_squared, double radius_sum) {
   return !(branch_squared >= radius_sum * radius_sum);
 }

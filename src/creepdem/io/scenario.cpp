@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "creepdem/io/toml_values.hpp"
+#include "creepdem/laws/registry.hpp"
 
 namespace creepdem::io {
 namespace {
@@ -41,6 +42,25 @@ void fill_defaults(ParameterSet& set, std::string_view prefix) {
 
 }  // namespace
 
+namespace {
+
+bool accelerable_friction_law(std::string_view name) {
+  bool accelerable = false;
+  if (const auto index = laws::FrictionLaws::find(name))
+    laws::FrictionLaws::visit(*index, [&]<typename Law>(std::type_identity<Law>) { accelerable = Law::accelerable; });
+  return accelerable;
+}
+
+// The names of the laws a creep acceleration may scale, quoted: "rate_process".
+std::string accelerable_friction_laws() {
+  std::vector<std::string> names;
+  for (std::string_view name : laws::FrictionLaws::names)
+    if (accelerable_friction_law(name)) names.push_back(fmt::format("\"{}\"", name));
+  return fmt::format("{}", fmt::join(names, " or "));
+}
+
+}  // namespace
+
 void check_consistency_of(const Scenario& s, std::string_view source) {
   const ParameterSet& g = s.global;
   if (g.real("sample.diameter_min") > g.real("sample.diameter_max"))
@@ -52,17 +72,19 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.stop_mobilisation' needs "
                                       "'stage.peak_deviator_stress' (qmax, Pa) in the same stage",
                                       source, k + 1, stage.text("stage.name")));
-    if (stage.real("stage.rate_time_scale") != 1.0 && g.text("contact.friction_law") != "rate_process")
+    const bool accelerable = accelerable_friction_law(g.text("contact.friction_law"));
+    if (stage.real("stage.rate_time_scale") != 1.0 && !accelerable)
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.rate_time_scale' = {} needs contact.friction_law = "
-                                      "\"rate_process\" (the Eyring slider, whose slip rate sets the pace; \"{}\" "
-                                      "slides at the pace of the dynamics)",
+                                      "{} (a law whose slip rate sets the pace; \"{}\" slides at the pace of the "
+                                      "dynamics)",
                                       source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
-                                      g.text("contact.friction_law")));
-    if (stage.boolean("stage.auto_acceleration") && g.text("contact.friction_law") != "rate_process")
+                                      accelerable_friction_laws(), g.text("contact.friction_law")));
+    if (stage.boolean("stage.auto_acceleration") && !accelerable)
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.auto_acceleration' = true needs "
-                                      "contact.friction_law = \"rate_process\" (the Eyring slider, whose slip rate "
-                                      "sets the pace; \"{}\" slides at the pace of the dynamics)",
-                                      source, k + 1, stage.text("stage.name"), g.text("contact.friction_law")));
+                                      "contact.friction_law = {} (a law whose slip rate sets the pace; \"{}\" slides "
+                                      "at the pace of the dynamics)",
+                                      source, k + 1, stage.text("stage.name"), accelerable_friction_laws(),
+                                      g.text("contact.friction_law")));
     if (stage.real("stage.rate_time_scale") > stage.real("stage.max_rate_time_scale"))
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.rate_time_scale' = {} is not allowed: expected "
                                       "<= stage.max_rate_time_scale = {}",

@@ -119,7 +119,7 @@ void write_system_state(io::BinaryWriter& out, const System& system) {
   out.value(system.time_step);
   out.value(system.damping);
   out.value(system.neighbours.skin());
-  out.value(system.model.rate_inputs);
+  out.value(laws::rate_inputs_of(system.model.friction_values));
   write_particles(out, system.particles);
   out.value(system.walls);
   write_pair_histories(out, system.neighbours);
@@ -132,7 +132,7 @@ void read_system_state(io::BinaryReader& in, System& system) {
   system.time_step = in.value<double>("time step");
   system.damping = in.value<double>("damping");
   system.neighbours.set_skin(in.value<double>("neighbour skin"));
-  system.model.rate_inputs = in.value<laws::RateProcessInputs>("rate-process inputs");
+  laws::set_rate_inputs(system.model.friction_values, in.value<laws::RateProcessInputs>("rate-process inputs"));
   system.particles = read_particles(in);
   system.walls = in.value<Walls>("walls");
   system.near_walls.clear();

@@ -11,12 +11,13 @@ namespace {
 struct Column {
   const char* name;
   std::function<double(const Measurement&, const RowContext&)> value;
+  bool of_measurement = false;  // reads the measurement alone (measurement_values)
 };
 
 // Most columns read the measurement alone.
 template <typename Read>
 Column column(const char* name, Read read) {
-  return {name, [read](const Measurement& m, const RowContext&) { return read(m); }};
+  return {name, [read](const Measurement& m, const RowContext&) { return read(m); }, true};
 }
 
 // One list of columns, so the header and the rows cannot drift apart.
@@ -74,6 +75,13 @@ std::string timeseries_header() {
   std::string header = "stage";
   for (const Column& c : columns()) header += fmt::format(",{}", c.name);
   return header + "\n";
+}
+
+std::vector<std::pair<std::string, double>> measurement_values(const Measurement& m) {
+  std::vector<std::pair<std::string, double>> values;
+  for (const Column& c : columns())
+    if (c.of_measurement) values.emplace_back(c.name, c.value(m, RowContext{}));
+  return values;
 }
 
 std::string timeseries_row(const Measurement& m, const RowContext& context) {

@@ -1,6 +1,8 @@
 #pragma once
 // The time-series CSV: one row per measurement, units in the column names.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "creepdem/measure/measurements.hpp"
 
@@ -20,5 +22,9 @@ struct RowContext {
 
 std::string timeseries_header();
 std::string timeseries_row(const Measurement& m, const RowContext& context);
+
+// The time series' columns that read the measurement alone, by name, in the same order (the
+// Python module's measurement).
+std::vector<std::pair<std::string, double>> measurement_values(const Measurement& m);
 
 }  // namespace creepdem::io

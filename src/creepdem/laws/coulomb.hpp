@@ -1,14 +1,32 @@
 #pragma once
 // Rate-independent Coulomb friction: |Fs| <= mu Fn.
+#include <array>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "creepdem/laws/contact_state.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
+#include "creepdem/laws/law_keys.hpp"
 
 namespace creepdem::laws {
 
 struct Coulomb {
   double friction_coefficient;  // mu, dimensionless
+
+  // What the law says of itself (laws/registry.hpp lists the friction laws).
+  static constexpr std::string_view name = "coulomb";
+  static constexpr std::string_view summary = "|Fs| <= mu * Fn, constant mu";
+  static constexpr std::array keys{
+      LawKey{"contact.friction_coefficient", "-", 0.5, 0.0, 10.0, false, "Coulomb mu of sphere-sphere contacts"}};
+  static constexpr bool needs_tangential_speed = false;  // FrictionInput::tangential_speed, FrictionLanes'
+  static constexpr bool thermally_activated = false;     // reads T and dF, which stages may change
+  static constexpr bool accelerable = false;             // a slip rate that stage.rate_time_scale may scale
+
+  static Coulomb from(const LawValues& values, double /*rate_time_scale*/) {
+    return {values.real("contact.friction_coefficient")};
+  }
+  static std::string log_line(const LawValues&) { return {}; }
 };
 
 // What a friction law needs to know about the contact this step.

@@ -10,7 +10,7 @@
 
 namespace creepdem::laws {
 
-// Contacts per batch: enough to fill the vector units several times over, few enough that the
+// Contacts side by side: enough to fill the vector units several times over, few enough that the
 // pair loop's lanes (~40 arrays of these) stay in the L1 cache.
 inline constexpr int contact_lanes = 64;
 

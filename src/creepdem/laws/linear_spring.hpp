@@ -2,13 +2,23 @@
 // Linear normal and incremental linear tangential springs (Table 1 of the paper).
 // Stateless kernels over a parameter struct, written once for the pair loop's lanes, the walls
 // and the outputs; always inlined, so that the lanes' vector clones compile them at their width.
+#include <array>
+#include <string_view>
+
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/contact_state.hpp"
+#include "creepdem/laws/law_keys.hpp"
 
 namespace creepdem::laws {
 
 struct LinearNormal {
   double stiffness;  // kn, N/m
+
+  static constexpr std::string_view name = "linear";
+  static constexpr std::string_view summary = "Fn = kn * overlap (Table 1)";
+  static constexpr std::array keys{LawKey{"contact.normal_stiffness", "N/m", 1e6, 0.0, key_unbounded, true,
+                                          "kn of sphere-sphere contacts"}};
+  static LinearNormal from(const LawValues& values) { return {values.real("contact.normal_stiffness")}; }
 };
 
 // Normal contact force magnitude (N); no tension, so callers pass overlap > 0.
@@ -23,6 +33,12 @@ inline double normal_energy(const LinearNormal& law, double normal_overlap) {
 
 struct LinearTangential {
   double stiffness;  // ks, N/m
+
+  static constexpr std::string_view name = "linear_incremental";
+  static constexpr std::string_view summary = "Fs += -ks * du_s, history rotated into the tangent plane";
+  static constexpr std::array keys{LawKey{"contact.tangential_stiffness", "N/m", 1e6, 0.0, key_unbounded, true,
+                                          "ks of sphere-sphere and sphere-wall contacts"}};
+  static LinearTangential from(const LawValues& values) { return {values.real("contact.tangential_stiffness")}; }
 };
 
 // The stored shear force turned into the current tangent plane, keeping its magnitude, so that

@@ -3,22 +3,54 @@
 //   sdot = A sinh(mu / B),  A = lambda (2kT/h) exp(-dF/RT),  B = 2kT n1 / lambda.
 // Two ways to apply it: an elastic spring in series with an Eyring slider (implicit slip), or
 // the paper's Coulomb cap with mu(sdot) from the previous step.
+#include <fmt/format.h>
+
+#include <array>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "creepdem/laws/contact_state.hpp"
 #include "creepdem/laws/coulomb.hpp"
 #include "creepdem/laws/exponential.hpp"
+#include "creepdem/laws/law_keys.hpp"
 #include "creepdem/laws/physical_constants.hpp"
 
 namespace creepdem::laws {
 
-// Physical inputs of eq. (1).
+// Physical inputs of eq. (1); the defaults are the paper's.
 struct RateProcessInputs {
   double temperature = 293.0;          // T, K
   double flow_unit = 2.8e-10;          // lambda, m
   double bonds_per_newton = 1e9;       // n1, 1/N
   double activation_energy = 105e3;    // dF, J/mol
 };
+
+// Their keys, shared by every law of eq. (1). Stages may change T and dF (stage.temperature,
+// stage.activation_energy), which set these keys' values from that stage on.
+inline constexpr std::string_view temperature_key = "contact.temperature";
+inline constexpr std::string_view activation_energy_key = "contact.activation_energy";
+inline constexpr std::array rate_process_keys{
+    LawKey{temperature_key, "K", RateProcessInputs{}.temperature, 0.0, key_unbounded, true,
+           "absolute temperature T of eq. (1)"},
+    LawKey{"contact.flow_unit", "m", RateProcessInputs{}.flow_unit, 0.0, key_unbounded, true,
+           "flow unit lambda of eq. (1): distance between equilibrium positions"},
+    LawKey{"contact.bonds_per_newton", "1/N", RateProcessInputs{}.bonds_per_newton, 0.0, key_unbounded, true,
+           "n1 of eq. (1): bonds per newton of normal force"},
+    LawKey{activation_energy_key, "J/mol", RateProcessInputs{}.activation_energy, 0.0, key_unbounded, true,
+           "activation energy dF of eq. (1), in J/mol (105 kJ/mol = 105e3)"},
+};
+
+inline RateProcessInputs rate_inputs_of(const LawValues& values) {
+  return {values.real(temperature_key), values.real("contact.flow_unit"), values.real("contact.bonds_per_newton"),
+          values.real(activation_energy_key)};
+}
+inline void set_rate_inputs(LawValues& values, const RateProcessInputs& in) {
+  values.set(temperature_key, in.temperature);
+  values.set("contact.flow_unit", in.flow_unit);
+  values.set("contact.bonds_per_newton", in.bonds_per_newton);
+  values.set(activation_energy_key, in.activation_energy);
+}
 
 // The two numbers eq. (1) reduces to.
 struct RateProcess {
@@ -32,6 +64,26 @@ struct RateProcess {
             2.0 * thermal_energy * in.bonds_per_newton / in.flow_unit};
   }
 };
+
+// Eq. (1)'s inputs and what they give, for the run log.
+inline std::string rate_process_log_line(const LawValues& values) {
+  const RateProcessInputs in = rate_inputs_of(values);
+  const RateProcess rate = RateProcess::from(in);
+  return fmt::format(
+      "rate process: T = {} K, lambda = {} m, n1 = {} /N, dF = {} J/mol -> A = {:.4g} m/s, B = {:.5g} "
+      "(1/B = {:.4g}), v0 = lambda kT/h = {:.4g} m/s\n",
+      in.temperature, in.flow_unit, in.bonds_per_newton, in.activation_energy, rate.rate_prefactor,
+      rate.friction_scale, 1.0 / rate.friction_scale,
+      in.flow_unit * constants::boltzmann * in.temperature / constants::planck);
+}
+
+// Eq. (1) from the keys' values, its slip rate at given forces `rate_time_scale` times faster
+// (creep acceleration; multiplying A by 1 changes no bit).
+inline RateProcess rate_process_of(const LawValues& values, double rate_time_scale) {
+  RateProcess law = RateProcess::from(rate_inputs_of(values));
+  law.rate_prefactor *= rate_time_scale;
+  return law;
+}
 
 // Sliding speed at mobilised friction mu (m/s). For mu/B beyond ~700 sinh would overflow;
 // use log_sliding_speed there.
@@ -51,6 +103,19 @@ inline double mobilised_friction(const RateProcess& law, double speed) {
 // ---- Eyring slider: spring ks in series with a slider of rate A sinh(|Fs|/(B Fn)). ----
 struct EyringSlider {
   RateProcess rate;
+
+  static constexpr std::string_view name = "rate_process";
+  static constexpr std::string_view summary =
+      "Eyring slider: spring in series with slip rate A sinh(|Fs|/(B Fn)), implicit";
+  static constexpr std::array keys = rate_process_keys;
+  static constexpr bool needs_tangential_speed = false;
+  static constexpr bool thermally_activated = true;
+  static constexpr bool accelerable = true;  // its slip rate sets the pace of creep
+
+  static EyringSlider from(const LawValues& values, double rate_time_scale) {
+    return {rate_process_of(values, rate_time_scale)};
+  }
+  static std::string log_line(const LawValues& values) { return rate_process_log_line(values); }
 };
 
 // Backward Euler on the slip: find ds >= 0 with |Fs_trial| - ks ds = B Fn asinh(ds / (A dt)).
@@ -169,7 +234,7 @@ inline bool apply_friction(const EyringSlider& law, ContactState& state, const F
 
 // The slider over lanes. Most contacts creep slowly and take the one-step solution; that part
 // is a loop of plain arithmetic (inline exp, selects), which the compiler vectorises. Contacts
-// outside it are solved one by one by newton_slider_slip. Defined in rate_process_batch.cpp,
+// outside it are solved one by one by newton_slider_slip. Defined in rate_process_lanes.cpp,
 // compiled for several vector widths and picked at run time.
 void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double tangential_stiffness,
                           double time_step);
@@ -178,6 +243,22 @@ void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double 
 struct RateProcessPaper {
   RateProcess rate;
   double initial_friction_coefficient;  // mu of a contact that has not slid yet
+
+  static constexpr std::string_view name = "rate_process_paper";
+  static constexpr std::string_view summary =
+      "paper mode: |Fs| <= mu(sdot) Fn, mu = B asinh(sdot/A) from last step's sdot";
+  static constexpr std::array keys{
+      rate_process_keys[0], rate_process_keys[1], rate_process_keys[2], rate_process_keys[3],
+      LawKey{"contact.initial_friction_coefficient", "-", 0.0, 0.0, 10.0, false,
+             "mu of a contact that has not slid yet (Fig. 5: 0, 0.5, 0.9)"}};
+  static constexpr bool needs_tangential_speed = true;  // mu from last step's speed
+  static constexpr bool thermally_activated = true;
+  static constexpr bool accelerable = false;  // slides at the pace of the dynamics
+
+  static RateProcessPaper from(const LawValues& values, double rate_time_scale) {
+    return {rate_process_of(values, rate_time_scale), values.real("contact.initial_friction_coefficient")};
+  }
+  static std::string log_line(const LawValues& values) { return rate_process_log_line(values); }
 };
 
 // Paper mode's coefficient: mu(sdot) at last step's tangential speed once the contact has slid,

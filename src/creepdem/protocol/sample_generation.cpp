@@ -90,8 +90,8 @@ void grow_to_full_size(System& system, const GenerationSettings& s, const std::v
   if (full_radii.size() != particles.size()) throw std::logic_error("grow_to_full_size: one full radius per sphere");
   // Growth is a packing method, not the test: Coulomb friction at the growth coefficient.
   const laws::ContactModel test_model = system.model;
-  system.model.friction = laws::FrictionLawKind::coulomb;
-  system.model.coulomb.friction_coefficient = s.growth_friction_coefficient;
+  system.model.friction = laws::friction_law_index<laws::Coulomb>;
+  system.model.friction_values.set("contact.friction_coefficient", s.growth_friction_coefficient);
   system.walls.velocity = {};
   system.prepare();
   for (long step = 1; step <= s.growth_steps; ++step) {

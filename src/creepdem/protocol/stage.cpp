@@ -116,6 +116,20 @@ double inertial_length(const Particles& particles) {
   return 2.0 * radii / static_cast<double>(particles.size()) * std::sqrt(mass / solid);
 }
 
+// A stage's creep acceleration on the contacts while it runs, and none once it ends, however it
+// ends (finished, stopped at a checkpoint, or by an error): later stages and outputs see eq. (1).
+class StageAcceleration {
+ public:
+  explicit StageAcceleration(laws::ContactModel& model) : model_(model) {}
+  StageAcceleration(const StageAcceleration&) = delete;
+  StageAcceleration& operator=(const StageAcceleration&) = delete;
+  ~StageAcceleration() { model_.rate_time_scale = 1.0; }
+  void set(double scale) { model_.rate_time_scale = scale; }
+
+ private:
+  laws::ContactModel& model_;
+};
+
 // Every contact counts as not yet slid (stage.reset_friction_state).
 void reset_friction_state(System& system) {
   for (ContactState& c : system.neighbours.state()) {
@@ -150,8 +164,9 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   } else {
     if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
-    if (requested.temperature) system.model.rate_inputs.temperature = *requested.temperature;
-    if (requested.activation_energy) system.model.rate_inputs.activation_energy = *requested.activation_energy;
+    if (requested.temperature) system.model.friction_values.set(laws::temperature_key, *requested.temperature);
+    if (requested.activation_energy)
+      system.model.friction_values.set(laws::activation_energy_key, *requested.activation_energy);
     if (requested.reset_friction_state) reset_friction_state(system);
     outcome.first = take_measurement();
     // Holding the stresses of the start: the targets are what the walls carry now.
@@ -164,7 +179,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   }
   // A negative strain limit is one of extension, reached from above.
   stage.stop_axial_strain_below = stage.stop_axial_strain && *stage.stop_axial_strain < 0.0;
-  system.model.rate_time_scale = acceleration.scale();  // for this stage alone, resumed or not
+  StageAcceleration contacts_accelerated(system.model);  // for this stage alone, resumed or not
+  contacts_accelerated.set(acceleration.scale());
   const auto physical_now = [&] {
     return automatic ? physical_time : stage.rate_time_scale * (system.time - start_time);
   };
@@ -202,7 +218,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
       if (std::isfinite(physical_limit))
         acceleration.cap_for(physical_limit - physical_time,
                              static_cast<double>(next_check - step) * system.time_step);
-      system.model.rate_time_scale = acceleration.scale();
+      contacts_accelerated.set(acceleration.scale());
     }
     run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time);
     step = next_looked_at;
@@ -255,7 +271,6 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
       last_checkpoint = step;
       if (!checkpoints.save(progress_now())) {
         progress.finish_stage();
-        system.model.rate_time_scale = 1.0;
         return std::nullopt;
       }
     }
@@ -269,7 +284,6 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   outcome.physical_duration = physical_now();
   outcome.final_rate_time_scale = acceleration.scale();
   outcome.rates = rate.samples();
-  system.model.rate_time_scale = 1.0;
   progress.finish_stage();
   return outcome;
 }

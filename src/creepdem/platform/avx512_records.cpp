@@ -1,4 +1,4 @@
-#include "creepdem/platform/avx512_rows.hpp"
+#include "creepdem/platform/avx512_records.hpp"
 
 namespace creepdem {
 namespace {
@@ -6,7 +6,7 @@ bool avx512_allowed = true;
 }
 
 bool avx512_available() {
-#ifdef CREEPDEM_HAVE_AVX512_ROWS
+#ifdef CREEPDEM_HAVE_AVX512_RECORDS
   static const bool cpu_has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   return cpu_has && avx512_allowed;
 #else

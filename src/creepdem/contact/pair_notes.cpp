@@ -1,11 +1,11 @@
-#include "creepdem/contact/pair_test.hpp"
+#include "creepdem/contact/pair_notes.hpp"
 
-#include "creepdem/platform/avx512_rows.hpp"
+#include "creepdem/platform/avx512_records.hpp"
 
 namespace creepdem {
 
-#ifdef CREEPDEM_HAVE_AVX512_ROWS
-// g++ 12's "uninitialised" pass-through operand of the unmasked intrinsics: see avx512_rows.hpp.
+#ifdef CREEPDEM_HAVE_AVX512_RECORDS
+// g++ 12's "uninitialised" pass-through operand of the unmasked intrinsics: see avx512_records.hpp.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 namespace {
@@ -52,8 +52,8 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
       _mm256_store_si256(reinterpret_cast<__m256i*>(read_at), j_read);
       rows_j = read_at;
     }
-    const EightRows at_i = load_eight_rows<3, 3>(coordinates, first + k);
-    const EightRows at_j = load_eight_rows<3, 3>(coordinates, rows_j);
+    const EightRecords at_i = load_eight_records<3, 3>(coordinates, first + k);
+    const EightRecords at_j = load_eight_records<3, 3>(coordinates, rows_j);
     // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
     const __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y),
                   bz = _mm512_sub_pd(at_j.z, at_i.z);

@@ -1,0 +1,99 @@
+#include "creepdem/contact/wall_forces.hpp"
+
+#include <algorithm>
+
+#include "creepdem/contact/contact_point.hpp"
+
+namespace creepdem {
+namespace {
+
+// The elastic trial of one contact this step: history turned into the tangent plane, then the
+// spring loaded by the tangential displacement. Returns the tangential relative velocity.
+inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tangential, const Vec3& unit_normal,
+                          const Vec3& relative_velocity, double time_step) {
+  const Vec3 tangential_velocity = tangential_part(relative_velocity, unit_normal);
+  state.shear_force = laws::elastic_trial_force(
+      tangential, laws::rotated_into_tangent_plane(state.shear_force, unit_normal), tangential_velocity, time_step);
+  return tangential_velocity;
+}
+
+}  // namespace
+
+void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours& near_walls,
+                        const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
+                        PairContributions& groups) {
+  const bool frictional = model.wall_friction.friction_coefficient > 0.0;
+  const Box box = walls.box;
+  const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      const int w = wall_index(axis, side);
+      const auto wall = static_cast<std::size_t>(w);
+      WallGroupLoad* group_loads = groups.wall_group_loads.data() + wall * group_count;
+      for (std::size_t g = first / wall_group; g < (last + wall_group - 1) / wall_group; ++g)
+        group_loads[g] = WallGroupLoad{};
+      // A group's sums in registers, stored when it ends.
+      std::size_t group = first / wall_group;
+      double sum_force = 0.0, sum_stiffness = 0.0;
+      int contacts = 0;
+      const auto close_group = [&] {
+        group_loads[group] = {sum_force, sum_stiffness, contacts};
+        sum_force = sum_stiffness = 0.0;
+        contacts = 0;
+      };
+      const std::vector<std::uint32_t>& near = near_walls.spheres_near(w);
+      ContactState* const states = near_walls.states_near(w).data();
+      const auto begin = static_cast<std::size_t>(std::lower_bound(near.begin(), near.end(), first) - near.begin());
+      for (std::size_t n = begin; n < near.size() && near[n] < last; ++n) {
+        const std::uint32_t i = near[n];
+        ContactState& state = states[n];
+        const WallContact contact = wall_contact(box, particles.position[i], particles.radius[i], axis, side);
+        if (contact.normal_overlap <= 0.0) {
+          state = ContactState{};  // apart: the history ends
+          continue;
+        }
+        const double normal_overlap = contact.normal_overlap;
+        const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
+        const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
+        Vec3 force_on_sphere = -normal_force * unit_normal;
+        if (frictional) {
+          // Lever to the contact point on the wall plane; the wall moves only along its normal.
+          const double lever = particles.radius[i] - normal_overlap;
+          Vec3 wall_velocity{};
+          wall_velocity[axis] = walls.velocity[wall];
+          const Vec3 relative_velocity = relative_contact_velocity(
+              particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
+          const Vec3 tangential_velocity =
+              elastic_trial(state, model.tangential, unit_normal, relative_velocity, time_step);
+          apply_friction(model.wall_friction, state,
+                         {normal_force, model.tangential.stiffness, time_step, norm(tangential_velocity)});
+          // state.shear_force acts on the wall; the sphere feels the opposite.
+          force_on_sphere -= state.shear_force;
+          particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
+        }
+        particles.force[i] += force_on_sphere;
+        if (i / wall_group != group) {
+          close_group();
+          group = i / wall_group;
+        }
+        sum_force += normal_force;
+        sum_stiffness += model.wall_normal.stiffness;
+        ++contacts;
+      }
+      if (first < last) close_group();
+    }
+  }
+}
+
+void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {
+  const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
+  for (std::size_t wall = 0; wall < wall_count; ++wall)
+    for (std::size_t g = 0; g < group_count; ++g) {
+      const WallGroupLoad& group = groups.wall_group_loads[wall * group_count + g];
+      loads.normal_force[wall] += group.normal_force;
+      loads.stiffness[wall] += group.stiffness;
+      loads.contact_count[wall] += group.contacts;
+    }
+}
+
+}  // namespace creepdem
