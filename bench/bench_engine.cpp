@@ -417,9 +417,11 @@ void BM_RateProcessSlider(benchmark::State& state) { platen_compression(state, l
 void BM_RateProcessPaper(benchmark::State& state) {
   platen_compression(state, laws::friction_law_index<laws::RateProcessPaper>);
 }
+void BM_RateAndState(benchmark::State& state) { platen_compression(state, laws::friction_law_index<laws::RateAndState>); }
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RateAndState)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -49,7 +49,7 @@ std::vector<RandomContact> random_contacts(int count, std::uint64_t seed) {
     k.state.shear_force = unloaded ? Vec3{} : vector_of(1.2 * normal_force);
     k.state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-6 * fraction(random);
     k.state.sliding_speed = 0.0;
-    k.state.tangential_speed = 1e-3 * fraction(random);
+    k.state.friction_memory = 1e-3 * fraction(random);
     contacts.push_back(k);
   }
   return contacts;
@@ -122,7 +122,7 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
     EXPECT_TRUE(same_bits(lane.shear_force.z, one.state.shear_force.z));
     EXPECT_TRUE(same_bits(lane.accumulated_slip, one.state.accumulated_slip));
     EXPECT_TRUE(same_bits(lane.sliding_speed, one.state.sliding_speed));
-    EXPECT_TRUE(same_bits(lane.tangential_speed, one.state.tangential_speed));
+    EXPECT_TRUE(same_bits(lane.friction_memory, one.state.friction_memory));
     EXPECT_TRUE(same_bits(lanes.force_x[c], one.force.x));
     EXPECT_TRUE(same_bits(lanes.force_y[c], one.force.y));
     EXPECT_TRUE(same_bits(lanes.force_z[c], one.force.z));
@@ -141,7 +141,7 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
   if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
     // The slider's contacts met both of its solutions: the one-step one and Newton's.
     EXPECT_TRUE(newton > 0 && newton < PairLanes::size) << newton;
-  } else {
+  } else if constexpr (!std::is_same_v<FrictionLaw, laws::RateAndState>) {  // which creeps wherever loaded
     EXPECT_LT(sliding, PairLanes::size);
   }
 }
@@ -167,6 +167,12 @@ TEST(ContactKernels, LanesGiveTheOneContactBitsInPaperMode) {
   const laws::ContactModel model = table1_model();
   for (std::uint64_t seed : {1, 2, 3})
     expect_lanes_match_kernels(model, laws::RateProcessPaper::from(model.friction_values, 1.0), seed);
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsWithRateAndState) {
+  const laws::ContactModel model = table1_model();
+  for (std::uint64_t seed : {1, 2, 3})
+    expect_lanes_match_kernels(model, laws::RateAndState::from(model.friction_values, 1.0), seed);
 }
 
 }  // namespace

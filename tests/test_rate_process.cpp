@@ -261,7 +261,7 @@ void sticking_and_sliding(int c, ContactState& state, double& normal, double& sp
   const double mobilised = 0.03 * c;  // 0 to 1.9 of Fn
   state.shear_force = {0.6 * mobilised * normal, 0.8 * mobilised * normal, 0.0};
   state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-9 * c;
-  state.tangential_speed = c % 5 == 0 ? 0.0 : 1e-7 * c;
+  state.friction_memory = c % 5 == 0 ? 0.0 : 1e-7 * c;
   speed = 2e-7 * c;
 }
 

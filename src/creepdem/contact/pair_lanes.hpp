@@ -102,7 +102,7 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
   laws::FrictionLanes& f = p.friction;
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
-  static_assert(offsetof(ContactState, tangential_speed) == 5 * sizeof(double));
+  static_assert(offsetof(ContactState, friction_memory) == 5 * sizeof(double));
   for (int c = 0; c < f.count; ++c) {
     const std::int64_t k = 6 * static_cast<std::int64_t>(p.pair[c]);
     const double radius_first = p.radius_first[c], radius_second = p.radius_second[c];
@@ -113,7 +113,7 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
     const Vec3 relative = relative_contact_velocity(p.first_velocity.at(c), p.first_spin.at(c), levers.first,
                                                     p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
     const Vec3 tangential = tangential_part(relative, n);
-    f.tangential_speed[c] = h[k + 5];
+    f.friction_memory[c] = h[k + 5];
     const Vec3 shear = laws::elastic_trial_force(
         model.tangential, laws::rotated_into_tangent_plane({f.shear_x[c], f.shear_y[c], f.shear_z[c]}, n),
         tangential, time_step);

@@ -20,6 +20,8 @@ struct Coulomb {
   static constexpr std::array keys{
       LawKey{"contact.friction_coefficient", "-", 0.5, 0.0, 10.0, false, "Coulomb mu of sphere-sphere contacts"}};
   static constexpr bool needs_tangential_speed = false;  // FrictionInput::tangential_speed, FrictionLanes'
+  // final_contacts.csv's name for ContactState::friction_memory (unused by this law: 0).
+  static constexpr std::string_view memory_column = "friction_memory";
   static constexpr bool thermally_activated = false;     // reads T and dF, which stages may change
   static constexpr bool accelerable = false;             // a slip rate that stage.rate_time_scale may scale
 

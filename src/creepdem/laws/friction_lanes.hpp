@@ -22,7 +22,7 @@ struct FrictionLanes {
   double shear_z[contact_lanes];
   double accumulated_slip[contact_lanes];          // m, history
   double sliding_speed[contact_lanes];             // m/s, out: slip rate over this step
-  double tangential_speed[contact_lanes];          // m/s, history: the contact point's speed last step
+  double friction_memory[contact_lanes];           // history: the law's memory (ContactState::friction_memory)
   double current_tangential_speed[contact_lanes];  // m/s, in: this step's (read by paper mode only)
 
   // Loads contact `c` from a stored state (its shear force the elastic trial) and stores it back.
@@ -31,10 +31,10 @@ struct FrictionLanes {
     shear_y[c] = state.shear_force.y;
     shear_z[c] = state.shear_force.z;
     accumulated_slip[c] = state.accumulated_slip;
-    tangential_speed[c] = state.tangential_speed;
+    friction_memory[c] = state.friction_memory;
   }
   ContactState state(int c) const {
-    return {{shear_x[c], shear_y[c], shear_z[c]}, accumulated_slip[c], sliding_speed[c], tangential_speed[c]};
+    return {{shear_x[c], shear_y[c], shear_z[c]}, accumulated_slip[c], sliding_speed[c], friction_memory[c]};
   }
 };
 

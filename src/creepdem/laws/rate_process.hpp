@@ -109,6 +109,7 @@ struct EyringSlider {
       "Eyring slider: spring in series with slip rate A sinh(|Fs|/(B Fn)), implicit";
   static constexpr std::array keys = rate_process_keys;
   static constexpr bool needs_tangential_speed = false;
+  static constexpr std::string_view memory_column = "friction_memory";  // unused: 0
   static constexpr bool thermally_activated = true;
   static constexpr bool accelerable = true;  // its slip rate sets the pace of creep
 
@@ -252,6 +253,7 @@ struct RateProcessPaper {
       LawKey{"contact.initial_friction_coefficient", "-", 0.0, 0.0, 10.0, false,
              "mu of a contact that has not slid yet (Fig. 5: 0, 0.5, 0.9)"}};
   static constexpr bool needs_tangential_speed = true;  // mu from last step's speed
+  static constexpr std::string_view memory_column = "tangential_speed_m_per_s";  // last step's
   static constexpr bool thermally_activated = true;
   static constexpr bool accelerable = false;  // slides at the pace of the dynamics
 
@@ -269,8 +271,8 @@ struct RateProcessPaper {
 }
 
 inline bool apply_friction(const RateProcessPaper& law, ContactState& state, const FrictionInput& in) {
-  const double mu = paper_friction_coefficient(law, state.accumulated_slip, state.tangential_speed);
-  state.tangential_speed = in.tangential_speed;
+  const double mu = paper_friction_coefficient(law, state.accumulated_slip, state.friction_memory);
+  state.friction_memory = in.tangential_speed;
   return apply_friction(Coulomb{mu}, state, in);
 }
 
@@ -280,8 +282,8 @@ inline void apply_friction_lanes(const RateProcessPaper& law, FrictionLanes& lan
                                  double time_step) {
   double friction[contact_lanes];
   for (int c = 0; c < lanes.count; ++c)
-    friction[c] = paper_friction_coefficient(law, lanes.accumulated_slip[c], lanes.tangential_speed[c]);
-  for (int c = 0; c < lanes.count; ++c) lanes.tangential_speed[c] = lanes.current_tangential_speed[c];
+    friction[c] = paper_friction_coefficient(law, lanes.accumulated_slip[c], lanes.friction_memory[c]);
+  for (int c = 0; c < lanes.count; ++c) lanes.friction_memory[c] = lanes.current_tangential_speed[c];
   coulomb_cap_lanes(lanes, [&friction](int c) { return friction[c]; }, tangential_stiffness, time_step);
 }
 

@@ -14,13 +14,14 @@
 #include "creepdem/laws/coulomb.hpp"
 #include "creepdem/laws/law_list.hpp"
 #include "creepdem/laws/linear_spring.hpp"
+#include "creepdem/laws/rate_and_state.hpp"
 #include "creepdem/laws/rate_process.hpp"
 
 namespace creepdem::laws {
 
 using NormalLaws = LawList<LinearNormal>;
 using TangentialLaws = LawList<LinearTangential>;
-using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper>;
+using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState>;
 
 // The pair loop, the walls and the outputs are written for the one normal and the one
 // tangential law; a second of either makes them templates over it, as over the friction law.
@@ -70,6 +71,10 @@ auto friction_law_property(const ContactModel& model, Read read) {
 
 inline bool thermally_activated(const ContactModel& model) {
   return friction_law_property(model, []<typename Law>(std::type_identity<Law>) { return Law::thermally_activated; });
+}
+
+inline std::string_view friction_memory_column(const ContactModel& model) {
+  return friction_law_property(model, []<typename Law>(std::type_identity<Law>) { return Law::memory_column; });
 }
 
 inline std::string friction_log_line(const ContactModel& model) {
