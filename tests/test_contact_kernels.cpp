@@ -141,7 +141,8 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
   if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
     // The slider's contacts met both of its solutions: the one-step one and Newton's.
     EXPECT_TRUE(newton > 0 && newton < PairLanes::size) << newton;
-  } else if constexpr (!std::is_same_v<FrictionLaw, laws::RateAndState>) {  // which creeps wherever loaded
+  } else if constexpr (!std::is_same_v<FrictionLaw, laws::RateAndState> &&
+                       !std::is_same_v<FrictionLaw, laws::RateAndStateSlip>) {  // which creep wherever loaded
     EXPECT_LT(sliding, PairLanes::size);
   }
 }
@@ -173,6 +174,8 @@ TEST(ContactKernels, LanesGiveTheOneContactBitsWithRateAndState) {
   const laws::ContactModel model = table1_model();
   for (std::uint64_t seed : {1, 2, 3})
     expect_lanes_match_kernels(model, laws::RateAndState::from(model.friction_values, 1.0), seed);
+  for (std::uint64_t seed : {1, 2, 3})
+    expect_lanes_match_kernels(model, laws::RateAndStateSlip::from(model.friction_values, 1.0), seed);
 }
 
 }  // namespace

@@ -16,16 +16,20 @@ namespace {
 // change of the load point's speed reaches the contact within a small fraction of Dc.
 constexpr double normal_force = 1.0, stiffness = 1e6;
 const RateAndState law{0.5, 0.010, 0.008, 1e-6, 1e-6};
+const RateAndStateSlip slip_law{0.5, 0.010, 0.008, 1e-6, 1e-6};
 
 // A contact and the load point's speed: each step the spring is loaded by V dt, then slips.
+template <typename Law = RateAndState>
 struct SpringSlider {
+  const Law& law;
   ContactState state;
 
+  explicit SpringSlider(const Law& law_) : law(law_) {}
   // Steady sliding at `speed`, as the law has it.
-  static SpringSlider steady_at(double speed) {
-    SpringSlider s;
-    s.state.friction_memory = law.critical_slip / speed;
-    s.state.shear_force = {law.steady_friction(speed) * normal_force, 0.0, 0.0};
+  static SpringSlider steady_at(const Law& of, double speed) {
+    SpringSlider s(of);
+    s.state.friction_memory = of.critical_slip / speed;
+    s.state.shear_force = {of.steady_friction(speed) * normal_force, 0.0, 0.0};
     return s;
   }
   double friction() const { return norm(state.shear_force) / normal_force; }
@@ -45,7 +49,7 @@ TEST(RateAndState, SteadySlidingGivesTheClosedForm) {
   // From rest at the new contact's state (theta = Dc/v0, mu0), driven at 10 v0 over 100 Dc:
   // the transients decay as exp(-slip/Dc), gone; what remains is the Newton solve's stop (5e-15
   // in asinh's argument, a x that in mu) and the regularisation's exp(-2 psi / a) ~ 1e-40.
-  SpringSlider s;
+  SpringSlider s(law);
   const double speed = 1e-5, time_step = 1e-4;  // a step slips 1e-3 Dc
   s.drive(speed, time_step, 100000);
   const double closed_form = law.reference_friction +
@@ -57,7 +61,7 @@ TEST(RateAndState, SteadySlidingGivesTheClosedForm) {
 
 TEST(RateAndState, VelocityStepGivesTheDirectEffectThenRelaxesOverTheCriticalSlip) {
   const double v1 = 1e-6, v2 = 1e-5, time_step = 1e-6;
-  SpringSlider s = SpringSlider::steady_at(v1);
+  SpringSlider s = SpringSlider<>::steady_at(law, v1);
   const double before = s.friction();
   EXPECT_NEAR(s.drive(v1, 1e-4, 1000), before, 1e-12);  // steady stays steady
   // The peak: the direct effect a ln(v2/v1), less what the state evolves while the spring
@@ -78,7 +82,7 @@ TEST(RateAndState, VelocityStepGivesTheDirectEffectThenRelaxesOverTheCriticalSli
 
 // The peak over steady sliding when sliding at `speed` starts again after a hold of `hold` s.
 double peak_after_hold(double speed, double hold) {
-  SpringSlider s = SpringSlider::steady_at(speed);
+  SpringSlider s = SpringSlider<>::steady_at(law, speed);
   const double steady = s.friction();
   s.drive(0.0, 1e-2, static_cast<long>(std::llround(hold / 1e-2)));  // at rest: it ages
   return s.drive(speed, 1e-5, 40000) - steady;
@@ -95,6 +99,27 @@ TEST(RateAndState, PeakAfterAHoldGrowsAsBTimesTheLogOfTheHold) {
   const double expected = law.evolution_effect * std::log((theta_ss + t2) / (theta_ss + t1));
   EXPECT_NEAR(rise, expected, 0.02 * expected);
   EXPECT_GT(peak_after_hold(speed, t1), 0.0);  // a hold strengthens the contact
+}
+
+// The slip law: the same steady state, and after a velocity step ln(theta / theta_ss), not
+// theta, relaxes as exp(-slip / Dc) (its rate is exact for a constant v over a step).
+TEST(RateAndState, SlipLawHasTheSameSteadyStateAndRelaxesInLogTheta) {
+  SpringSlider<RateAndStateSlip> s(slip_law);
+  s.drive(1e-5, 1e-4, 100000);
+  EXPECT_NEAR(s.friction(), law.steady_friction(1e-5), 1e-12);
+  const double v1 = 1e-6, v2 = 1e-5, time_step = 1e-6;
+  SpringSlider<RateAndStateSlip> t = SpringSlider<RateAndStateSlip>::steady_at(slip_law, v1);
+  const double before = t.friction(), slip_at_step = t.state.accumulated_slip;
+  // Just after the step the slip law moves ln theta by ln(10) per Dc, 2.6 times the ageing
+  // law's 0.9, so while the contact speeds up the state loses 2.6 times the ageing law's 1.4 %
+  // of the direct effect: within 4 %.
+  const double peak = t.drive(v2, time_step, 20000);
+  EXPECT_NEAR(peak - before, slip_law.direct_effect * std::log(v2 / v1),
+              0.04 * slip_law.direct_effect * std::log(v2 / v1));
+  while (t.state.accumulated_slip - slip_at_step < 2.0 * slip_law.critical_slip) t.drive(v2, time_step, 1);
+  const double theta1 = slip_law.critical_slip / v1, theta2 = slip_law.critical_slip / v2;
+  const double remaining = std::log(t.state.friction_memory / theta2) / std::log(theta1 / theta2);
+  EXPECT_NEAR(remaining, std::exp(-2.0), 0.02 * std::exp(-2.0));
 }
 
 TEST(RateAndState, ANewContactStartsAtTheReferenceFriction) {

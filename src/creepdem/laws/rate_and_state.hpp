@@ -2,14 +2,16 @@
 // Rate-and-state friction with ageing (Dieterich 1979, Ruina 1983), in the regularised form of
 // Rice & Ben-Zion (1996) that holds down to zero slip rate:
 //   mu = a asinh(v / (2 v0) exp(psi / a)),  psi = mu0 + b ln(v0 theta / Dc),
-//   d theta / dt = 1 - v theta / Dc  (ageing: a contact at rest strengthens with log time).
+//   d theta / dt = 1 - v theta / Dc  (ageing: a contact at rest strengthens with log time),
+// or the slip law, d theta / dt = -(v theta / Dc) ln(v theta / Dc) (no healing at rest).
 // Where v >> v0 exp(-psi/a) this is mu0 + a ln(v/v0) + b ln(v0 theta/Dc). At fixed theta it is
 // eq. (1)'s form mu = B asinh(v/A) with B = a and A = 2 v0 exp(-psi/a): the step solves the
 // slip with the Eyring slider's implicit solver (a spring in series with the slider), then
-// advances theta by backward Euler at the step's slip rate,
+// advances theta at the step's slip rate: the ageing law by backward Euler,
 //   theta' = (theta + dt) / (1 + v dt / Dc),
-// positive and stable for any step; theta is explicit in the slip solve, which is accurate
-// while a step's slip is small against Dc (v dt << Dc).
+// the slip law exactly for a constant v over the step, ln(v theta' / Dc) = ln(v theta / Dc)
+// exp(-v dt / Dc); both positive and stable for any step. Theta is explicit in the slip solve,
+// which is accurate while a step's slip is small against Dc (v dt << Dc).
 #include <array>
 #include <cmath>
 #include <string>
@@ -23,43 +25,50 @@
 
 namespace creepdem::laws {
 
-struct RateAndState {
+enum class StateEvolution { ageing, slip };
+
+inline constexpr std::array rate_and_state_keys{
+    LawKey{"contact.rs_reference_friction", "-", 0.5, 0.0, 10.0, false,
+           "rate-and-state mu0: the friction coefficient in steady sliding at the reference speed"},
+    LawKey{"contact.rs_direct_effect", "-", 0.010, 0.0, 1.0, true,
+           "rate-and-state a: the jump of mu per e-fold rise of the slip rate (Marone 1998: ~0.01)"},
+    LawKey{"contact.rs_evolution_effect", "-", 0.008, 0.0, 1.0, false,
+           "rate-and-state b: mu's rise per e-fold of the state theta (b < a: velocity strengthening)"},
+    LawKey{"contact.rs_reference_speed", "m/s", 1e-6, 0.0, key_unbounded, true,
+           "rate-and-state v0: the reference slip rate"},
+    LawKey{"contact.rs_critical_slip", "m", 1e-6, 0.0, key_unbounded, true,
+           "rate-and-state Dc: the slip over which the state evolves to a new steady state"},
+};
+
+template <StateEvolution evolution>
+struct RateAndStateLaw {
   double reference_friction;  // mu0, at v0 in steady state
   double direct_effect;       // a
   double evolution_effect;    // b
   double reference_speed;     // v0, m/s
   double critical_slip;       // Dc, m
 
-  static constexpr std::string_view name = "rate_and_state";
+  static constexpr std::string_view name = evolution == StateEvolution::ageing ? "rate_and_state" : "rate_and_state_slip";
   static constexpr std::string_view summary =
-      "Dieterich-Ruina rate-and-state friction with the ageing law, regularised at v -> 0, implicit slip";
-  static constexpr std::array keys{
-      LawKey{"contact.rs_reference_friction", "-", 0.5, 0.0, 10.0, false,
-             "rate-and-state mu0: the friction coefficient in steady sliding at the reference speed"},
-      LawKey{"contact.rs_direct_effect", "-", 0.010, 0.0, 1.0, true,
-             "rate-and-state a: the jump of mu per e-fold rise of the slip rate (Marone 1998: ~0.01)"},
-      LawKey{"contact.rs_evolution_effect", "-", 0.008, 0.0, 1.0, false,
-             "rate-and-state b: mu's rise per e-fold of the state theta (b < a: velocity strengthening)"},
-      LawKey{"contact.rs_reference_speed", "m/s", 1e-6, 0.0, key_unbounded, true,
-             "rate-and-state v0: the reference slip rate"},
-      LawKey{"contact.rs_critical_slip", "m", 1e-6, 0.0, key_unbounded, true,
-             "rate-and-state Dc: the slip over which the state evolves to a new steady state"},
-  };
+      evolution == StateEvolution::ageing
+          ? "Dieterich-Ruina rate-and-state friction with the ageing law, regularised at v -> 0, implicit slip"
+          : "Dieterich-Ruina rate-and-state friction with the slip law (no healing at rest), regularised, implicit slip";
+  static constexpr std::array keys = rate_and_state_keys;
   static constexpr bool needs_tangential_speed = false;
   static constexpr bool thermally_activated = false;
   // Its clock is also in theta's ageing, which a rescaled slip rate alone would not follow.
   static constexpr bool accelerable = false;
   static constexpr std::string_view memory_column = "state_variable_s";  // theta
 
-  static RateAndState from(const LawValues& values, double /*rate_time_scale*/) {
+  static RateAndStateLaw from(const LawValues& values, double /*rate_time_scale*/) {
     return {values.real("contact.rs_reference_friction"), values.real("contact.rs_direct_effect"),
             values.real("contact.rs_evolution_effect"), values.real("contact.rs_reference_speed"),
             values.real("contact.rs_critical_slip")};
   }
   static std::string log_line(const LawValues& values) {
-    const RateAndState law = from(values, 1.0);
-    return fmt::format("rate and state: mu0 = {}, a = {}, b = {} (a - b = {:.4g}), v0 = {} m/s, Dc = {} m\n",
-                       law.reference_friction, law.direct_effect, law.evolution_effect,
+    const RateAndStateLaw law = from(values, 1.0);
+    return fmt::format("rate and state ({} law): mu0 = {}, a = {}, b = {} (a - b = {:.4g}), v0 = {} m/s, Dc = {} m\n",
+                       evolution == StateEvolution::ageing ? "ageing" : "slip", law.reference_friction, law.direct_effect, law.evolution_effect,
                        law.direct_effect - law.evolution_effect, law.reference_speed, law.critical_slip);
   }
 
@@ -77,10 +86,25 @@ struct RateAndState {
   double steady_friction(double speed) const {
     return mobilised_friction(at_state(critical_slip / speed), speed);
   }
+
+  // Theta after a step of `time_step` at slip rate `speed`.
+  double evolved_state(double theta, double speed, double time_step) const {
+    if constexpr (evolution == StateEvolution::ageing) {
+      return (theta + time_step) / (1.0 + speed * time_step / critical_slip);
+    } else {
+      if (!(speed > 0.0)) return theta;
+      const double steady = critical_slip / speed;
+      return steady * std::exp(std::log(theta / steady) * std::exp(-speed * time_step / critical_slip));
+    }
+  }
 };
 
+using RateAndState = RateAndStateLaw<StateEvolution::ageing>;
+using RateAndStateSlip = RateAndStateLaw<StateEvolution::slip>;
+
 // One contact's step: the slip at the state the step starts with, then the state aged.
-inline bool apply_friction(const RateAndState& law, ContactState& state, const FrictionInput& in) {
+template <StateEvolution evolution>
+bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, const FrictionInput& in) {
   const double theta = state.friction_memory > 0.0 ? state.friction_memory : law.initial_state();
   const double trial = std::sqrt(norm_squared(state.shear_force));
   double slip_rate = 0.0;
@@ -92,14 +116,15 @@ inline bool apply_friction(const RateAndState& law, ContactState& state, const F
   }
   state.accumulated_slip += slip_rate * in.time_step;
   state.sliding_speed = slip_rate;
-  state.friction_memory = (theta + in.time_step) / (1.0 + slip_rate * in.time_step / law.critical_slip);
+  state.friction_memory = law.evolved_state(theta, slip_rate, in.time_step);
   return slip_rate > 0.0;
 }
 
 // Over lanes, contact by contact: each has its own A (its own theta), and the logarithm and
 // exponential of the state are libm's.
-inline void apply_friction_lanes(const RateAndState& law, FrictionLanes& lanes, double tangential_stiffness,
-                                 double time_step) {
+template <StateEvolution evolution>
+void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double tangential_stiffness,
+                          double time_step) {
   for (int c = 0; c < lanes.count; ++c) {
     ContactState state = lanes.state(c);
     apply_friction(law, state, {lanes.normal_force[c], tangential_stiffness, time_step});

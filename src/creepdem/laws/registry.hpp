@@ -21,7 +21,7 @@ namespace creepdem::laws {
 
 using NormalLaws = LawList<LinearNormal>;
 using TangentialLaws = LawList<LinearTangential>;
-using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState>;
+using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState, RateAndStateSlip>;
 
 // The pair loop, the walls and the outputs are written for the one normal and the one
 // tangential law; a second of either makes them templates over it, as over the friction law.
