@@ -93,7 +93,10 @@ def test_changelog_keeps_a_changelog():
     first = text[text.index("## [0.1.0]"):]
     assert len(first.encode()) < 10_000, "the 0.1.0 entry is the product as released: keep it short"
     version = re.search(r"project\(creepdem VERSION (\d+\.\d+\.\d+)", (ROOT / "CMakeLists.txt").read_text())
-    assert version and (version.group(1) == releases[0][0] or "## [Unreleased]" in text)
+    # The build names the newest release (and its commit) until the next is cut.
+    assert version and version.group(1) == releases[0][0], (version and version.group(1), releases[0])
+    dates = [date for _, date in releases]
+    assert dates == sorted(dates, reverse=True), "releases newest first"
 
 
 def test_licence_is_present_and_named():
