@@ -216,6 +216,23 @@ TEST(InlineExponential, PairMatchesLibmBothWays) {
   EXPECT_EQ(inline_exp_pair(0.0).minus, 1.0);
 }
 
+TEST(RateProcess, InlineLogarithmIsWithinTwoUlpOfLibm) {
+  // Over 600 decades (10^-300 to 10^300) and finely around 1, where ln x is small: the error in
+  // units in the last place of std::log's result.
+  double worst = 0.0;
+  const auto check = [&worst](double x) {
+    const double exact = std::log(x);
+    const double ulp = std::nextafter(std::abs(exact), INFINITY) - std::abs(exact);
+    worst = std::max(worst, std::abs(inline_log(x) - exact) / ulp);
+  };
+  for (double e = -300.0; e <= 300.0; e += 0.000731) check(std::pow(10.0, e));
+  for (double x = 0.5; x < 2.0; x += 1.37e-6)
+    if (x != 1.0) check(x);
+  EXPECT_LE(worst, 2.0);
+  EXPECT_EQ(inline_log(1.0), 0.0);
+  EXPECT_EQ(inline_log(2.0), std::log(2.0));
+}
+
 // A law's lanes against its one-contact form, == on every field, over contact_lanes contacts
 // that `setup(c, state, normal_force, tangential_speed)` describes (this step's tangential
 // speed is read by paper mode only).

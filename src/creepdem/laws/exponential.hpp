@@ -1,5 +1,5 @@
 #pragma once
-// e^x and e^-x written out, so that they inline into the contact loop. A call to libm's exp
+// e^x, e^-x and ln x written out, so that they inline into the contact loop. A call to libm's exp
 // is opaque to the compiler, and the x86-64 calling convention makes every vector register
 // caller-saved: each call would push the pair loop's positions and force accumulators to the
 // stack.
@@ -69,6 +69,40 @@ inline ExponentialPair inline_exp_pair(double x) {
   const double odd_part = r * odd;
   return {(even + odd_part) * detail::power_of_two(a.shifted),
           (even - odd_part) * detail::inverse_power_of_two(a.shifted)};
+}
+
+// ln x for a finite, normal x > 0, written out for the same reason as the exponentials:
+// x = 2^k m with m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172,
+// by its odd series to s^23 (the next term below 1e-18 of it). Integer and floating adds,
+// shifts and selects, one division: a loop of these vectorises.
+// Accuracy: within 2 ulp of the correctly rounded value (tested against std::log). Zero,
+// subnormals, infinities and NaN give wrong results: callers keep x normal and positive.
+inline double inline_log(double x) {
+  constexpr double ln2_high = 6.93147180369123816490e-01;
+  constexpr double ln2_low = 1.90821492927058770002e-10;
+  constexpr double sqrt2 = 1.4142135623730951;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  // m in [1, 2) from the mantissa; the biased exponent as a double, exactly: 2^52 + e - 2^52.
+  const double m1 = std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull);
+  const double biased = std::bit_cast<double>((bits >> 52) | 0x4330000000000000ull) - 0x1p52;
+  const bool high = m1 >= sqrt2;
+  const double m = high ? 0.5 * m1 : m1;
+  const double k = biased - (high ? 1022.0 : 1023.0);
+  const double s = (m - 1.0) / (m + 1.0), s2 = s * s;
+  double series = 1.0 / 23.0;  // 1/23, then down to 1/3
+  series = series * s2 + 1.0 / 21.0;
+  series = series * s2 + 1.0 / 19.0;
+  series = series * s2 + 1.0 / 17.0;
+  series = series * s2 + 1.0 / 15.0;
+  series = series * s2 + 1.0 / 13.0;
+  series = series * s2 + 1.0 / 11.0;
+  series = series * s2 + 1.0 / 9.0;
+  series = series * s2 + 1.0 / 7.0;
+  series = series * s2 + 1.0 / 5.0;
+  series = series * s2 + 1.0 / 3.0;
+  // 2 s (1 + s2 series): the leading 2s kept apart from the small rest, for accuracy.
+  const double rest = 2.0 * s * s2 * series;
+  return k * ln2_high + (2.0 * s + (rest + k * ln2_low));
 }
 
 }  // namespace creepdem::laws

@@ -12,6 +12,7 @@
 // the slip law exactly for a constant v over the step, ln(v theta' / Dc) = ln(v theta / Dc)
 // exp(-v dt / Dc); both positive and stable for any step. Theta is explicit in the slip solve,
 // which is accurate while a step's slip is small against Dc (v dt << Dc).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "creepdem/laws/contact_state.hpp"
 #include "creepdem/laws/coulomb.hpp"
+#include "creepdem/laws/exponential.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
 #include "creepdem/laws/law_keys.hpp"
 #include "creepdem/laws/rate_process.hpp"
@@ -75,10 +77,17 @@ struct RateAndStateLaw {
   // A new contact's state: steady sliding at v0 (theta = Dc / v0), so that it starts at mu0.
   double initial_state() const { return critical_slip / reference_speed; }
 
-  // The law at fixed theta as eq. (1)'s two numbers: B = a, A = 2 v0 exp(-psi / a).
+  // A contact's theta from its memory: a new contact's (0) is initial_state().
+  double state_of(double memory) const { return memory > 0.0 ? memory : initial_state(); }
+
+  // The law at fixed theta as eq. (1)'s two numbers: B = a, A = 2 v0 exp(-psi / a). The
+  // exponent is held to +-700 (A within 1e-304 to 1e304 of 2 v0: a contact beyond either is
+  // stuck or free alike), where the inline exponential is exact to 2 ulp.
   RateProcess at_state(double theta) const {
-    const double psi = reference_friction + evolution_effect * std::log(reference_speed * theta / critical_slip);
-    return {2.0 * reference_speed * std::exp(-psi / direct_effect), direct_effect};
+    const double psi =
+        reference_friction + evolution_effect * inline_log(reference_speed * theta / critical_slip);
+    const double exponent = std::clamp(-psi / direct_effect, -700.0, 700.0);
+    return {2.0 * reference_speed * inline_exp_pair(exponent).plus, direct_effect};
   }
 
   // Steady sliding at v: theta = Dc / v, the regularised mu (mu0 + (a - b) ln(v / v0) where
@@ -94,7 +103,8 @@ struct RateAndStateLaw {
     } else {
       if (!(speed > 0.0)) return theta;
       const double steady = critical_slip / speed;
-      return steady * std::exp(std::log(theta / steady) * std::exp(-speed * time_step / critical_slip));
+      const double decay = inline_exp_pair(std::max(-speed * time_step / critical_slip, -700.0)).plus;
+      return steady * inline_exp_pair(std::clamp(inline_log(theta / steady) * decay, -700.0, 700.0)).plus;
     }
   }
 };
@@ -105,7 +115,7 @@ using RateAndStateSlip = RateAndStateLaw<StateEvolution::slip>;
 // One contact's step: the slip at the state the step starts with, then the state aged.
 template <StateEvolution evolution>
 bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, const FrictionInput& in) {
-  const double theta = state.friction_memory > 0.0 ? state.friction_memory : law.initial_state();
+  const double theta = law.state_of(state.friction_memory);
   const double trial = std::sqrt(norm_squared(state.shear_force));
   double slip_rate = 0.0;
   if (!slider_idle(trial, in.time_step)) {
@@ -120,16 +130,50 @@ bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, 
   return slip_rate > 0.0;
 }
 
-// Over lanes, contact by contact: each has its own A (its own theta), and the logarithm and
-// exponential of the state are libm's.
+// Over lanes, as the Eyring slider's: each contact's A from its theta, the one-step solution in
+// a loop of plain arithmetic (inline logarithm and exponentials, selects) the pair loop's vector
+// clones vectorise, Newton's method for the few it leaves, then the states aged. The same
+// operations per contact as apply_friction: the same bits.
 template <StateEvolution evolution>
 void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double tangential_stiffness,
                           double time_step) {
-  for (int c = 0; c < lanes.count; ++c) {
-    ContactState state = lanes.state(c);
-    apply_friction(law, state, {lanes.normal_force[c], tangential_stiffness, time_step});
-    lanes.load(c, state);
-    lanes.sliding_speed[c] = state.sliding_speed;
+  const int count = lanes.count;
+  double theta[contact_lanes], prefactor[contact_lanes], trial[contact_lanes];
+  double force_scale[contact_lanes], slip_rate[contact_lanes];
+  for (int c = 0; c < count; ++c) {
+    theta[c] = law.state_of(lanes.friction_memory[c]);
+    prefactor[c] = law.at_state(theta[c]).rate_prefactor;
+    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
+    trial[c] = std::sqrt(x * x + y * y + z * z);
+  }
+  int unsolved = 0;
+  for (int c = 0; c < count; ++c) {
+    const double spring = tangential_stiffness * prefactor[c] * time_step;  // as solve_slider_slip's
+    const SlowCreepStep quick =
+        slow_creep_step(trial[c], lanes.normal_force[c], spring, RateProcess{prefactor[c], law.direct_effect});
+    force_scale[c] = quick.force_scale;
+    slip_rate[c] = quick.slip_rate;  // -1: not solved yet
+    unsolved += quick.solved ? 0 : 1;
+  }
+  const int scanned = unsolved > 0 ? count : 0;
+  for (int c = 0; c < scanned; ++c) {
+    if (slip_rate[c] >= 0.0) continue;
+    if (slider_idle(trial[c], time_step)) {
+      slip_rate[c] = 0.0;
+      continue;
+    }
+    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step,
+                                                RateProcess{prefactor[c], law.direct_effect});
+    force_scale[c] = s.force_scale;
+    slip_rate[c] = s.slip_rate;
+  }
+  for (int c = 0; c < count; ++c) {
+    lanes.shear_x[c] *= force_scale[c];
+    lanes.shear_y[c] *= force_scale[c];
+    lanes.shear_z[c] *= force_scale[c];
+    lanes.accumulated_slip[c] += slip_rate[c] * time_step;
+    lanes.sliding_speed[c] = slip_rate[c];
+    lanes.friction_memory[c] = law.evolved_state(theta[c], slip_rate[c], time_step);
   }
 }
 
