@@ -130,51 +130,20 @@ bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, 
   return slip_rate > 0.0;
 }
 
-// Over lanes, as the Eyring slider's: each contact's A from its theta, the one-step solution in
-// a loop of plain arithmetic (inline logarithm and exponentials, selects) the pair loop's vector
-// clones vectorise, Newton's method for the few it leaves, then the states aged. The same
+// Over lanes: each contact's A from its theta (inline logarithm and exponential, which the pair
+// loop's vector clones vectorise), the slider's lanes step, then the states aged. The same
 // operations per contact as apply_friction: the same bits.
 template <StateEvolution evolution>
 void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double tangential_stiffness,
                           double time_step) {
-  const int count = lanes.count;
-  double theta[contact_lanes], prefactor[contact_lanes], trial[contact_lanes];
-  double force_scale[contact_lanes], slip_rate[contact_lanes];
-  for (int c = 0; c < count; ++c) {
+  double theta[contact_lanes], prefactor[contact_lanes];
+  for (int c = 0; c < lanes.count; ++c) {
     theta[c] = law.state_of(lanes.friction_memory[c]);
     prefactor[c] = law.at_state(theta[c]).rate_prefactor;
-    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
-    trial[c] = std::sqrt(x * x + y * y + z * z);
   }
-  int unsolved = 0;
-  for (int c = 0; c < count; ++c) {
-    const double spring = tangential_stiffness * prefactor[c] * time_step;  // as solve_slider_slip's
-    const SlowCreepStep quick =
-        slow_creep_step(trial[c], lanes.normal_force[c], spring, RateProcess{prefactor[c], law.direct_effect});
-    force_scale[c] = quick.force_scale;
-    slip_rate[c] = quick.slip_rate;  // -1: not solved yet
-    unsolved += quick.solved ? 0 : 1;
-  }
-  const int scanned = unsolved > 0 ? count : 0;
-  for (int c = 0; c < scanned; ++c) {
-    if (slip_rate[c] >= 0.0) continue;
-    if (slider_idle(trial[c], time_step)) {
-      slip_rate[c] = 0.0;
-      continue;
-    }
-    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step,
-                                                RateProcess{prefactor[c], law.direct_effect});
-    force_scale[c] = s.force_scale;
-    slip_rate[c] = s.slip_rate;
-  }
-  for (int c = 0; c < count; ++c) {
-    lanes.shear_x[c] *= force_scale[c];
-    lanes.shear_y[c] *= force_scale[c];
-    lanes.shear_z[c] *= force_scale[c];
-    lanes.accumulated_slip[c] += slip_rate[c] * time_step;
-    lanes.sliding_speed[c] = slip_rate[c];
-    lanes.friction_memory[c] = law.evolved_state(theta[c], slip_rate[c], time_step);
-  }
+  slide_lanes(lanes, [&prefactor](int c) { return prefactor[c]; }, law.direct_effect, tangential_stiffness, time_step);
+  for (int c = 0; c < lanes.count; ++c)
+    lanes.friction_memory[c] = law.evolved_state(theta[c], lanes.sliding_speed[c], time_step);
 }
 
 }  // namespace creepdem::laws

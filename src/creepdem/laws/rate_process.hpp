@@ -223,6 +223,50 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   return trial == 0.0 || time_step <= 0.0;
 }
 
+// The slider's step over lanes, with A of contact c from `prefactor_of(c)` and B shared: the
+// one-step solution in a loop of plain arithmetic the compiler vectorises, Newton's method for
+// the contacts it leaves, then the shear force scaled and the slip and its rate stored. The
+// same operations per contact as solve_slider_slip, so the same bits.
+template <typename PrefactorOf>
+[[gnu::always_inline]] inline void slide_lanes(FrictionLanes& lanes, PrefactorOf prefactor_of, double friction_scale,
+                                               double tangential_stiffness, double time_step) {
+  const int count = lanes.count;
+  double trial[contact_lanes], force_scale[contact_lanes], slip_rate[contact_lanes];
+  for (int c = 0; c < count; ++c) {
+    const double x = lanes.shear_x[c], y = lanes.shear_y[c], z = lanes.shear_z[c];
+    trial[c] = std::sqrt(x * x + y * y + z * z);
+  }
+  int unsolved = 0;
+  for (int c = 0; c < count; ++c) {
+    const RateProcess rate{prefactor_of(c), friction_scale};
+    const double spring = tangential_stiffness * rate.rate_prefactor * time_step;  // as solve_slider_slip's
+    const SlowCreepStep quick = slow_creep_step(trial[c], lanes.normal_force[c], spring, rate);
+    force_scale[c] = quick.force_scale;
+    slip_rate[c] = quick.slip_rate;  // -1: not solved yet
+    unsolved += quick.solved ? 0 : 1;
+  }
+  // Most sets of lanes have no contact left (0.7% of the slider's contacts are): no scan for them.
+  const int scanned = unsolved > 0 ? count : 0;
+  for (int c = 0; c < scanned; ++c) {
+    if (slip_rate[c] >= 0.0) continue;
+    if (slider_idle(trial[c], time_step)) {
+      slip_rate[c] = 0.0;
+      continue;
+    }
+    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step,
+                                                {prefactor_of(c), friction_scale});
+    force_scale[c] = s.force_scale;
+    slip_rate[c] = s.slip_rate;
+  }
+  for (int c = 0; c < count; ++c) {
+    lanes.shear_x[c] *= force_scale[c];
+    lanes.shear_y[c] *= force_scale[c];
+    lanes.shear_z[c] *= force_scale[c];
+    lanes.accumulated_slip[c] += slip_rate[c] * time_step;
+    lanes.sliding_speed[c] = slip_rate[c];
+  }
+}
+
 inline bool apply_friction(const EyringSlider& law, ContactState& state, const FrictionInput& in) {
   const double trial = std::sqrt(norm_squared(state.shear_force));
   if (slider_idle(trial, in.time_step)) return false;
