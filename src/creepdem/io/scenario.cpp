@@ -45,10 +45,8 @@ void fill_defaults(ParameterSet& set, std::string_view prefix) {
 namespace {
 
 bool accelerable_friction_law(std::string_view name) {
-  bool accelerable = false;
-  if (const auto index = laws::FrictionLaws::find(name))
-    laws::FrictionLaws::visit(*index, [&]<typename Law>(std::type_identity<Law>) { accelerable = Law::accelerable; });
-  return accelerable;
+  const auto index = laws::FrictionLaws::find(name);
+  return index && laws::FrictionLaws::property(*index, []<typename Law>(std::type_identity<Law>) { return Law::accelerable; });
 }
 
 // The names of the laws a creep acceleration may scale, quoted: "rate_process".
@@ -220,6 +218,19 @@ std::string resolved_scenario_toml(const Scenario& scenario) {
   std::ostringstream out;
   out << "# Resolved scenario: every key with the value the run used.\n" << root << "\n";
   return out.str();
+}
+
+}  // namespace creepdem::io
+
+namespace creepdem::io {
+
+bool same_resolved_scenario(const std::string& saved_toml, const std::string& resolved_toml) {
+  if (saved_toml == resolved_toml) return true;
+  try {
+    return resolved_scenario_toml(parse_scenario(saved_toml, "saved scenario", ".")) == resolved_toml;
+  } catch (const std::exception&) {
+    return false;  // a key this version no longer knows: another scenario
+  }
 }
 
 }  // namespace creepdem::io

@@ -30,4 +30,9 @@ std::string_view default_scenario_text();
 // Every resolved value as TOML, so a run folder records exactly what ran.
 std::string resolved_scenario_toml(const Scenario& scenario);
 
+// True where a resolved scenario saved by a run (config.toml, a checkpoint's) is `resolved_toml`:
+// the same text, or, written by a version with fewer keys, the same once read by this one (the
+// keys it lacks at their defaults, which keep the behaviour of the version that wrote it).
+bool same_resolved_scenario(const std::string& saved_toml, const std::string& resolved_toml);
+
 }  // namespace creepdem::io

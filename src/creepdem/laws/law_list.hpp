@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -43,6 +44,15 @@ struct LawList {
     int i = 0;
     const bool found = ((index == i++ ? (visit(std::type_identity<Laws>{}), true) : false) || ...);
     if (!found) throw std::logic_error("law index out of the list");
+  }
+
+  // read(std::type_identity<Law>{}) of the law at `index`: a property every law declares.
+  template <typename Read>
+  static auto property(int index, Read read) {
+    using Value = decltype(read(std::type_identity<std::tuple_element_t<0, std::tuple<Laws...>>>{}));
+    Value value{};
+    visit(index, [&](auto law) { value = read(law); });
+    return value;
   }
 
   // Every key of every law once, in the list's order; a key two laws share (the rate process's

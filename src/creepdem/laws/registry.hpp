@@ -64,9 +64,7 @@ void with_friction_law(const ContactModel& model, Use&& use) {
 // A property every friction law declares, of the model's law.
 template <typename Read>
 auto friction_law_property(const ContactModel& model, Read read) {
-  decltype(read(std::type_identity<Coulomb>{})) value{};
-  FrictionLaws::visit(model.friction, [&](auto law) { value = read(law); });
-  return value;
+  return FrictionLaws::property(model.friction, read);
 }
 
 inline bool thermally_activated(const ContactModel& model) {

@@ -38,24 +38,13 @@ std::string first_difference(const std::string& a, const std::string& b) {
   }
 }
 
-// True where the checkpoint's resolved scenario, read by this version (keys it lacks at their
-// defaults, which keep the behaviour of the version that wrote it), is the scenario resumed
-// now: a run started by an earlier version goes on with a later one.
-bool same_run_with_newer_keys(const std::string& saved_toml, const std::string& scenario_toml) {
-  try {
-    return io::resolved_scenario_toml(io::parse_scenario(saved_toml, "checkpoint's scenario", ".")) == scenario_toml;
-  } catch (const std::exception&) {
-    return false;  // a key this version no longer knows: not the same run
-  }
-}
-
 // The system and what the run had done, from the checkpoint in `output_directory`.
 System resumed_system(const io::Scenario& scenario, const std::string& scenario_toml,
                       const std::filesystem::path& output_directory, RunProgress& saved) {
   System system;
   system.model = contact_model_from(scenario.global);
   read_checkpoint(checkpoint_path(output_directory), saved, system);
-  if (saved.scenario_toml != scenario_toml && !same_run_with_newer_keys(saved.scenario_toml, scenario_toml))
+  if (!io::same_resolved_scenario(saved.scenario_toml, scenario_toml))
     throw std::runtime_error(fmt::format(
         "cannot resume in '{}': its checkpoint is of another scenario (resolved, first difference at {}); "
         "resume with the scenario it was started with",
@@ -108,7 +97,7 @@ class ScenarioRun {
   RunResult stopped() const { return {reports_, false}; }
 
  private:
-  Recorder recorder_for(std::size_t k, io::RowContext& row, std::optional<Measurement>& previous);
+  Recorder recorder_for(io::RowContext& row, std::optional<Measurement>& previous);
   CheckpointHook checkpoints_for(std::size_t k, const std::optional<Measurement>& previous);
   void write_snapshot();
   // Asked once per check; once true it stays true (the stop it asked for is under way).
@@ -198,7 +187,7 @@ bool ScenarioRun::stop_now() {
 }
 
 // The stage's rows into timeseries.csv, each with its strain rate since the row before.
-Recorder ScenarioRun::recorder_for(std::size_t, io::RowContext& row, std::optional<Measurement>& previous) {
+Recorder ScenarioRun::recorder_for(io::RowContext& row, std::optional<Measurement>& previous) {
   return {g_.integer("output.every_steps"), {g_.real("output.sliding_speed_threshold")},
           [this, &row, &previous](const Measurement& m, const StageClock& clock) {
             row.rate_time_scale = clock.rate_time_scale;
@@ -289,7 +278,7 @@ bool ScenarioRun::run_stage_at(std::size_t k) {
                      g_.real("output.reference_pressure"), 0.0, stage.rate_time_scale,
                      physical_time_before(reports_, reports_.size())};
   std::optional<Measurement> previous = resume_from ? saved_.previous_row : std::nullopt;
-  const Recorder recorder = recorder_for(k, row, previous);
+  const Recorder recorder = recorder_for(row, previous);
   const CheckpointHook checkpoints = checkpoints_for(k, previous);
   const auto started = Clock::now();
   const std::vector<BlockPhaseSeconds> phases_before = system_.pair_scratch.phase_seconds;

@@ -19,25 +19,12 @@ constexpr const char* outcome_columns =
 constexpr const char* row_file = "sweep_row.csv";  // in a run's folder once it has finished
 constexpr const char* claim_file = ".creepdem-sweep.claim";  // held by the process running the run
 
-// True where a run's saved config.toml is this scenario: the same text, or, written by a version
-// with fewer keys, the same once read by this one (the keys it lacks at their defaults, which
-// keep the behaviour of the version that ran it).
-bool same_scenario(const std::optional<std::string>& saved, const io::Scenario& scenario) {
-  if (!saved) return false;
-  const std::string now = io::resolved_scenario_toml(scenario);
-  if (*saved == now) return true;
-  try {
-    return io::resolved_scenario_toml(io::parse_scenario(*saved, "saved config.toml", ".")) == now;
-  } catch (const std::exception&) {
-    return false;  // a key this version no longer knows: another scenario
-  }
-}
-
 // The row of a run finished before for this scenario, if its folder is whole: the row, the
 // same resolved scenario, every table, and no checkpoint (a run that did not end).
 std::optional<std::string> finished_before(const std::filesystem::path& folder, const io::Scenario& scenario) {
   const std::optional<std::string> row = io::read_whole_file(folder / row_file);
-  if (!row || !same_scenario(io::read_whole_file(folder / "config.toml"), scenario)) return std::nullopt;
+  const std::optional<std::string> saved = io::read_whole_file(folder / "config.toml");
+  if (!row || !saved || !io::same_resolved_scenario(*saved, io::resolved_scenario_toml(scenario))) return std::nullopt;
   for (const char* table : {"timeseries.csv", "creep_rates.csv", "stages.csv", "run.log"})
     if (!std::filesystem::exists(folder / table)) return std::nullopt;
   if (std::filesystem::exists(folder / "checkpoint.bin")) return std::nullopt;
