@@ -42,26 +42,37 @@ GenerationSettings paper_generation() {
   return g;
 }
 
-// Built once per process: generation and isotropic compression to 1 MPa are not timed.
-const System& dense_packing() {
-  static const System packed = [] {
-    System s;
-    s.model.friction_values.set("contact.friction_coefficient", 0.5);
-    const GenerationSettings g = paper_generation();
-    const auto radii = place_spheres(s, g);
-    s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
-    s.neighbours.set_skin(0.1 * g.diameter_min);
-    grow_to_full_size(s, g, radii);
-    StageSettings iso;
-    for (auto& c : iso.controls) c = {WallControl::stress, 1e6, 0.0, 0.0};
-    iso.max_duration = 0.05;
-    iso.stop_at_target_stress = true;
-    StrainReference reference = StrainReference::of(s.walls.box);
-    io::Progress quiet("never");
-    run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet);
-    return s;
-  }();
-  return packed;
+// Built once per process and springs: generation and isotropic compression to 1 MPa are not
+// timed. Table 1's linear springs, or Hertz-Mindlin's at their defaults (quartz).
+enum class Springs { linear, hertz_mindlin };
+
+System packed_at_1_mpa(Springs springs) {
+  System s;
+  s.model.friction_values.set("contact.friction_coefficient", 0.5);
+  if (springs == Springs::hertz_mindlin) {
+    s.model.normal = laws::NormalLaws::index_of<laws::HertzNormal>();
+    s.model.tangential = laws::TangentialLaws::index_of<laws::MindlinTangential>();
+  }
+  const GenerationSettings g = paper_generation();
+  const auto radii = place_spheres(s, g);
+  s.time_step = 0.2 * critical_time_step(s.particles, laws::largest_stiffness(s.model, 0.5 * g.diameter_max));
+  s.neighbours.set_skin(0.1 * g.diameter_min);
+  grow_to_full_size(s, g, radii);
+  StageSettings iso;
+  for (auto& c : iso.controls) c = {WallControl::stress, 1e6, 0.0, 0.0};
+  iso.max_duration = 0.05;
+  iso.stop_at_target_stress = true;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet);
+  return s;
+}
+
+const System& dense_packing(Springs springs = Springs::linear) {
+  static const System linear = packed_at_1_mpa(Springs::linear);
+  if (springs == Springs::linear) return linear;
+  static const System hertz_mindlin = packed_at_1_mpa(Springs::hertz_mindlin);
+  return hertz_mindlin;
 }
 
 // With CREEPDEM_PERF_CONTROL naming perf's control fifo (bench/profile), perf records only
@@ -103,8 +114,8 @@ void compress_by_platens(System& s, long steps) {
 }
 
 // Runs the timed compression with the given friction law on a copy of the packing.
-void platen_compression(benchmark::State& state, int friction) {
-  System s = dense_packing();
+void platen_compression(benchmark::State& state, int friction, Springs springs = Springs::linear) {
+  System s = dense_packing(springs);
   s.model.friction = friction;
   const long steps = state.range(0);
   const long builds_before = s.neighbours.build_count();
@@ -212,7 +223,8 @@ void BM_SliderLanes(benchmark::State& state) {
       if (lane_sets.empty() || lane_sets.back().count == laws::contact_lanes) lane_sets.emplace_back().count = 0;
       laws::FrictionLanes& lanes = lane_sets.back();
       lanes.load(lanes.count, s.neighbours.state()[k]);
-      lanes.normal_force[lanes.count] = laws::normal_force(s.model.normal, overlap);
+      lanes.normal_force[lanes.count] = s.model.spring_values.real("contact.normal_stiffness") * overlap;
+      lanes.tangential_stiffness[lanes.count] = s.model.spring_values.real("contact.tangential_stiffness");
       ++lanes.count;
       ++contacts;
     }
@@ -223,7 +235,7 @@ void BM_SliderLanes(benchmark::State& state) {
   const laws::EyringSlider slider = laws::EyringSlider::from(s.model.friction_values, 1.0);
   for (auto _ : state) {  // the contacts creep on from iteration to iteration, as in a run
     for (laws::FrictionLanes& lanes : lane_sets)
-      laws::apply_friction_lanes(slider, lanes, s.model.tangential.stiffness, s.time_step);
+      laws::apply_friction_lanes(slider, lanes, s.time_step);
     benchmark::DoNotOptimize(lane_sets.data());
   }
   // An inverted rate of 1e-9 x contacts per second reads as nanoseconds per contact.
@@ -418,10 +430,16 @@ void BM_RateProcessPaper(benchmark::State& state) {
   platen_compression(state, laws::friction_law_index<laws::RateProcessPaper>);
 }
 void BM_RateAndState(benchmark::State& state) { platen_compression(state, laws::friction_law_index<laws::RateAndState>); }
+// Hertz-Mindlin springs against BM_Coulomb's linear ones: the same law of friction, each on a
+// packing compressed with its own springs.
+void BM_HertzMindlin(benchmark::State& state) {
+  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::hertz_mindlin);
+}
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateAndState)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_HertzMindlin)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #pragma once
 // Small systems for tests.
+#include <gtest/gtest.h>
+
 #include <cmath>
 
 #include "creepdem/integrate/integrator.hpp"
@@ -37,6 +39,41 @@ inline void fill_random_gas(System& s, std::size_t n, double side, double speed,
     s.particles.velocity.back() = {random.uniform(-speed, speed), random.uniform(-speed, speed), random.uniform(-speed, speed)};
     s.particles.angular_velocity.back() = {random.uniform(-spin, spin), random.uniform(-spin, spin), random.uniform(-spin, spin)};
   }
+}
+
+struct CollisionResult {
+  double duration;     // s, first step in contact to first step apart
+  double restitution;  // |relative normal speed after| / before
+};
+
+// Steps until the contact has come and gone; `gap` returns the surface gap (m), `speed` the
+// normal approach speed (m/s).
+template <typename Gap, typename Speed>
+CollisionResult collide(System& s, Gap gap, Speed speed, long max_steps = 2000000) {
+  s.prepare();
+  const double approach = speed();
+  double start = -1.0;
+  for (long step = 0; step < max_steps; ++step) {
+    s.step();
+    const bool touching = gap() < 0.0;
+    if (touching && start < 0.0) start = s.time;
+    if (!touching && start >= 0.0) return {s.time - start, std::abs(speed()) / std::abs(approach)};
+  }
+  ADD_FAILURE() << "no collision";
+  return {};
+}
+
+// The force on sphere j from sphere i split along their current normal and across it (N).
+struct NormalAndShear {
+  double normal, shear;
+};
+
+inline NormalAndShear force_parts(const System& s, std::size_t i, std::size_t j) {
+  const Vec3 f = s.particles.force[j];
+  const Vec3 branch = s.particles.position[j] - s.particles.position[i];
+  const Vec3 unit_normal = branch * (1.0 / norm(branch));
+  const double normal = dot(f, unit_normal);
+  return {normal, norm(f - normal * unit_normal)};
 }
 
 }  // namespace creepdem::testing

@@ -9,27 +9,7 @@
 namespace creepdem {
 namespace {
 
-struct CollisionResult {
-  double duration;     // s, first step in contact to first step apart
-  double restitution;  // |relative normal speed after| / before
-};
-
-// Steps until the contact has come and gone; `gap` returns the surface gap (m), `speed` the
-// normal approach speed (m/s).
-template <typename Gap, typename Speed>
-CollisionResult collide(System& s, Gap gap, Speed speed) {
-  s.prepare();
-  const double approach = speed();
-  double start = -1.0;
-  for (long step = 0; step < 1000000; ++step) {
-    s.step();
-    const bool touching = gap() < 0.0;
-    if (touching && start < 0.0) start = s.time;
-    if (!touching && start >= 0.0) return {s.time - start, std::abs(speed()) / std::abs(approach)};
-  }
-  ADD_FAILURE() << "no collision";
-  return {};
-}
+using testing::collide;
 
 TEST(Collision, TwoSpheresHeadOnMatchSpringPeriodAndRestitution) {
   System s = testing::free_system(0.5);
@@ -41,11 +21,11 @@ TEST(Collision, TwoSpheresHeadOnMatchSpringPeriodAndRestitution) {
   const double m1 = s.particles.mass[0], m2 = s.particles.mass[1];
   const double m_eff = m1 * m2 / (m1 + m2);
   // 1/2000 of the smallest period: the contact start and end are each found within dt.
-  s.time_step = 0.001 * std::sqrt(m_eff / s.model.normal.stiffness);
+  s.time_step = 0.001 * std::sqrt(m_eff / s.model.spring_values.real("contact.normal_stiffness"));
   const auto result = collide(
       s, [&] { return norm(s.particles.position[1] - s.particles.position[0]) - r1 - r2; },
       [&] { return s.particles.velocity[1].x - s.particles.velocity[0].x; });
-  const double expected = M_PI * std::sqrt(m_eff / s.model.normal.stiffness);
+  const double expected = M_PI * std::sqrt(m_eff / s.model.spring_values.real("contact.normal_stiffness"));
   // The duration is resolved to one step (0.03% of it); 1% is the bound asked for.
   EXPECT_NEAR(result.duration / expected, 1.0, 0.01);
   EXPECT_NEAR(result.restitution, 1.0, 0.005);
@@ -57,16 +37,16 @@ TEST(Collision, SphereOnWallMatchesSpringPeriodAndRestitution) {
   System s = testing::free_system();
   s.walls.enabled = true;
   s.walls.box = {{-0.01, -0.01, 0.0}, {0.01, 0.01, 0.02}};
-  s.model.wall_normal.stiffness = 2e6;  // differs from kn, to check the wall's own stiffness is used
+  s.model.wall_normal_stiffness = 2e6;  // differs from kn, to check the wall's own stiffness is used
   const double r = 0.9e-3;
   s.particles.add_sphere({0, 0, r + 1e-6}, r, testing::density);
   s.particles.velocity[0] = {0, 0, -0.1};
   const double m = s.particles.mass[0];
-  s.time_step = 0.001 * std::sqrt(m / s.model.wall_normal.stiffness);
+  s.time_step = 0.001 * std::sqrt(m / s.model.wall_normal_stiffness);
   const auto result = collide(
       s, [&] { return s.particles.position[0].z - r - s.walls.box.lower.z; },
       [&] { return s.particles.velocity[0].z; });
-  const double expected = M_PI * std::sqrt(m / s.model.wall_normal.stiffness);
+  const double expected = M_PI * std::sqrt(m / s.model.wall_normal_stiffness);
   EXPECT_NEAR(result.duration / expected, 1.0, 0.01);
   EXPECT_NEAR(result.restitution, 1.0, 0.005);
 }

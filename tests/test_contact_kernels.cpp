@@ -1,5 +1,5 @@
 // The pair loop's lanes against the one-contact kernels they are built from: on random contacts,
-// for every friction law, the lanes give the same bits as the kernels applied contact by
+// for every normal, tangential and friction law, the lanes give the same bits as the kernels applied contact by
 // contact (geometry, contact-point velocity, elastic trial, friction, loads), as the walls and
 // outputs apply them.
 #include <gtest/gtest.h>
@@ -25,9 +25,11 @@ struct RandomContact {
 };
 
 // Contacts of the Table 1 sample's kind: radii 0.75-1 mm, overlaps up to 1e-5 m, speeds of
-// shearing and of the dynamics, shear histories from none to past the friction limit, with
-// and without slip so far (paper mode's two branches).
-std::vector<RandomContact> random_contacts(int count, std::uint64_t seed) {
+// shearing and of the dynamics, shear histories from none to past the friction limit (of the
+// normal force `normal_force_of(overlap, R*)`), with and without slip so far (paper mode's two
+// branches).
+template <typename NormalForceOf>
+std::vector<RandomContact> random_contacts(int count, std::uint64_t seed, NormalForceOf normal_force_of) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
   const auto vector_of = [&](double scale) { return Vec3{unit(random), unit(random), unit(random)} * scale; };
@@ -44,7 +46,7 @@ std::vector<RandomContact> random_contacts(int count, std::uint64_t seed) {
     k.second_velocity = vector_of(1e-3);
     k.first_spin = vector_of(1.0);
     k.second_spin = vector_of(1.0);
-    const double normal_force = 1e6 * overlap;
+    const double normal_force = normal_force_of(overlap, reduced_radius_of(k.first_radius, k.second_radius));
     const bool unloaded = c % 7 == 0;
     k.state.shear_force = unloaded ? Vec3{} : vector_of(1.2 * normal_force);
     k.state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-6 * fraction(random);
@@ -60,21 +62,25 @@ struct Loads {
   ContactState state;
   Vec3 force, moment;
   double normal_force;
+  double stiffness = 0;  // N/m, the tangential spring's
 };
 
 // One contact by the kernels, as the walls do it.
-template <typename FrictionLaw>
-Loads one_by_one(const RandomContact& k, const laws::ContactModel& model, const FrictionLaw& law, double time_step) {
+template <typename Springs, typename FrictionLaw>
+Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionLaw& law, double time_step) {
   const SpherePair pair = sphere_pair_of_branch(k.branch, k.first_radius, k.second_radius);
   const ContactLevers levers = contact_levers(k.first_radius, k.second_radius, pair.overlap);
   const Vec3 relative = relative_contact_velocity(k.first_velocity, k.first_spin, levers.first, k.second_velocity,
                                                   k.second_spin, levers.second, pair.unit_normal);
   const Vec3 tangential = tangential_part(relative, pair.unit_normal);
-  Loads out{{}, k.state, {}, {}, laws::normal_force(model.normal, pair.overlap)};
-  out.trial = laws::elastic_trial_force(
-      model.tangential, laws::rotated_into_tangent_plane(k.state.shear_force, pair.unit_normal), tangential, time_step);
+  const double reduced_radius = reduced_radius_of(k.first_radius, k.second_radius);
+  const double stiffness = laws::tangential_stiffness(springs.tangential, pair.overlap, reduced_radius);
+  Loads out{{}, k.state, {}, {}, laws::normal_force(springs.normal, pair.overlap, reduced_radius)};
+  out.trial = laws::elastic_trial_force(laws::rotated_into_tangent_plane(k.state.shear_force, pair.unit_normal),
+                                        tangential, time_step, stiffness);
   out.state.shear_force = out.trial;
-  laws::apply_friction(law, out.state, {out.normal_force, model.tangential.stiffness, time_step, norm(tangential)});
+  out.stiffness = stiffness;
+  laws::apply_friction(law, out.state, {out.normal_force, stiffness, time_step, norm(tangential)});
   out.force = contact_force(pair.unit_normal, out.normal_force, out.state.shear_force);
   out.moment = cross(pair.unit_normal, out.state.shear_force);
   return out;
@@ -82,10 +88,11 @@ Loads one_by_one(const RandomContact& k, const laws::ContactModel& model, const 
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
-template <typename FrictionLaw>
-void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionLaw& law, std::uint64_t seed) {
+template <typename Springs, typename FrictionLaw>
+void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, std::uint64_t seed) {
   constexpr double time_step = 4.33e-7;
-  const std::vector<RandomContact> contacts = random_contacts(PairLanes::size, seed);
+  const std::vector<RandomContact> contacts = random_contacts(
+      PairLanes::size, seed, [&](double overlap, double r) { return laws::normal_force(springs.normal, overlap, r); });
   std::vector<ContactState> states;
   std::vector<Vec3> first_velocity, first_spin, second_velocity, second_spin;
   PairLanes lanes;
@@ -107,16 +114,17 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
   lanes.friction.count = PairLanes::size;
   copy_into_lanes(lanes, first_velocity.data(), first_spin.data(), second_velocity.data(), second_spin.data(),
                   states.data());
-  contact_kinematics(lanes, states.data(), model, time_step, true);
-  laws::apply_friction_lanes(law, lanes.friction, model.tangential.stiffness, time_step);
+  contact_kinematics(lanes, states.data(), springs, time_step, true);
+  laws::apply_friction_lanes(law, lanes.friction, time_step);
   contact_loads(lanes);
 
   int sliding = 0, newton = 0;
   for (int c = 0; c < PairLanes::size; ++c) {
-    const Loads one = one_by_one(contacts[static_cast<std::size_t>(c)], model, law, time_step);
+    const Loads one = one_by_one(contacts[static_cast<std::size_t>(c)], springs, law, time_step);
     const ContactState lane = lanes.friction.state(c);
     SCOPED_TRACE(testing::Message() << "contact " << c);
     EXPECT_TRUE(same_bits(lanes.friction.normal_force[c], one.normal_force));
+    EXPECT_TRUE(same_bits(lanes.friction.tangential_stiffness[c], one.stiffness));
     EXPECT_TRUE(same_bits(lane.shear_force.x, one.state.shear_force.x));
     EXPECT_TRUE(same_bits(lane.shear_force.y, one.state.shear_force.y));
     EXPECT_TRUE(same_bits(lane.shear_force.z, one.state.shear_force.z));
@@ -131,7 +139,7 @@ void expect_lanes_match_kernels(const laws::ContactModel& model, const FrictionL
     EXPECT_TRUE(same_bits(lanes.moment_z[c], one.moment.z));
     sliding += one.state.sliding_speed > 0.0 ? 1 : 0;
     if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
-      const double spring = model.tangential.stiffness * law.rate.rate_prefactor * time_step;
+      const double spring = one.stiffness * law.rate.rate_prefactor * time_step;
       newton += laws::slow_creep_step(norm(one.trial), one.normal_force, spring, law.rate).solved ? 0 : 1;
     }
   }
@@ -154,28 +162,39 @@ laws::ContactModel table1_model() {
   return model;
 }
 
+// The check above for one friction law under every pair of normal and tangential laws.
+template <typename FrictionLaw>
+void expect_lanes_match_kernels_for_all_springs(laws::ContactModel model, const FrictionLaw& law) {
+  for (int normal = 0; normal < static_cast<int>(laws::NormalLaws::size); ++normal)
+    for (int tangential = 0; tangential < static_cast<int>(laws::TangentialLaws::size); ++tangential) {
+      model.normal = normal;
+      model.tangential = tangential;
+      SCOPED_TRACE(testing::Message() << laws::NormalLaws::names[static_cast<std::size_t>(normal)] << " + "
+                                      << laws::TangentialLaws::names[static_cast<std::size_t>(tangential)]);
+      laws::with_springs(model, [&](const auto& springs) {
+        for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(springs, law, seed);
+      });
+    }
+}
+
 TEST(ContactKernels, LanesGiveTheOneContactBitsWithCoulomb) {
-  const laws::ContactModel model = table1_model();
-  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::Coulomb{0.5}, seed);
+  expect_lanes_match_kernels_for_all_springs(table1_model(), laws::Coulomb{0.5});
 }
 
 TEST(ContactKernels, LanesGiveTheOneContactBitsWithTheEyringSlider) {
   const laws::ContactModel model = table1_model();
-  for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(model, laws::EyringSlider::from(model.friction_values, 1.0), seed);
+  expect_lanes_match_kernels_for_all_springs(model, laws::EyringSlider::from(model.friction_values, 1.0));
 }
 
 TEST(ContactKernels, LanesGiveTheOneContactBitsInPaperMode) {
   const laws::ContactModel model = table1_model();
-  for (std::uint64_t seed : {1, 2, 3})
-    expect_lanes_match_kernels(model, laws::RateProcessPaper::from(model.friction_values, 1.0), seed);
+  expect_lanes_match_kernels_for_all_springs(model, laws::RateProcessPaper::from(model.friction_values, 1.0));
 }
 
 TEST(ContactKernels, LanesGiveTheOneContactBitsWithRateAndState) {
   const laws::ContactModel model = table1_model();
-  for (std::uint64_t seed : {1, 2, 3})
-    expect_lanes_match_kernels(model, laws::RateAndState::from(model.friction_values, 1.0), seed);
-  for (std::uint64_t seed : {1, 2, 3})
-    expect_lanes_match_kernels(model, laws::RateAndStateSlip::from(model.friction_values, 1.0), seed);
+  expect_lanes_match_kernels_for_all_springs(model, laws::RateAndState::from(model.friction_values, 1.0));
+  expect_lanes_match_kernels_for_all_springs(model, laws::RateAndStateSlip::from(model.friction_values, 1.0));
 }
 
 }  // namespace

@@ -122,7 +122,7 @@ TEST(ParaView, SnapshotHoldsTheSystemBitForBit) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const double overlap = s.particles.radius[i] + s.particles.radius[j] - norm(s.particles.position[j] - s.particles.position[i]);
-      if (overlap > 0.0) touching[{static_cast<std::int64_t>(i), static_cast<std::int64_t>(j)}] = s.model.normal.stiffness * overlap;
+      if (overlap > 0.0) touching[{static_cast<std::int64_t>(i), static_cast<std::int64_t>(j)}] = s.model.spring_values.real("contact.normal_stiffness") * overlap;
     }
   ASSERT_GT(touching.size(), n);  // a loaded packing: more contacts than spheres
   const VtpFile contacts(dir / "contacts_000007.vtp");

@@ -243,13 +243,14 @@ void expect_lanes_match_one_contact_form(const Law& law, Setup setup) {
   double speed[count];
   FrictionLanes lanes;
   lanes.count = count;
+  const double ks = 1e6, dt = 4.33e-7;
   for (int c = 0; c < count; ++c) {
     setup(c, one[c], lanes.normal_force[c], speed[c]);
     lanes.load(c, one[c]);
     lanes.current_tangential_speed[c] = speed[c];
+    lanes.tangential_stiffness[c] = ks;
   }
-  const double ks = 1e6, dt = 4.33e-7;
-  apply_friction_lanes(law, lanes, ks, dt);
+  apply_friction_lanes(law, lanes, dt);
   for (int c = 0; c < count; ++c) {
     apply_friction(law, one[c], {lanes.normal_force[c], ks, dt, speed[c]});
     EXPECT_EQ(lanes.state(c), one[c]) << c;

@@ -20,16 +20,13 @@ TEST(Tangential, StickThenSlipAtCoulombLimit) {
   // test sees the contact law alone.
   const double speed = 1e-3, dt = 1e-6;  // 1 nm a step: slip starts after 1500 steps
   s.particles.velocity[1] = {0, speed, 0};
-  const double ks = s.model.tangential.stiffness;
+  const double ks = s.model.spring_values.real("contact.tangential_stiffness");
   bool slid = false;
   for (int step = 1; step <= 3000; ++step) {
     s.particles.position[1].y += speed * dt;
     compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, dt, s.pair_scratch);
-    const Vec3 f = s.particles.force[1];
+    const auto [normal_force, shear] = testing::force_parts(s, 0, 1);
     const Vec3 branch = s.particles.position[1] - s.particles.position[0];
-    const Vec3 unit_normal = branch * (1.0 / norm(branch));
-    const double normal_force = dot(f, unit_normal);
-    const double shear = norm(f - normal_force * unit_normal);
     const double limit = mu * normal_force;
     const double elastic = ks * speed * dt * step;
     if (elastic < limit * (1 - 1e-9)) {
@@ -43,13 +40,13 @@ TEST(Tangential, StickThenSlipAtCoulombLimit) {
       EXPECT_NEAR(shear, limit, 1e-12 * limit) << "step " << step;
     }
     // Normal force is the linear spring of the current overlap (round-off only).
-    EXPECT_NEAR(normal_force, s.model.normal.stiffness * (2 * r - norm(branch)), 1e-12 * normal_force);
+    EXPECT_NEAR(normal_force, s.model.spring_values.real("contact.normal_stiffness") * (2 * r - norm(branch)), 1e-12 * normal_force);
   }
   EXPECT_TRUE(slid);
   // Slip recorded: total slip = pulled distance - elastic stretch mu Fn / ks.
   const ContactState& state = s.neighbours.state()[0];
   const double pulled = 3000 * speed * dt;
-  EXPECT_NEAR(state.accumulated_slip, pulled - mu * s.model.normal.stiffness * overlap / ks, 1e-3 * pulled);
+  EXPECT_NEAR(state.accumulated_slip, pulled - mu * s.model.spring_values.real("contact.normal_stiffness") * overlap / ks, 1e-3 * pulled);
   // The overlap shrinks as the sphere moves off-axis (by u du / d a step), lowering mu Fn and
   // adding slip of relative size ~ mu kn u / (ks d) ~ 1e-3 on top of the pulling speed.
   EXPECT_NEAR(state.sliding_speed, speed, 2e-3 * speed);

@@ -20,15 +20,18 @@
 namespace creepdem {
 namespace {
 
+template <typename Normal = laws::LinearNormal, typename Tangential = laws::LinearTangential>
 System dense_sample(int friction) {
   System s;
+  s.model.normal = laws::NormalLaws::index_of<Normal>();
+  s.model.tangential = laws::TangentialLaws::index_of<Tangential>();
   GenerationSettings g;
   g.box = {{0, 0, 0}, {0.02, 0.02, 0.04}};  // Table 1: 3353 spheres
   g.seed = 9;
   g.growth_steps = 3000;
   g.settle_steps = 500;
   const auto radii = place_spheres(s, g);
-  s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
+  s.time_step = 0.2 * critical_time_step(s.particles, laws::largest_stiffness(s.model, 0.5 * g.diameter_max));
   s.neighbours.set_skin(1.5e-4);
   grow_to_full_size(s, g, radii);
   s.model.friction = friction;
@@ -71,6 +74,19 @@ TEST_P(ThreadCount, OneAndTwoThreadsAgreeBitForBit) {
   const double spheres = static_cast<double>(start.particles.size());
   EXPECT_LT(static_cast<double>(one.memory_bytes()) / spheres, 1024.0);
   EXPECT_LT(static_cast<double>(two.memory_bytes()) / spheres, 1024.0);
+}
+
+// The same under Hertz-Mindlin springs, whose stiffness each contact computes from its overlap.
+TEST(ThreadCount, HertzMindlinAgreesOnOneAndTwoThreads) {
+  const System start =
+      dense_sample<laws::HertzNormal, laws::MindlinTangential>(laws::friction_law_index<laws::EyringSlider>);
+  const System one = compress(start, 1, 1000);
+  const System two = compress(start, 2, 1000);
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.velocity, two.particles.velocity));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
+  for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
+  EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
 }
 
 // From 16,384 spheres the pair loop fetches data ahead and the cross pairs read their row

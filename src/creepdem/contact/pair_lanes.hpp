@@ -16,7 +16,6 @@
 #include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
-#include "creepdem/laws/linear_spring.hpp"
 #include "creepdem/laws/registry.hpp"
 
 namespace creepdem {
@@ -90,15 +89,17 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
 
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
-// normal force, and (if `tangential_speed_needed`) the contact point's tangential speed: the
-// kernels of geometry/sphere_pair.hpp, contact/contact_point.hpp and laws/linear_spring.hpp,
+// normal force and the tangential stiffness, and (if `tangential_speed_needed`) the contact
+// point's tangential speed: the kernels of geometry/sphere_pair.hpp, contact/contact_point.hpp
+// and the spring laws (laws/spring_kernels.hpp, laws/linear_spring.hpp, laws/hertz_mindlin.hpp),
 // lane by lane. The branch and radii come from the contact test, the spheres' velocities and
 // spins and the shear histories from the lanes (copy_into_lanes); the contact point's last
 // speed is read by index, which the vector clones do with a gather. Always inlined: out of
 // line it is compiled for the baseline only.
+template <typename Normal, typename Tangential>
 [[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const ContactState* __restrict state,
-                                                      const laws::ContactModel& model, double time_step,
-                                                      bool tangential_speed_needed) {
+                                                      const laws::SpringLaws<Normal, Tangential>& springs,
+                                                      double time_step, bool tangential_speed_needed) {
   laws::FrictionLanes& f = p.friction;
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
@@ -114,14 +115,18 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
                                                     p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
     const Vec3 tangential = tangential_part(relative, n);
     f.friction_memory[c] = h[k + 5];
+    // The contact test compares squares; the overlap from the root may round to 0 or below.
+    const double overlap = std::max(pair.overlap, 0.0);
+    const double reduced_radius = reduced_radius_of(radius_first, radius_second);
+    const double stiffness = laws::tangential_stiffness(springs.tangential, overlap, reduced_radius);
     const Vec3 shear = laws::elastic_trial_force(
-        model.tangential, laws::rotated_into_tangent_plane({f.shear_x[c], f.shear_y[c], f.shear_z[c]}, n),
-        tangential, time_step);
+        laws::rotated_into_tangent_plane({f.shear_x[c], f.shear_y[c], f.shear_z[c]}, n), tangential, time_step,
+        stiffness);
     f.shear_x[c] = shear.x;
     f.shear_y[c] = shear.y;
     f.shear_z[c] = shear.z;
-    // The contact test compares squares; the overlap from the root may round to 0 or below.
-    f.normal_force[c] = laws::normal_force(model.normal, std::max(pair.overlap, 0.0));
+    f.tangential_stiffness[c] = stiffness;
+    f.normal_force[c] = laws::normal_force(springs.normal, overlap, reduced_radius);
     f.current_tangential_speed[c] = tangential_speed_needed ? norm(tangential) : 0.0;
     p.normal_x[c] = n.x;
     p.normal_y[c] = n.y;

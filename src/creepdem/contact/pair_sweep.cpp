@@ -16,16 +16,15 @@ namespace {
 // The contacts noted in `lanes`: kinematics (which reads the spheres' and the histories'
 // data itself), friction and loads over the lanes. A function of its own, not a lambda, so
 // that it is compiled as vector clones too.
-template <typename FrictionLaw>
+template <typename Laws>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* first_velocity, const Vec3* first_spin,
                                                 const Particles& particles, const ContactState* state,
-                                                const laws::ContactModel& model, const FrictionLaw& friction,
-                                                double time_step) {
+                                                const Laws& laws, double time_step) {
   copy_into_lanes(lanes, first_velocity, first_spin, particles.velocity.data(), particles.angular_velocity.data(),
                   state);
   // Laws that do not read the tangential speed skip its square root.
-  contact_kinematics(lanes, state, model, time_step, FrictionLaw::needs_tangential_speed);
-  apply_friction_lanes(friction, lanes.friction, model.tangential.stiffness, time_step);
+  contact_kinematics(lanes, state, laws, time_step, decltype(laws.friction)::needs_tangential_speed);
+  apply_friction_lanes(laws.friction, lanes.friction, time_step);
   contact_loads(lanes);
 }
 
@@ -47,20 +46,19 @@ constexpr std::uint32_t cross_prefetch_distance = 16;
 
 // One thread's sweep over its blocks of rows: the arrays it reads and writes, its lanes of
 // contacts and the separated pairs waiting to be cleared.
-template <typename FrictionLaw>
+template <typename Laws>
 struct PairSweep {
   // The lanes and the separated list are left unset (not zeroed at every step): their counts
   // say how much of them holds anything.
-  PairSweep(Particles& particles_, ContactState* state_, const laws::ContactModel& model_,
-            const FrictionLaw& friction_, double time_step_, PairContributions& out_)
-      : particles(particles_), state(state_), model(model_), friction(friction_), time_step(time_step_), out(out_) {
+  PairSweep(Particles& particles_, ContactState* state_, const Laws& laws_, double time_step_,
+            PairContributions& out_)
+      : particles(particles_), state(state_), laws(laws_), time_step(time_step_), out(out_) {
     clear_overflow(lanes);
   }
 
   Particles& particles;
   ContactState* state;
-  const laws::ContactModel& model;
-  const FrictionLaw& friction;
+  const Laws& laws;  // laws::ContactLaws: the springs and the friction law
   double time_step;
   PairContributions& out;  // its slots: one pair, one thread
   PairLanes lanes;         // lanes.friction.count starts at 0
@@ -74,16 +72,15 @@ struct PairSweep {
 // onto both spheres; for cross pairs (another block's rows, `cross`) onto the second sphere
 // only, the first's share left in the pair's slot. Out of line, so that the contact test around
 // its calls keeps its variables in registers.
-template <bool cross, typename FrictionLaw>
-CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLaw>& sweep) {
+template <bool cross, typename Laws>
+CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& sweep) {
   PairLanes& lanes = sweep.lanes;
   const laws::FrictionLanes& f = lanes.friction;
   PairContributions& out = sweep.out;
   // A cross pair's first sphere is noted by its place in the copies (ghost_*).
   const Vec3* first_velocity = cross ? out.ghost_velocity.data() : sweep.particles.velocity.data();
   const Vec3* first_spin = cross ? out.ghost_spin.data() : sweep.particles.angular_velocity.data();
-  solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.model, sweep.friction,
-                      sweep.time_step);
+  solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.laws, sweep.time_step);
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
@@ -111,8 +108,8 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<FrictionLa
 
 // The separated pairs' histories end, and a cross one leaves nothing in its slot (+0, which
 // changes no sum: a sum that starts at +0 is never -0).
-template <bool cross, typename FrictionLaw>
-[[gnu::noinline]] void end_separated(PairSweep<FrictionLaw>& sweep) {
+template <bool cross, typename Laws>
+[[gnu::noinline]] void end_separated(PairSweep<Laws>& sweep) {
   PairContributions& out = sweep.out;
   for (int s = 0; s < sweep.separated_count; ++s) {
     const std::uint32_t k = sweep.separated[s];
@@ -130,8 +127,8 @@ template <bool cross, typename FrictionLaw>
 // set of lanes is resolved as it fills, the pairs noted past it carried over to the next (lanes
 // solved in whole sets of 64 keep the vector loops free of remainders); a full separated list is
 // cleared. Returns the first pair not tested.
-template <typename FrictionLaw>
-std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+template <typename Laws>
+std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
                                      std::uint32_t k, std::uint32_t end, std::uint32_t partner_end,
                                      const FetchAhead* ahead) {
   constexpr int full = PairLanes::size;
@@ -206,8 +203,8 @@ std::uint32_t note_contacts_by_eight(PairSweep<FrictionLaw>& sweep, const Neighb
 
 // Full lanes resolved, a full separated list cleared, by the one-pair tests' loops (their
 // counts in registers: set in the sweep only when used).
-template <bool cross, typename FrictionLaw>
-[[gnu::always_inline]] inline void empty_full_lists(PairSweep<FrictionLaw>& sweep, int& contacts, int& separations) {
+template <bool cross, typename Laws>
+[[gnu::always_inline]] inline void empty_full_lists(PairSweep<Laws>& sweep, int& contacts, int& separations) {
   if (contacts == PairLanes::size) {
     sweep.lanes.friction.count = contacts;
     resolve_lanes<cross>(sweep);
@@ -227,8 +224,8 @@ template <bool cross, typename FrictionLaw>
 // each row's ~4 pairs ended at lengths the branch predictor could not foresee (BM_Coulomb,
 // BM_RateProcessSlider). With AVX-512 the pairs go eight at a time
 // (note_contacts_by_eight), and this loop takes the last few of the block; it writes the same notes.
-template <bool fetch_ahead, typename FrictionLaw>
-inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+template <bool fetch_ahead, typename Laws>
+inline void note_contacts_of_rows(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
   const std::uint32_t* __restrict row_start = neighbours.row_start().data();
   const std::uint32_t* __restrict partner = neighbours.partner().data();
@@ -273,8 +270,8 @@ inline void note_contacts_of_rows(PairSweep<FrictionLaw>& sweep, const Neighbour
 // solved before the block's rows: each adds onto its second sphere, of this block, the first
 // share of its sum, and leaves its first sphere's share in its slot. The lanes are empty before
 // and after.
-template <typename FrictionLaw>
-void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
+template <typename Laws>
+void sweep_cross_pairs(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
                        const std::uint32_t* cross_pair, const std::uint32_t* cross_ghost, std::uint32_t count) {
   const std::uint32_t* __restrict partner = neighbours.partner().data();
   const Particles& particles = sweep.particles;
@@ -301,8 +298,8 @@ void sweep_cross_pairs(PairSweep<FrictionLaw>& sweep, const NeighbourList& neigh
 // A block: the cross pairs into it, then its rows swept, then its last lanes resolved and
 // separated pairs cleared: its sums are complete (but for its rows' cross pairs' shares) before
 // its thread moves on.
-template <bool fetch_ahead, typename FrictionLaw>
-void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours, std::size_t block) {
+template <bool fetch_ahead, typename Laws>
+void sweep_block(PairSweep<Laws>& sweep, const NeighbourList& neighbours, std::size_t block) {
   PairContributions& out = sweep.out;
   if (!out.cross_pair.empty()) {
     const double began = wall_seconds();
@@ -325,17 +322,16 @@ void sweep_block(PairSweep<FrictionLaw>& sweep, const NeighbourList& neighbours,
 // then its rows' other pairs, in ascending index: each sphere's sum as on one thread, but for
 // its rows' cross pairs, which come last and are added afterwards (add_cross_shares). Hence
 // the same bits for any number of threads.
-template <typename FrictionLaw>
-CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                                        const FrictionLaw& friction, double time_step, bool forces_cleared,
-                                        PairContributions& out) {
+template <typename Laws>
+CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& neighbours, const Laws& laws,
+                                        double time_step, bool forces_cleared, PairContributions& out) {
   const std::uint32_t* block_start = out.block_start.data();
   const auto blocks = static_cast<std::int64_t>(out.block_start.size()) - 1;
   const bool fetch_ahead = particles.size() >= prefetch_from_spheres;
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
-  PairSweep<FrictionLaw> sweep(particles, neighbours.state().data(), model, friction, time_step, out);
+  PairSweep<Laws> sweep(particles, neighbours.state().data(), laws, time_step, out);
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = wall_seconds();
@@ -358,8 +354,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
 
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
                      double time_step, bool forces_cleared, PairContributions& scratch) {
-  laws::with_friction_law(model, [&](const auto& friction) {
-    pair_forces(particles, neighbours, model, friction, time_step, forces_cleared, scratch);
+  laws::with_contact_laws(model, [&](const auto& laws) {
+    pair_forces(particles, neighbours, laws, time_step, forces_cleared, scratch);
   });
 }
 

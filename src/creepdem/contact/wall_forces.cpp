@@ -8,21 +8,22 @@ namespace creepdem {
 namespace {
 
 // The elastic trial of one contact this step: history turned into the tangent plane, then the
-// spring loaded by the tangential displacement. Returns the tangential relative velocity.
-inline Vec3 elastic_trial(ContactState& state, const laws::LinearTangential& tangential, const Vec3& unit_normal,
+// spring of stiffness ks loaded by the tangential displacement. Returns the tangential relative
+// velocity.
+inline Vec3 elastic_trial(ContactState& state, double tangential_stiffness, const Vec3& unit_normal,
                           const Vec3& relative_velocity, double time_step) {
   const Vec3 tangential_velocity = tangential_part(relative_velocity, unit_normal);
-  state.shear_force = laws::elastic_trial_force(
-      tangential, laws::rotated_into_tangent_plane(state.shear_force, unit_normal), tangential_velocity, time_step);
+  state.shear_force = laws::elastic_trial_force(laws::rotated_into_tangent_plane(state.shear_force, unit_normal),
+                                                tangential_velocity, time_step, tangential_stiffness);
   return tangential_velocity;
 }
 
-}  // namespace
-
-void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours& near_walls,
-                        const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
-                        PairContributions& groups) {
-  const bool frictional = model.wall_friction.friction_coefficient > 0.0;
+// A wall is a flat: a sphere's contact with it has R* = r.
+template <typename Normal, typename Tangential>
+void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, const laws::Coulomb& wall_friction,
+                           Particles& particles, const Walls& walls, WallNeighbours& near_walls, double time_step,
+                           std::uint32_t first, std::uint32_t last, PairContributions& groups) {
+  const bool frictional = wall_friction.friction_coefficient > 0.0;
   const Box box = walls.box;
   const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
   for (int axis = 0; axis < 3; ++axis) {
@@ -54,19 +55,19 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours
         }
         const double normal_overlap = contact.normal_overlap;
         const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
-        const double normal_force = laws::normal_force(model.wall_normal, normal_overlap);
+        const double radius = particles.radius[i];
+        const double normal_force = laws::normal_force(springs.wall_normal, normal_overlap, radius);
         Vec3 force_on_sphere = -normal_force * unit_normal;
         if (frictional) {
           // Lever to the contact point on the wall plane; the wall moves only along its normal.
-          const double lever = particles.radius[i] - normal_overlap;
+          const double lever = radius - normal_overlap;
           Vec3 wall_velocity{};
           wall_velocity[axis] = walls.velocity[wall];
           const Vec3 relative_velocity = relative_contact_velocity(
               particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
-          const Vec3 tangential_velocity =
-              elastic_trial(state, model.tangential, unit_normal, relative_velocity, time_step);
-          apply_friction(model.wall_friction, state,
-                         {normal_force, model.tangential.stiffness, time_step, norm(tangential_velocity)});
+          const double stiffness = laws::tangential_stiffness(springs.tangential, normal_overlap, radius);
+          const Vec3 tangential_velocity = elastic_trial(state, stiffness, unit_normal, relative_velocity, time_step);
+          apply_friction(wall_friction, state, {normal_force, stiffness, time_step, norm(tangential_velocity)});
           // state.shear_force acts on the wall; the sphere feels the opposite.
           force_on_sphere -= state.shear_force;
           particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
@@ -77,12 +78,22 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours
           group = i / wall_group;
         }
         sum_force += normal_force;
-        sum_stiffness += model.wall_normal.stiffness;
+        sum_stiffness += laws::normal_stiffness(springs.wall_normal, normal_overlap, radius);
         ++contacts;
       }
       if (first < last) close_group();
     }
   }
+}
+
+}  // namespace
+
+void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours& near_walls,
+                        const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
+                        PairContributions& groups) {
+  laws::with_springs(model, [&](const auto& springs) {
+    sphere_wall_forces_of(springs, model.wall_friction, particles, walls, near_walls, time_step, first, last, groups);
+  });
 }
 
 void sum_wall_groups(const PairContributions& groups, WallLoads& loads) {

@@ -37,6 +37,12 @@ struct SpherePair {
   return distance_squared < reach * reach;
 }
 
+// R* = r1 r2 / (r1 + r2) of two spheres (m): the radius of the sphere that, pressed on a flat,
+// touches as they do (Hertz).
+[[gnu::always_inline]] inline double reduced_radius_of(double first_radius, double second_radius) {
+  return first_radius * second_radius / (first_radius + second_radius);
+}
+
 // Both lever arms end at the same contact point, mid-way through the overlap (m).
 struct ContactLevers {
   double first, second;

@@ -54,11 +54,10 @@ KeySpec law_choice_key(std::string key, std::string what) {
   return choice_key(std::move(key), std::move(first), std::move(names), std::move(description));
 }
 
-// A law's key as the registry lists it; a friction law's doc names the laws that read it.
-template <typename List>
-KeySpec law_key(const laws::LawKey& k, bool name_readers) {
+// A law's key as the registry lists it, its doc naming the laws that read it.
+KeySpec law_key(const laws::LawKey& k, const std::vector<std::string_view>& readers) {
   std::string description(k.doc);
-  if (name_readers) description += fmt::format(" [read by: {}]", fmt::join(List::readers(k.key), ", "));
+  description += fmt::format(" [read by: {}]", fmt::join(readers, ", "));
   const double max = k.max == laws::key_unbounded ? unbounded : k.max;
   return real_key(std::string(k.key), std::string(k.unit), k.default_value, {k.min, max, k.min_exclusive},
                   std::move(description));
@@ -71,9 +70,8 @@ std::vector<KeySpec> contact_law_keys() {
       law_choice_key<laws::TangentialLaws>("contact.tangential_law", "tangential law"),
       law_choice_key<laws::FrictionLaws>("contact.friction_law", "friction law"),
   };
-  for (const laws::LawKey& k : laws::NormalLaws::keys()) keys.push_back(law_key<laws::NormalLaws>(k, false));
-  for (const laws::LawKey& k : laws::TangentialLaws::keys()) keys.push_back(law_key<laws::TangentialLaws>(k, false));
-  for (const laws::LawKey& k : laws::FrictionLaws::keys()) keys.push_back(law_key<laws::FrictionLaws>(k, true));
+  for (const laws::LawKey& k : laws::contact_spring_keys()) keys.push_back(law_key(k, laws::spring_key_readers(k.key)));
+  for (const laws::LawKey& k : laws::FrictionLaws::keys()) keys.push_back(law_key(k, laws::FrictionLaws::readers(k.key)));
   return keys;
 }
 

@@ -49,7 +49,8 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
     return false;
   }
   const double trial = std::sqrt(trial_squared);
-  const double slip = (trial - limit) / in.tangential_stiffness;
+  // A spring without stiffness (Mindlin's at zero overlap) holds no displacement to slip.
+  const double slip = in.tangential_stiffness > 0.0 ? (trial - limit) / in.tangential_stiffness : 0.0;
   state.shear_force *= limit / trial;
   state.accumulated_slip += slip;
   state.sliding_speed = in.time_step > 0.0 ? slip / in.time_step : 0.0;
@@ -61,8 +62,7 @@ inline bool apply_friction(const Coulomb& law, ContactState& state, const Fricti
 // a dense sample at rest, ~1 in 700), which the one-contact form caps one by one: the same
 // operations, so the same bits as apply_friction on every contact.
 template <typename FrictionOf>
-inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double tangential_stiffness,
-                              double time_step) {
+inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, double time_step) {
   // The first pass marks a sliding lane with a speed of 1 (set in the second), and counts them:
   // with a bool array or a constant 0 stored (which g++ turns into a memset), it stayed scalar.
   int sliding_count = 0;
@@ -77,15 +77,14 @@ inline void coulomb_cap_lanes(FrictionLanes& lanes, FrictionOf friction_of, doub
   for (int c = 0; c < lanes.count; ++c) {
     if (lanes.sliding_speed[c] == 0.0) continue;
     ContactState state = lanes.state(c);
-    apply_friction(Coulomb{friction_of(c)}, state, {lanes.normal_force[c], tangential_stiffness, time_step});
+    apply_friction(Coulomb{friction_of(c)}, state, {lanes.normal_force[c], lanes.tangential_stiffness[c], time_step});
     lanes.load(c, state);
     lanes.sliding_speed[c] = state.sliding_speed;
   }
 }
 
-inline void apply_friction_lanes(const Coulomb& law, FrictionLanes& lanes, double tangential_stiffness,
-                                 double time_step) {
-  coulomb_cap_lanes(lanes, [mu = law.friction_coefficient](int) { return mu; }, tangential_stiffness, time_step);
+inline void apply_friction_lanes(const Coulomb& law, FrictionLanes& lanes, double time_step) {
+  coulomb_cap_lanes(lanes, [mu = law.friction_coefficient](int) { return mu; }, time_step);
 }
 
 }  // namespace creepdem::laws

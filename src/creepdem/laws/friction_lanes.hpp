@@ -17,6 +17,7 @@ inline constexpr int contact_lanes = 64;
 struct FrictionLanes {
   int count = 0;
   double normal_force[contact_lanes];              // N, > 0
+  double tangential_stiffness[contact_lanes];      // N/m, in: the contact's ks this step
   double shear_x[contact_lanes];                   // N: in, the elastic trial; out, after friction
   double shear_y[contact_lanes];
   double shear_z[contact_lanes];

@@ -134,14 +134,13 @@ bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, 
 // loop's vector clones vectorise), the slider's lanes step, then the states aged. The same
 // operations per contact as apply_friction: the same bits.
 template <StateEvolution evolution>
-void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double tangential_stiffness,
-                          double time_step) {
+void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double time_step) {
   double theta[contact_lanes], prefactor[contact_lanes];
   for (int c = 0; c < lanes.count; ++c) {
     theta[c] = law.state_of(lanes.friction_memory[c]);
     prefactor[c] = law.at_state(theta[c]).rate_prefactor;
   }
-  slide_lanes(lanes, [&prefactor](int c) { return prefactor[c]; }, law.direct_effect, tangential_stiffness, time_step);
+  slide_lanes(lanes, [&prefactor](int c) { return prefactor[c]; }, law.direct_effect, time_step);
   for (int c = 0; c < lanes.count; ++c)
     lanes.friction_memory[c] = law.evolved_state(theta[c], lanes.sliding_speed[c], time_step);
 }

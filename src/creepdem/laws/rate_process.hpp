@@ -180,7 +180,7 @@ inline SliderSolution newton_slider_slip(double trial, double normal_force, doub
   const double b_fn = rate.friction_scale * normal_force;
   // No normal force (a pair whose overlap rounds to 0): a slider without strength slips the
   // whole elastic shear at once (and the forms below would give 0 x inf).
-  if (!(b_fn > 0.0)) return {0.0, trial / (tangential_stiffness * time_step), 0};
+  if (!(b_fn > 0.0)) return {0.0, tangential_stiffness > 0.0 ? trial / (tangential_stiffness * time_step) : 0.0, 0};
   const double spring = tangential_stiffness * a * time_step;  // ks A dt, N
   const double inverse_product = 1.0 / (trial * b_fn);
   const double inverse_trial = b_fn * inverse_product;
@@ -229,7 +229,7 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
 // same operations per contact as solve_slider_slip, so the same bits.
 template <typename PrefactorOf>
 [[gnu::always_inline]] inline void slide_lanes(FrictionLanes& lanes, PrefactorOf prefactor_of, double friction_scale,
-                                               double tangential_stiffness, double time_step) {
+                                               double time_step) {
   const int count = lanes.count;
   double trial[contact_lanes], force_scale[contact_lanes], slip_rate[contact_lanes];
   for (int c = 0; c < count; ++c) {
@@ -239,7 +239,7 @@ template <typename PrefactorOf>
   int unsolved = 0;
   for (int c = 0; c < count; ++c) {
     const RateProcess rate{prefactor_of(c), friction_scale};
-    const double spring = tangential_stiffness * rate.rate_prefactor * time_step;  // as solve_slider_slip's
+    const double spring = lanes.tangential_stiffness[c] * rate.rate_prefactor * time_step;  // as solve_slider_slip's
     const SlowCreepStep quick = slow_creep_step(trial[c], lanes.normal_force[c], spring, rate);
     force_scale[c] = quick.force_scale;
     slip_rate[c] = quick.slip_rate;  // -1: not solved yet
@@ -253,7 +253,7 @@ template <typename PrefactorOf>
       slip_rate[c] = 0.0;
       continue;
     }
-    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], tangential_stiffness, time_step,
+    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], lanes.tangential_stiffness[c], time_step,
                                                 {prefactor_of(c), friction_scale});
     force_scale[c] = s.force_scale;
     slip_rate[c] = s.slip_rate;
@@ -281,8 +281,7 @@ inline bool apply_friction(const EyringSlider& law, ContactState& state, const F
 // is a loop of plain arithmetic (inline exp, selects), which the compiler vectorises. Contacts
 // outside it are solved one by one by newton_slider_slip. Defined in rate_process_lanes.cpp,
 // compiled for several vector widths and picked at run time.
-void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double tangential_stiffness,
-                          double time_step);
+void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double time_step);
 
 // ---- Paper mode: Coulomb cap with mu(sdot), sdot the contact's tangential speed last step. ----
 struct RateProcessPaper {
@@ -322,13 +321,12 @@ inline bool apply_friction(const RateProcessPaper& law, ContactState& state, con
 
 // Paper mode over lanes: mu from last step's speed (libm's asinh, in a loop of its own), then
 // Coulomb's cap.
-inline void apply_friction_lanes(const RateProcessPaper& law, FrictionLanes& lanes, double tangential_stiffness,
-                                 double time_step) {
+inline void apply_friction_lanes(const RateProcessPaper& law, FrictionLanes& lanes, double time_step) {
   double friction[contact_lanes];
   for (int c = 0; c < lanes.count; ++c)
     friction[c] = paper_friction_coefficient(law, lanes.accumulated_slip[c], lanes.friction_memory[c]);
   for (int c = 0; c < lanes.count; ++c) lanes.friction_memory[c] = lanes.current_tangential_speed[c];
-  coulomb_cap_lanes(lanes, [&friction](int c) { return friction[c]; }, tangential_stiffness, time_step);
+  coulomb_cap_lanes(lanes, [&friction](int c) { return friction[c]; }, time_step);
 }
 
 }  // namespace creepdem::laws

@@ -7,11 +7,9 @@
 namespace creepdem::laws {
 
 CREEPDEM_VECTOR_CLONES
-void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double tangential_stiffness,
-                          double time_step) {
+void apply_friction_lanes(const EyringSlider& law, FrictionLanes& lanes, double time_step) {
   const double prefactor = law.rate.rate_prefactor;
-  slide_lanes(lanes, [prefactor](int) { return prefactor; }, law.rate.friction_scale, tangential_stiffness,
-              time_step);
+  slide_lanes(lanes, [prefactor](int) { return prefactor; }, law.rate.friction_scale, time_step);
 }
 
 }  // namespace creepdem::laws

@@ -8,10 +8,13 @@
 //
 // A new friction law: a header with its type (as laws/coulomb.hpp) and its kernels
 // (apply_friction on one ContactState, apply_friction_lanes over FrictionLanes), one entry in
-// FrictionLaws, and its tests.
+// FrictionLaws, and its tests. A new normal or tangential law: a header with its type and
+// kernels (as laws/hertz_mindlin.hpp), one entry in its list, and its tests.
+#include <algorithm>
 #include <vector>
 
 #include "creepdem/laws/coulomb.hpp"
+#include "creepdem/laws/hertz_mindlin.hpp"
 #include "creepdem/laws/law_list.hpp"
 #include "creepdem/laws/linear_spring.hpp"
 #include "creepdem/laws/rate_and_state.hpp"
@@ -19,29 +22,35 @@
 
 namespace creepdem::laws {
 
-using NormalLaws = LawList<LinearNormal>;
-using TangentialLaws = LawList<LinearTangential>;
+using NormalLaws = LawList<LinearNormal, HertzNormal>;
+using TangentialLaws = LawList<LinearTangential, MindlinTangential>;
 using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState, RateAndStateSlip>;
-
-// The pair loop, the walls and the outputs are written for the one normal and the one
-// tangential law; a second of either makes them templates over it, as over the friction law.
-static_assert(NormalLaws::size == 1 && TangentialLaws::size == 1);
 
 template <typename Law>
 inline constexpr int friction_law_index = FrictionLaws::index_of<Law>();
 
-// The keys of the normal and tangential laws.
+// The keys of the normal and tangential laws, each once (Hertz and Mindlin share theirs).
 inline std::vector<LawKey> contact_spring_keys() {
   std::vector<LawKey> keys = NormalLaws::keys();
-  for (const LawKey& k : TangentialLaws::keys()) keys.push_back(k);
+  for (const LawKey& k : TangentialLaws::keys())
+    if (std::none_of(keys.begin(), keys.end(), [&](const LawKey& a) { return a.key == k.key; })) keys.push_back(k);
   return keys;
+}
+
+// The normal and tangential laws that read `key`.
+inline std::vector<std::string_view> spring_key_readers(std::string_view key) {
+  std::vector<std::string_view> readers = NormalLaws::readers(key);
+  for (std::string_view name : TangentialLaws::readers(key)) readers.push_back(name);
+  return readers;
 }
 
 // Every parameter of every law, resolved for one run.
 struct ContactModel {
-  LinearNormal normal{1e6};
-  LinearTangential tangential{1e6};
-  int friction = friction_law_index<Coulomb>;        // the law's place in FrictionLaws
+  int normal = NormalLaws::index_of<LinearNormal>();          // the law's place in NormalLaws
+  int tangential = TangentialLaws::index_of<LinearTangential>();  // in TangentialLaws
+  LawValues spring_values{contact_spring_keys()};             // the normal and tangential laws' keys
+  double wall_normal_stiffness = 1e6;  // kn of sphere-wall contacts under the linear normal law, N/m
+  int friction = friction_law_index<Coulomb>;            // the law's place in FrictionLaws
   LawValues friction_values = FrictionLaws::defaults();  // every friction law's keys, stages' changes applied
 
   // Creep acceleration (stage.rate_time_scale): every contact's slip rate at given forces is
@@ -49,15 +58,62 @@ struct ContactModel {
   // sooner. 1 outside such stages.
   double rate_time_scale = 1.0;
 
-  LinearNormal wall_normal{1e6};
   Coulomb wall_friction{0.0};  // walls are frictionless unless set
 };
+
+// A run's springs: the normal law of sphere pairs and of sphere-wall contacts, and the
+// tangential law of both.
+template <typename Normal, typename Tangential>
+struct SpringLaws {
+  Normal normal;
+  Normal wall_normal;
+  Tangential tangential;
+};
+
+// The springs and the friction law of sphere pairs: what the pair loop is compiled for.
+template <typename Normal, typename Tangential, typename Friction>
+struct ContactLaws : SpringLaws<Normal, Tangential> {
+  Friction friction;
+};
+
+// Calls use(springs) with the model's SpringLaws.
+template <typename Use>
+void with_springs(const ContactModel& model, Use&& use) {
+  NormalLaws::visit(model.normal, [&]<typename Normal>(std::type_identity<Normal>) {
+    TangentialLaws::visit(model.tangential, [&]<typename Tangential>(std::type_identity<Tangential>) {
+      const Normal normal = Normal::from(model.spring_values);
+      use(SpringLaws<Normal, Tangential>{normal, Normal::for_walls(normal, model.wall_normal_stiffness),
+                                         Tangential::from(model.spring_values)});
+    });
+  });
+}
+
+// The largest stiffness a contact of spheres of radius at most `largest_radius` reaches (N/m),
+// which limits the time step: a pair's R* is at most half the radius, a wall contact's the radius.
+inline double largest_stiffness(const ContactModel& model, double largest_radius) {
+  double k = 0.0;
+  with_springs(model, [&](const auto& s) {
+    k = std::max({s.normal.largest_stiffness(0.5 * largest_radius), s.wall_normal.largest_stiffness(largest_radius),
+                  s.tangential.largest_stiffness(largest_radius)});
+  });
+  return k;
+}
 
 // Calls use(law) with the model's friction law built for this step.
 template <typename Use>
 void with_friction_law(const ContactModel& model, Use&& use) {
   FrictionLaws::visit(model.friction, [&]<typename Law>(std::type_identity<Law>) {
     use(Law::from(model.friction_values, model.rate_time_scale));
+  });
+}
+
+// Calls use(laws) with the model's ContactLaws built for this step.
+template <typename Use>
+void with_contact_laws(const ContactModel& model, Use&& use) {
+  with_springs(model, [&]<typename Normal, typename Tangential>(const SpringLaws<Normal, Tangential>& springs) {
+    with_friction_law(model, [&]<typename Friction>(const Friction& friction) {
+      use(ContactLaws<Normal, Tangential, Friction>{springs, friction});
+    });
   });
 }
 
@@ -73,6 +129,15 @@ inline bool thermally_activated(const ContactModel& model) {
 
 inline std::string_view friction_memory_column(const ContactModel& model) {
   return friction_law_property(model, []<typename Law>(std::type_identity<Law>) { return Law::memory_column; });
+}
+
+// The run log's lines of the springs and of the friction law.
+inline std::string spring_log_line(const ContactModel& model) {
+  std::string line;
+  NormalLaws::visit(model.normal, [&]<typename Law>(std::type_identity<Law>) { line += Law::log_line(model.spring_values); });
+  TangentialLaws::visit(model.tangential,
+                        [&]<typename Law>(std::type_identity<Law>) { line += Law::log_line(model.spring_values); });
+  return line;
 }
 
 inline std::string friction_log_line(const ContactModel& model) {

@@ -21,14 +21,18 @@ template <typename Visit>
 void for_each_touching_pair(const System& s, Visit&& visit) {
   const Particles& p = s.particles;
   const auto& row_start = s.neighbours.row_start();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t j = s.neighbours.partner()[k];
-      const double normal_overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
-      if (normal_overlap <= 0.0) continue;
-      const ContactState& state = s.neighbours.state()[k];
-      visit(TouchingPair{i, j, laws::normal_force(s.model.normal, normal_overlap), norm(state.shear_force), state});
-    }
+  laws::with_springs(s.model, [&](const auto& springs) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+        const std::uint32_t j = s.neighbours.partner()[k];
+        const double normal_overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
+        if (normal_overlap <= 0.0) continue;
+        const ContactState& state = s.neighbours.state()[k];
+        const double normal_force =
+            laws::normal_force(springs.normal, normal_overlap, reduced_radius_of(p.radius[i], p.radius[j]));
+        visit(TouchingPair{i, j, normal_force, norm(state.shear_force), state});
+      }
+  });
 }
 
 }  // namespace creepdem

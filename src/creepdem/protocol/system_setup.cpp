@@ -20,13 +20,13 @@ namespace creepdem {
 
 laws::ContactModel contact_model_from(const io::ParameterSet& g) {
   laws::ContactModel model;
-  laws::LawValues springs(laws::contact_spring_keys());
-  for (const auto& [key, value] : springs.entries()) springs.set(key, g.real(key));
-  model.normal = laws::LinearNormal::from(springs);
-  model.tangential = laws::LinearTangential::from(springs);
+  model.normal = *laws::NormalLaws::find(g.text("contact.normal_law"));
+  model.tangential = *laws::TangentialLaws::find(g.text("contact.tangential_law"));
+  for (const auto& [key, value] : model.spring_values.entries()) model.spring_values.set(key, g.real(key));
   model.friction = *laws::FrictionLaws::find(g.text("contact.friction_law"));
   for (const auto& [key, value] : model.friction_values.entries()) model.friction_values.set(key, g.real(key));
-  model.wall_normal = {g.optional_real("contact.wall_normal_stiffness").value_or(model.normal.stiffness)};
+  model.wall_normal_stiffness =
+      g.optional_real("contact.wall_normal_stiffness").value_or(model.spring_values.real("contact.normal_stiffness"));
   model.wall_friction = {g.real("contact.wall_friction_coefficient")};
   return model;
 }
@@ -53,12 +53,14 @@ GenerationSettings generation_from(const io::ParameterSet& g) {
 constexpr double noisy_time_step_ratio = 0.5;
 
 // Explicit integration of a sphere held by several contacts is unstable beyond about
-// sqrt(m_min/k_max) (a lone pair: sqrt(2) of it): above it nothing runs.
-void set_time_step_and_skin(System& system, const io::ParameterSet& g, double smallest_diameter) {
+// sqrt(m_min/k_max) (a lone pair: sqrt(2) of it): above it nothing runs. k_max is that of the
+// spheres at full size (`largest_radius`: a generated sample is placed at a fraction of it).
+void set_time_step_and_skin(System& system, const io::ParameterSet& g, double smallest_diameter,
+                            double largest_radius) {
   if (system.particles.size() == 0)
     throw io::ScenarioError("the sample has no spheres: the box is too small for the smallest sphere (or the "
                             "sphere file is empty); enlarge sample.length_x/y/z or lower sample.diameter_min/max");
-  const double critical = critical_time_step(system.particles, system.max_stiffness());
+  const double critical = critical_time_step(system.particles, laws::largest_stiffness(system.model, largest_radius));
   system.time_step = g.optional_real("integration.time_step").value_or(g.real("integration.time_step_safety") * critical);
   if (system.time_step > critical)
     throw io::ScenarioError(fmt::format(
@@ -140,7 +142,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
       renumber(system.particles, morton_order(system.particles, system.walls.box, largest));
     }
     const double smallest = 2.0 * *std::min_element(packing.radius.begin(), packing.radius.end());
-    set_time_step_and_skin(system, g, smallest);
+    set_time_step_and_skin(system, g, smallest, *std::max_element(packing.radius.begin(), packing.radius.end()));
     system.prepare();
     check_packing(system, path);
     fmt::print(log, "sample: {} spheres read from {}{}\n", system.particles.size(), path.string(),
@@ -154,7 +156,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     GenerationSettings settings = generation_from(g);
     check_memory_for(expected_sphere_count(settings));
     const auto full_radii = place_spheres(system, settings);
-    set_time_step_and_skin(system, g, settings.diameter_min);
+    set_time_step_and_skin(system, g, settings.diameter_min, 0.5 * settings.diameter_max);
     // Preparation in simulated time, where asked: the steps it takes at this time step.
     const auto steps_in = [&](double time) { return static_cast<long>(std::llround(time / system.time_step)); };
     if (const auto growth = g.optional_real("sample.growth_time")) settings.growth_steps = std::max(steps_in(*growth), 1L);
@@ -168,7 +170,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   const Box& box = system.walls.box;
   fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
              box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
-  log << laws::friction_log_line(system.model);
+  log << laws::spring_log_line(system.model) << laws::friction_log_line(system.model);
   const double critical = critical_time_step(system.particles, system.max_stiffness());
   fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
              system.time_step, critical, system.neighbours.skin(), system.damping);

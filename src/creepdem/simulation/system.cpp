@@ -113,7 +113,8 @@ std::size_t System::memory_bytes() const {
 }
 
 double System::max_stiffness() const {
-  return std::max({model.normal.stiffness, model.tangential.stiffness, model.wall_normal.stiffness});
+  const auto& r = particles.radius;
+  return laws::largest_stiffness(model, r.empty() ? 0.0 : *std::max_element(r.begin(), r.end()));
 }
 
 }  // namespace creepdem
