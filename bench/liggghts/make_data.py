@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""Writes packing.data (LIGGGHTS granular) and walls.in from a creepdem final_state.csv."""
+"""Writes packing.data (LIGGGHTS granular) and walls.in from a creepdem final_state.csv; the
+walls' contact model is the fourth argument (default hooke/stiffness, the linear springs)."""
 import sys
 
 source, data_file, walls_file = sys.argv[1:4]
+wall_model = sys.argv[4] if len(sys.argv) > 4 else "hooke/stiffness"
 spheres, box = [], None
 with open(source) as f:
     for line in f:
@@ -22,5 +24,5 @@ with open(data_file, "w") as out:
 with open(walls_file, "w") as out:
     for axis, name in enumerate("xyz"):
         for side, value in enumerate(box[2 * axis: 2 * axis + 2]):
-            out.write(f"fix wall_{name}{side} all wall/gran model hooke/stiffness tangential history "
+            out.write(f"fix wall_{name}{side} all wall/gran model {wall_model} tangential history "
                       f"primitive type 1 {name}plane {value!r}\n")
