@@ -27,10 +27,11 @@ using test::read_bytes;
 // and creep at the stress reached (held targets, the windowed rate and its failure check).
 // Frictional walls, so that sphere-wall histories matter too. Checkpoints every 1000 steps of
 // a stage: a dozen in all; ParaView snapshots every 700. The creep stage is accelerated 3 times.
-std::string scenario_text(long seed, const std::string& creep = "rate_time_scale = 3\n") {
+std::string scenario_text(long seed, const std::string& creep = "rate_time_scale = 3\n",
+                          const std::string& springs = "") {
   return "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = " + std::to_string(seed) +
          "\ngrowth_steps = 3000\nsettle_steps = 1000\n"
-         "[contact]\nfriction_law = \"rate_process\"\nwall_friction_coefficient = 0.3\n"
+         "[contact]\nfriction_law = \"rate_process\"\nwall_friction_coefficient = 0.3\n" + springs +
          "[output]\nevery_steps = 300\ncheckpoint_every_steps = 1000\nsnapshot_every_steps = 700\nprogress = \"never\"\n"
          "[[stage]]\nname = \"isotropic\"\nstop_at_target_stress = true\nmax_duration = 0.1\n"
          "[[stage]]\nname = \"triaxial\"\naxial_control = \"velocity\"\naxial_velocity = 0.004\n"
@@ -104,6 +105,17 @@ TEST(Checkpoint, RunResumedAtEveryStopCheckEqualsOneNeverStopped) {
   const fs::path whole = test::scratch("whole");
   // ~12,000 steps in all: each stage was cut and resumed many times.
   EXPECT_GE(expect_resumed_equals_uninterrupted(scenario(), whole).first, 60);
+  fs::remove_all(whole);
+}
+
+// Hertz-Mindlin springs, whose stiffness each contact takes from its overlap, on pairs and
+// (frictional) walls: the same.
+TEST(Checkpoint, HertzMindlinRunResumedEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole_hertz");
+  const io::Scenario hertz = io::parse_scenario(
+      scenario_text(3, "rate_time_scale = 3\n", "normal_law = \"hertz\"\ntangential_law = \"mindlin\"\n"),
+      "checkpoint test", ".");
+  EXPECT_GE(expect_resumed_equals_uninterrupted(hertz, whole).first, 60);
   fs::remove_all(whole);
 }
 
