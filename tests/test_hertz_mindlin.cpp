@@ -5,8 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
 
 #include "creepdem/contact/forces.hpp"
+#include "creepdem/io/scenario.hpp"
+#include "creepdem/protocol/run.hpp"
+#include "files.hpp"
 #include "helpers.hpp"
 
 namespace creepdem {
@@ -161,6 +167,30 @@ TEST(HertzMindlin, LargestStiffnessIsTheHertzStiffnessAtTheDesignOverlap) {
   const double wall = 2.0 * hertz_modulus * 1e-3 * std::sqrt(ratio);
   EXPECT_DOUBLE_EQ(s.max_stiffness(), wall);
   EXPECT_GT(wall, 8.0 * mindlin_modulus * 1e-3 * std::sqrt(ratio));  // nu = 0.15: the normal is stiffer
+}
+
+// A small sample compressed to 1 MPa: its contacts overlap by some 0.5 % of R*, 2.7 % at most.
+// Under a design overlap of 0.2 % the run log says that the stiffest contacts are beyond what
+// the time step was chosen for, and by how much; under 5 % it says nothing.
+std::string compression_log(const std::string& design_line) {
+  const std::string text = "[sample]\nlength_x = 0.008\nlength_y = 0.008\nlength_z = 0.016\nseed = 3\n"
+                           "growth_steps = 3000\nsettle_steps = 1000\n"
+                           "[contact]\nnormal_law = \"hertz\"\ntangential_law = \"mindlin\"\n" + design_line +
+                           "[output]\nprogress = \"never\"\n"
+                           "[[stage]]\nname = \"isotropic\"\nstop_at_target_stress = true\nmax_duration = 0.05\n";
+  const std::filesystem::path folder = test::scratch("hertz_overlap");
+  std::ostringstream log;
+  run_scenario(io::parse_scenario(text, "overlap test", "."), folder, log);
+  std::filesystem::remove_all(folder);
+  return log.str();
+}
+
+TEST(HertzMindlin, RunLogWarnsOfOverlapsBeyondTheDesignOverlap) {
+  const std::string warned = compression_log("design_overlap_ratio = 0.002\n");
+  EXPECT_NE(warned.find("above contact.design_overlap_ratio = 0.002"), std::string::npos) << warned;
+  EXPECT_NE(warned.find("raise contact.design_overlap_ratio"), std::string::npos);
+  const std::string quiet = compression_log("design_overlap_ratio = 0.05\n");
+  EXPECT_EQ(quiet.find("above contact.design_overlap_ratio"), std::string::npos) << quiet;
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ inline constexpr std::array hertz_mindlin_keys{
     LawKey{"contact.shear_modulus", "Pa", 29e9, 0.0, key_unbounded, true,
            "shear modulus G of the grains (29 GPa: quartz sand)"},
     LawKey{"contact.poisson_ratio", "-", 0.15, 0.0, 0.5, false, "Poisson ratio nu of the grains"},
-    LawKey{"contact.design_overlap_ratio", "-", 0.01, 0.0, 1.0, true,
+    LawKey{"contact.design_overlap_ratio", "-", 0.03, 0.0, 1.0, true,
            "largest overlap expected, as a fraction of R*: the stiffness there sets the time step"}};
 
 // E* of two spheres (or a sphere and a flat) of the one material, Pa.
@@ -43,6 +43,7 @@ struct HertzNormal {
   static constexpr std::string_view name = "hertz";
   static constexpr std::string_view summary = "Fn = (4/3) E* sqrt(R*) overlap^1.5, E* from G and nu";
   static constexpr std::array keys = hertz_mindlin_keys;
+  static constexpr bool stiffens = true;  // as sqrt(overlap): the time step holds to the design overlap
   static HertzNormal from(const LawValues& values) {
     return {hertz_modulus(values), values.real("contact.design_overlap_ratio")};
   }
@@ -80,6 +81,7 @@ struct MindlinTangential {
   static constexpr std::string_view name = "mindlin";
   static constexpr std::string_view summary = "Fs += -kt * du_s, kt = 8 G* sqrt(R* overlap) (no-slip Mindlin)";
   static constexpr std::array keys = hertz_mindlin_keys;
+  static constexpr bool stiffens = true;
   static MindlinTangential from(const LawValues& values) {
     const double nu = values.real("contact.poisson_ratio");
     return {values.real("contact.shear_modulus") / (2.0 * (2.0 - nu)), values.real("contact.design_overlap_ratio")};

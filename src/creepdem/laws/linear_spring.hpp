@@ -24,6 +24,7 @@ struct LinearNormal {
   static constexpr std::string_view summary = "Fn = kn * overlap (Table 1)";
   static constexpr std::array keys{LawKey{"contact.normal_stiffness", "N/m", 1e6, 0.0, key_unbounded, true,
                                           "kn of sphere-sphere contacts"}};
+  static constexpr bool stiffens = false;  // its stiffness does not grow with the overlap
   static LinearNormal from(const LawValues& values) { return {values.real("contact.normal_stiffness")}; }
   // Sphere-wall contacts have their own kn (contact.wall_normal_stiffness, kn unless set).
   static LinearNormal for_walls(const LinearNormal&, double wall_stiffness) { return {wall_stiffness}; }
@@ -55,6 +56,7 @@ struct LinearTangential {
   static constexpr std::string_view summary = "Fs += -ks * du_s, history rotated into the tangent plane";
   static constexpr std::array keys{LawKey{"contact.tangential_stiffness", "N/m", 1e6, 0.0, key_unbounded, true,
                                           "ks of sphere-sphere and sphere-wall contacts"}};
+  static constexpr bool stiffens = false;
   static LinearTangential from(const LawValues& values) { return {values.real("contact.tangential_stiffness")}; }
   double largest_stiffness(double /*largest_reduced_radius*/) const { return stiffness; }
   static std::string log_line(const LawValues&) { return {}; }

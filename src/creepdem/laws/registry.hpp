@@ -11,6 +11,7 @@
 // FrictionLaws, and its tests. A new normal or tangential law: a header with its type and
 // kernels (as laws/hertz_mindlin.hpp), one entry in its list, and its tests.
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "creepdem/laws/coulomb.hpp"
@@ -129,6 +130,17 @@ inline bool thermally_activated(const ContactModel& model) {
 
 inline std::string_view friction_memory_column(const ContactModel& model) {
   return friction_law_property(model, []<typename Law>(std::type_identity<Law>) { return Law::memory_column; });
+}
+
+// The overlap (a fraction of R*) the time step was chosen for, where a spring stiffens with the
+// overlap; none for springs of constant stiffness.
+inline std::optional<double> design_overlap_ratio(const ContactModel& model) {
+  bool stiffens = false;
+  NormalLaws::visit(model.normal, [&]<typename Law>(std::type_identity<Law>) { stiffens = stiffens || Law::stiffens; });
+  TangentialLaws::visit(model.tangential,
+                        [&]<typename Law>(std::type_identity<Law>) { stiffens = stiffens || Law::stiffens; });
+  if (!stiffens) return std::nullopt;
+  return model.spring_values.real("contact.design_overlap_ratio");
 }
 
 // The run log's lines of the springs and of the friction law.

@@ -89,6 +89,24 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
 
 }  // namespace
 
+double largest_overlap_ratio(const System& s) {
+  const Particles& p = s.particles;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = s.neighbours.row_start()[i]; k < s.neighbours.row_start()[i + 1]; ++k) {
+      const std::uint32_t j = s.neighbours.partner()[k];
+      const double overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
+      largest = std::max(largest, overlap / reduced_radius_of(p.radius[i], p.radius[j]));
+    }
+    if (!s.walls.enabled) continue;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side)
+        largest = std::max(largest,
+                           wall_contact(s.walls.box, p.position[i], p.radius[i], axis, side).normal_overlap / p.radius[i]);
+  }
+  return largest;
+}
+
 // The q-quantile of `values` (nearest rank), reordering them.
 double quantile(std::vector<double>& values, double q) {
   if (values.empty()) return 0.0;

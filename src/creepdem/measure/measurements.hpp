@@ -48,6 +48,11 @@ struct MeasureSettings {
 
 Measurement measure(const System& system, const StrainReference& reference, const MeasureSettings& settings = {});
 
+// The largest overlap of any touching pair or sphere-wall contact, as a fraction of its R*
+// (r1 r2 / (r1 + r2) for a pair, r at a wall): what the time step of springs that stiffen with
+// the overlap must allow for.
+double largest_overlap_ratio(const System& system);
+
 // The walls' share of a measurement alone: time, step, wall stresses, p and q, the box's
 // lengths, strains and volume; every other field left at zero. No sweep over spheres or
 // contacts, so a stage's stop checks cost nothing beside its steps. The same values, bit for

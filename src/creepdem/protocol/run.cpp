@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <vector>
 
+#include "creepdem/integrate/integrator.hpp"
 #include "creepdem/io/atomic_file.hpp"
 #include "creepdem/io/contact_file.hpp"
 #include "creepdem/io/folder_lock.hpp"
@@ -266,6 +269,13 @@ void ScenarioRun::log_stage_end(std::size_t k, const StageSettings& stage, const
   log_.write(stage_summary(k, stage, outcome, wall, steps_timed, system_.particles.size()));
   log_.write(met_at_once_warning(k, stage, outcome));
   log_.write(unreached_stop_warning(k, stage, outcome));
+  if (const auto design = laws::design_overlap_ratio(system_.model)) {
+    // The stiffness of these springs grows as the root of the overlap.
+    const double largest = largest_overlap_ratio(system_);
+    const double critical = critical_time_step(system_.particles, system_.max_stiffness());
+    const double ratio = system_.time_step / critical * std::pow(std::max(largest / *design, 1.0), 0.25);
+    log_.write(overlap_warning(k, stage, largest, *design, ratio));
+  }
   if (stage.rate_time_scale != 1.0 || stage.acceleration.automatic)
     log_.write(accelerated_stage_summary(k, stage, outcome));
   log_.write(stage_time_breakdown(k, stage, phases_before, system_.pair_scratch.phase_seconds, wall));

@@ -88,4 +88,15 @@ std::string unreached_stop_warning(std::size_t k, const StageSettings& stage, co
   return "";
 }
 
+std::string overlap_warning(std::size_t k, const StageSettings& stage, double largest_overlap_ratio,
+                            double design_overlap_ratio, double time_step_ratio) {
+  if (!(largest_overlap_ratio > design_overlap_ratio)) return "";
+  return fmt::format("warning: stage {} '{}' ended with contacts overlapping up to {:.3g} of R*, above "
+                     "contact.design_overlap_ratio = {} that the time step was chosen for: the stiffest contact's "
+                     "time step is {:.3g} x sqrt(m_min/k) (set up for integration.time_step_safety); raise "
+                     "contact.design_overlap_ratio to {:.2g} or more\n",
+                     k, stage.name, largest_overlap_ratio, design_overlap_ratio, time_step_ratio,
+                     largest_overlap_ratio);
+}
+
 }  // namespace creepdem

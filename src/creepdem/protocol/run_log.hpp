@@ -51,4 +51,10 @@ std::string met_at_once_warning(std::size_t k, const StageSettings& stage, const
 // otherwise).
 std::string unreached_stop_warning(std::size_t k, const StageSettings& stage, const StageOutcome& outcome);
 
+// A stage that ended with contacts overlapping more than the springs' design overlap (both
+// fractions of R*): their stiffness is beyond what the time step was chosen for, which makes
+// `time_step_ratio` of the stiffest one's sqrt(m_min/k). Said so (empty otherwise).
+std::string overlap_warning(std::size_t k, const StageSettings& stage, double largest_overlap_ratio,
+                            double design_overlap_ratio, double time_step_ratio);
+
 }  // namespace creepdem
