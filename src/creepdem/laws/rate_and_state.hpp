@@ -132,9 +132,11 @@ bool apply_friction(const RateAndStateLaw<evolution>& law, ContactState& state, 
 
 // Over lanes: each contact's A from its theta (inline logarithm and exponential, which the pair
 // loop's vector clones vectorise), the slider's lanes step, then the states aged. The same
-// operations per contact as apply_friction: the same bits.
+// operations per contact as apply_friction: the same bits. Always inlined, so that the pair
+// loop's vector clones compile it at their width (out of line it ran at the baseline's).
 template <StateEvolution evolution>
-void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes, double time_step) {
+[[gnu::always_inline]] inline void apply_friction_lanes(const RateAndStateLaw<evolution>& law, FrictionLanes& lanes,
+                                                        double time_step) {
   double theta[contact_lanes], prefactor[contact_lanes];
   for (int c = 0; c < lanes.count; ++c) {
     theta[c] = law.state_of(lanes.friction_memory[c]);
