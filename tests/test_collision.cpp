@@ -37,16 +37,16 @@ TEST(Collision, SphereOnWallMatchesSpringPeriodAndRestitution) {
   System s = testing::free_system();
   s.walls.enabled = true;
   s.walls.box = {{-0.01, -0.01, 0.0}, {0.01, 0.01, 0.02}};
-  s.model.wall_normal_stiffness = 2e6;  // differs from kn, to check the wall's own stiffness is used
+  s.model.wall.normal_stiffness = 2e6;  // differs from kn, to check the wall's own stiffness is used
   const double r = 0.9e-3;
   s.particles.add_sphere({0, 0, r + 1e-6}, r, testing::density);
   s.particles.velocity[0] = {0, 0, -0.1};
   const double m = s.particles.mass[0];
-  s.time_step = 0.001 * std::sqrt(m / s.model.wall_normal_stiffness);
+  s.time_step = 0.001 * std::sqrt(m / *s.model.wall.normal_stiffness);
   const auto result = collide(
       s, [&] { return s.particles.position[0].z - r - s.walls.box.lower.z; },
       [&] { return s.particles.velocity[0].z; });
-  const double expected = M_PI * std::sqrt(m / s.model.wall_normal_stiffness);
+  const double expected = M_PI * std::sqrt(m / *s.model.wall.normal_stiffness);
   EXPECT_NEAR(result.duration / expected, 1.0, 0.01);
   EXPECT_NEAR(result.restitution, 1.0, 0.005);
 }

@@ -36,9 +36,9 @@ System hertz_system(double friction_coefficient = 0.0) {
 // d_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) the largest overlap and
 // I = integral_0^1 dx / sqrt(1 - x^2.5) = Gamma(2/5) Gamma(1/2) / (2.5 Gamma(9/10)),
 // i.e. 2.868 (m*^2 / (R* E*^2 v))^(1/5), the "2.87" of the textbooks.
-double hertz_contact_time(double reduced_mass, double reduced_radius, double speed) {
+double hertz_contact_time(double reduced_mass, double reduced_radius, double speed, double modulus = hertz_modulus) {
   const double largest_overlap =
-      std::pow(15.0 * reduced_mass * speed * speed / (16.0 * hertz_modulus * std::sqrt(reduced_radius)), 0.4);
+      std::pow(15.0 * reduced_mass * speed * speed / (16.0 * modulus * std::sqrt(reduced_radius)), 0.4);
   const double integral = std::tgamma(0.4) * std::tgamma(0.5) / (2.5 * std::tgamma(0.9));
   return 2.0 * largest_overlap / speed * integral;
 }
@@ -97,21 +97,36 @@ TEST(HertzMindlin, TwoSpheresHeadOnLastTheHertzContactTimeAndRebound) {
   EXPECT_NEAR(textbook / expected, 1.0, 0.001);
 }
 
-TEST(HertzMindlin, SphereOnAWallOfTheSameMaterialLastsTheHertzContactTime) {
-  System s = hertz_system();
+// A sphere dropped on the bottom wall: duration and restitution of the impact against the
+// closed form with the pair's E* (a flat: R* = r; the wall does not move, so m* = m).
+void expect_wall_impact_is_hertzs(System s, double modulus) {
   s.walls.enabled = true;
   s.walls.box = {{-0.01, -0.01, 0.0}, {0.01, 0.01, 0.02}};
   const double r = 0.9e-3, speed = 0.1;
   s.particles.add_sphere({0, 0, r + 1e-7}, r, testing::density);
   s.particles.velocity[0] = {0, 0, -speed};
-  // A flat: R* = r, and the wall does not move, so m* = m.
-  const double expected = hertz_contact_time(s.particles.mass[0], r, speed);
+  const double expected = hertz_contact_time(s.particles.mass[0], r, speed, modulus);
   s.time_step = expected / 4000.0;
   const auto result = collide(
       s, [&] { return s.particles.position[0].z - r - s.walls.box.lower.z; },
       [&] { return s.particles.velocity[0].z; });
   EXPECT_NEAR(result.duration / expected, 1.0, 0.01);
   EXPECT_NEAR(result.restitution, 1.0, 0.005);
+}
+
+TEST(HertzMindlin, SphereOnAWallOfTheSameMaterialLastsTheHertzContactTime) {
+  expect_wall_impact_is_hertzs(hertz_system(), hertz_modulus);
+}
+
+// A steel wall (G = 79 GPa, nu = 0.3): 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2, each term
+// (1 - nu)/(2 G).
+TEST(HertzMindlin, SphereOnASteelWallLastsTheContactTimeOfTheTwoMaterials) {
+  System s = hertz_system();
+  s.model.wall.shear_modulus = 79e9;
+  s.model.wall.poisson_ratio = 0.3;
+  const double mixed = 1.0 / ((1.0 - poisson_ratio) / (2.0 * shear_modulus) + (1.0 - 0.3) / (2.0 * 79e9));
+  ASSERT_GT(mixed, 1.3 * hertz_modulus);  // stiffer than the grains' own, and told apart
+  expect_wall_impact_is_hertzs(s, mixed);
 }
 
 // A sphere pressed on another at constant overlap, then sheared: Mindlin's no-slip stiffness is

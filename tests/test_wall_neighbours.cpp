@@ -77,7 +77,7 @@ TEST(WallNeighbours, HistoriesFollowTheirSpheresThroughRebuilds) {
   s.particles.add_sphere({side - r + overlap, 0.005, 0.0025}, r, testing::density);  // slides from the start
   const int wall = wall_index(0, 1);
   const double increment = s.model.spring_values.real("contact.tangential_stiffness") * speed * dt;  // N of shear a step
-  const double normal_force = s.model.wall_normal_stiffness * overlap;
+  const double normal_force = s.model.spring_values.real("contact.normal_stiffness") * overlap;  // walls' kn: unset, kn
   ASSERT_LT(300 * increment, 0.1 * s.model.wall_friction.friction_coefficient * normal_force);
   s.particles.velocity[1] = {0, speed, 0};
   for (int step = 1; step <= 300; ++step) {

@@ -65,7 +65,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
           wall_velocity[axis] = walls.velocity[wall];
           const Vec3 relative_velocity = relative_contact_velocity(
               particles.velocity[i], particles.angular_velocity[i], lever, wall_velocity, {}, 0.0, unit_normal);
-          const double stiffness = laws::tangential_stiffness(springs.tangential, normal_overlap, radius);
+          const double stiffness = laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius);
           const Vec3 tangential_velocity = elastic_trial(state, stiffness, unit_normal, relative_velocity, time_step);
           apply_friction(wall_friction, state, {normal_force, stiffness, time_step, norm(tangential_velocity)});
           // state.shear_force acts on the wall; the sphere feels the opposite.

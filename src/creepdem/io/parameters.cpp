@@ -108,8 +108,12 @@ std::vector<KeySpec> make_registry() {
   };
   for (KeySpec& k : contact_law_keys()) keys.push_back(std::move(k));
   const std::vector<KeySpec> rest{
-      real_key("contact.wall_normal_stiffness", "N/m", std::nullopt, positive, "kn of sphere-wall contacts",
-               "contact.normal_stiffness"),
+      real_key("contact.wall_normal_stiffness", "N/m", std::nullopt, positive,
+               "kn of sphere-wall contacts [read by: linear]", "contact.normal_stiffness"),
+      real_key("contact.wall_shear_modulus", "Pa", std::nullopt, positive,
+               "shear modulus G of the walls (steel: 79 GPa) [read by: hertz, mindlin]", "contact.shear_modulus"),
+      real_key("contact.wall_poisson_ratio", "-", std::nullopt, {0.0, 0.5, false},
+               "Poisson ratio nu of the walls [read by: hertz, mindlin]", "contact.poisson_ratio"),
       real_key("contact.wall_friction_coefficient", "-", 0.0, {0.0, 10.0, false},
                "Coulomb mu of sphere-wall contacts (0: frictionless walls)"),
 

@@ -1,9 +1,11 @@
 #pragma once
 // Hertz's normal contact of elastic spheres and Mindlin's no-slip tangential stiffness, from
-// the grains' shear modulus G and Poisson ratio nu (one material; a wall is a flat of the same
-// material). With the Hertz contact radius a = sqrt(R* overlap):
+// the grains' shear modulus G and Poisson ratio nu; a wall is a flat of the grains' material
+// unless contact.wall_shear_modulus and wall_poisson_ratio give it its own. With the Hertz
+// contact radius a = sqrt(R* overlap):
 //   Fn = (4/3) E* a overlap,  dFn/d(overlap) = 2 E* a,  kt = 8 G* a,
-//   E* = E / (2 (1 - nu^2)) = G / (1 - nu),  G* = G / (2 (2 - nu))   (E = 2 G (1 + nu)).
+//   1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2,  1/G* = (2 - nu1)/G1 + (2 - nu2)/G2  (E = 2 G (1 + nu)),
+// for one material E* = G / (1 - nu), G* = G / (2 (2 - nu)).
 // The tangential force stays incremental (laws/spring_kernels.hpp) at the current kt, its
 // history not rescaled as the overlap shrinks, as LIGGGHTS' `tangential history` does; the
 // friction law bounds it (docs/physics.md says what that leaves out).
@@ -26,9 +28,33 @@ inline constexpr std::array hertz_mindlin_keys{
     LawKey{"contact.design_overlap_ratio", "-", 0.03, 0.0, 1.0, true,
            "largest overlap expected, as a fraction of R*: the stiffness there sets the time step"}};
 
-// E* of two spheres (or a sphere and a flat) of the one material, Pa.
-inline double hertz_modulus(const LawValues& values) {
-  return values.real("contact.shear_modulus") / (1.0 - values.real("contact.poisson_ratio"));
+// An elastic material: shear modulus (Pa) and Poisson ratio.
+struct Elastic {
+  double shear_modulus, poisson_ratio;
+  double compliance() const { return (1.0 - poisson_ratio) / (2.0 * shear_modulus); }  // (1 - nu^2)/E, 1/Pa
+  double shear_compliance() const { return (2.0 - poisson_ratio) / shear_modulus; }  // 1/Pa
+};
+
+inline Elastic grains_of(const LawValues& values) {
+  return {values.real("contact.shear_modulus"), values.real("contact.poisson_ratio")};
+}
+
+inline Elastic walls_of(const LawValues& values, const WallMaterial& wall) {
+  const Elastic grains = grains_of(values);
+  return {wall.shear_modulus.value_or(grains.shear_modulus), wall.poisson_ratio.value_or(grains.poisson_ratio)};
+}
+
+// E* and G* of two bodies, Pa; of one material, by its closed forms (their rounding is the
+// one the stored results were made with).
+inline double hertz_modulus(const Elastic& a, const Elastic& b) {
+  if (a.shear_modulus == b.shear_modulus && a.poisson_ratio == b.poisson_ratio)
+    return a.shear_modulus / (1.0 - a.poisson_ratio);
+  return 1.0 / (a.compliance() + b.compliance());
+}
+inline double mindlin_modulus(const Elastic& a, const Elastic& b) {
+  if (a.shear_modulus == b.shear_modulus && a.poisson_ratio == b.poisson_ratio)
+    return a.shear_modulus / (2.0 * (2.0 - a.poisson_ratio));
+  return 1.0 / (a.shear_compliance() + b.shear_compliance());
 }
 
 // The Hertz contact radius sqrt(R* overlap), m.
@@ -45,13 +71,15 @@ struct HertzNormal {
   static constexpr std::array keys = hertz_mindlin_keys;
   static constexpr bool stiffens = true;  // as sqrt(overlap): the time step holds to the design overlap
   static HertzNormal from(const LawValues& values) {
-    return {hertz_modulus(values), values.real("contact.design_overlap_ratio")};
+    return {hertz_modulus(grains_of(values), grains_of(values)), values.real("contact.design_overlap_ratio")};
   }
-  static HertzNormal for_walls(const HertzNormal& law, double /*wall_stiffness*/) { return law; }
+  static HertzNormal for_walls(const HertzNormal& law, const LawValues& values, const WallMaterial& wall) {
+    return {hertz_modulus(grains_of(values), walls_of(values, wall)), law.design_overlap_ratio};
+  }
   static std::string log_line(const LawValues& values) {
     return fmt::format("hertz: G = {:.4g} Pa, nu = {} -> E* = {:.4g} Pa; time step for overlaps up to {} of R*\n",
                        values.real("contact.shear_modulus"), values.real("contact.poisson_ratio"),
-                       hertz_modulus(values), values.real("contact.design_overlap_ratio"));
+                       from(values).modulus, values.real("contact.design_overlap_ratio"));
   }
   double largest_stiffness(double largest_reduced_radius) const {
     return 2.0 * modulus * largest_reduced_radius * std::sqrt(design_overlap_ratio);
@@ -83,8 +111,10 @@ struct MindlinTangential {
   static constexpr std::array keys = hertz_mindlin_keys;
   static constexpr bool stiffens = true;
   static MindlinTangential from(const LawValues& values) {
-    const double nu = values.real("contact.poisson_ratio");
-    return {values.real("contact.shear_modulus") / (2.0 * (2.0 - nu)), values.real("contact.design_overlap_ratio")};
+    return {mindlin_modulus(grains_of(values), grains_of(values)), values.real("contact.design_overlap_ratio")};
+  }
+  static MindlinTangential for_walls(const MindlinTangential& law, const LawValues& values, const WallMaterial& wall) {
+    return {mindlin_modulus(grains_of(values), walls_of(values, wall)), law.design_overlap_ratio};
   }
   static std::string log_line(const LawValues& values) {
     return fmt::format("mindlin: G* = {:.4g} Pa\n", from(values).modulus);

@@ -3,6 +3,7 @@
 // one-line doc), from which validation, `--help-keys`, the docs and the Python module's key list
 // come; and the values of those keys for one run, from which the law is built.
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -23,6 +24,14 @@ struct LawKey {
 };
 
 inline constexpr double key_unbounded = std::numeric_limits<double>::max();
+
+// The walls' material where it differs from the grains' (contact.wall_*): each unset value is
+// the grains'.
+struct WallMaterial {
+  std::optional<double> normal_stiffness;  // N/m, kn of the linear law at walls
+  std::optional<double> shear_modulus;     // Pa, G of Hertz-Mindlin walls
+  std::optional<double> poisson_ratio;     // -, nu of Hertz-Mindlin walls
+};
 
 // The values of the laws' keys for one run: every declared key, at its default until set.
 class LawValues {

@@ -5,8 +5,9 @@
 //
 // Every normal law has the kernels normal_force, normal_stiffness and normal_energy of
 // (law, overlap, reduced radius R* = r1 r2 / (r1 + r2), R* = r at a wall), `largest_stiffness`
-// (for the time step) and `for_walls`; every tangential law has tangential_stiffness of the
-// same arguments. The tangential spring's increment, its rotation and its energy are shared
+// (for the time step); every tangential law has tangential_stiffness of the same arguments;
+// both have `for_walls`, their form at walls (of the grains' material unless contact.wall_*
+// says otherwise). The tangential spring's increment, its rotation and its energy are shared
 // (laws/spring_kernels.hpp).
 #include <array>
 #include <string>
@@ -27,7 +28,9 @@ struct LinearNormal {
   static constexpr bool stiffens = false;  // its stiffness does not grow with the overlap
   static LinearNormal from(const LawValues& values) { return {values.real("contact.normal_stiffness")}; }
   // Sphere-wall contacts have their own kn (contact.wall_normal_stiffness, kn unless set).
-  static LinearNormal for_walls(const LinearNormal&, double wall_stiffness) { return {wall_stiffness}; }
+  static LinearNormal for_walls(const LinearNormal& law, const LawValues&, const WallMaterial& wall) {
+    return {wall.normal_stiffness.value_or(law.stiffness)};
+  }
   double largest_stiffness(double /*largest_reduced_radius*/) const { return stiffness; }
   static std::string log_line(const LawValues&) { return {}; }  // Table 1's, said by the scenario
 };
@@ -58,6 +61,7 @@ struct LinearTangential {
                                           "ks of sphere-sphere and sphere-wall contacts"}};
   static constexpr bool stiffens = false;
   static LinearTangential from(const LawValues& values) { return {values.real("contact.tangential_stiffness")}; }
+  static LinearTangential for_walls(const LinearTangential& law, const LawValues&, const WallMaterial&) { return law; }
   double largest_stiffness(double /*largest_reduced_radius*/) const { return stiffness; }
   static std::string log_line(const LawValues&) { return {}; }
 };

@@ -50,7 +50,7 @@ struct ContactModel {
   int normal = NormalLaws::index_of<LinearNormal>();          // the law's place in NormalLaws
   int tangential = TangentialLaws::index_of<LinearTangential>();  // in TangentialLaws
   LawValues spring_values{contact_spring_keys()};             // the normal and tangential laws' keys
-  double wall_normal_stiffness = 1e6;  // kn of sphere-wall contacts under the linear normal law, N/m
+  WallMaterial wall;  // the walls' springs where they differ from the grains' (contact.wall_*)
   int friction = friction_law_index<Coulomb>;            // the law's place in FrictionLaws
   LawValues friction_values = FrictionLaws::defaults();  // every friction law's keys, stages' changes applied
 
@@ -62,13 +62,13 @@ struct ContactModel {
   Coulomb wall_friction{0.0};  // walls are frictionless unless set
 };
 
-// A run's springs: the normal law of sphere pairs and of sphere-wall contacts, and the
-// tangential law of both.
+// A run's springs: the normal and tangential laws of sphere pairs and of sphere-wall contacts.
 template <typename Normal, typename Tangential>
 struct SpringLaws {
   Normal normal;
   Normal wall_normal;
   Tangential tangential;
+  Tangential wall_tangential;
 };
 
 // The springs and the friction law of sphere pairs: what the pair loop is compiled for.
@@ -82,9 +82,11 @@ template <typename Use>
 void with_springs(const ContactModel& model, Use&& use) {
   NormalLaws::visit(model.normal, [&]<typename Normal>(std::type_identity<Normal>) {
     TangentialLaws::visit(model.tangential, [&]<typename Tangential>(std::type_identity<Tangential>) {
-      const Normal normal = Normal::from(model.spring_values);
-      use(SpringLaws<Normal, Tangential>{normal, Normal::for_walls(normal, model.wall_normal_stiffness),
-                                         Tangential::from(model.spring_values)});
+      const LawValues& values = model.spring_values;
+      const Normal normal = Normal::from(values);
+      const Tangential tangential = Tangential::from(values);
+      use(SpringLaws<Normal, Tangential>{normal, Normal::for_walls(normal, values, model.wall), tangential,
+                                         Tangential::for_walls(tangential, values, model.wall)});
     });
   });
 }
@@ -95,7 +97,8 @@ inline double largest_stiffness(const ContactModel& model, double largest_radius
   double k = 0.0;
   with_springs(model, [&](const auto& s) {
     k = std::max({s.normal.largest_stiffness(0.5 * largest_radius), s.wall_normal.largest_stiffness(largest_radius),
-                  s.tangential.largest_stiffness(largest_radius)});
+                  s.tangential.largest_stiffness(0.5 * largest_radius),
+                  s.wall_tangential.largest_stiffness(largest_radius)});
   });
   return k;
 }

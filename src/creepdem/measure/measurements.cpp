@@ -80,7 +80,7 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
         sums.force_magnitude += norm(force_on_wall);
         sums.elastic_energy +=
             laws::normal_energy(springs.wall_normal, normal_overlap, radius) +
-            laws::tangential_energy(shear, laws::tangential_stiffness(springs.tangential, normal_overlap, radius));
+            laws::tangential_energy(shear, laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius));
       }
     }
   }

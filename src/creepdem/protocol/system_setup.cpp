@@ -25,8 +25,8 @@ laws::ContactModel contact_model_from(const io::ParameterSet& g) {
   for (const auto& [key, value] : model.spring_values.entries()) model.spring_values.set(key, g.real(key));
   model.friction = *laws::FrictionLaws::find(g.text("contact.friction_law"));
   for (const auto& [key, value] : model.friction_values.entries()) model.friction_values.set(key, g.real(key));
-  model.wall_normal_stiffness =
-      g.optional_real("contact.wall_normal_stiffness").value_or(model.spring_values.real("contact.normal_stiffness"));
+  model.wall = {g.optional_real("contact.wall_normal_stiffness"), g.optional_real("contact.wall_shear_modulus"),
+                g.optional_real("contact.wall_poisson_ratio")};
   model.wall_friction = {g.real("contact.wall_friction_coefficient")};
   return model;
 }
