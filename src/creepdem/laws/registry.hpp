@@ -138,21 +138,16 @@ inline std::string_view friction_memory_column(const ContactModel& model) {
 // The overlap (a fraction of R*) the time step was chosen for, where a spring stiffens with the
 // overlap; none for springs of constant stiffness.
 inline std::optional<double> design_overlap_ratio(const ContactModel& model) {
-  bool stiffens = false;
-  NormalLaws::visit(model.normal, [&]<typename Law>(std::type_identity<Law>) { stiffens = stiffens || Law::stiffens; });
-  TangentialLaws::visit(model.tangential,
-                        [&]<typename Law>(std::type_identity<Law>) { stiffens = stiffens || Law::stiffens; });
-  if (!stiffens) return std::nullopt;
+  const auto stiffens = []<typename Law>(std::type_identity<Law>) { return Law::stiffens; };
+  if (!NormalLaws::property(model.normal, stiffens) && !TangentialLaws::property(model.tangential, stiffens))
+    return std::nullopt;
   return model.spring_values.real("contact.design_overlap_ratio");
 }
 
 // The run log's lines of the springs and of the friction law.
 inline std::string spring_log_line(const ContactModel& model) {
-  std::string line;
-  NormalLaws::visit(model.normal, [&]<typename Law>(std::type_identity<Law>) { line += Law::log_line(model.spring_values); });
-  TangentialLaws::visit(model.tangential,
-                        [&]<typename Law>(std::type_identity<Law>) { line += Law::log_line(model.spring_values); });
-  return line;
+  const auto line = [&]<typename Law>(std::type_identity<Law>) { return Law::log_line(model.spring_values); };
+  return NormalLaws::property(model.normal, line) + TangentialLaws::property(model.tangential, line);
 }
 
 inline std::string friction_log_line(const ContactModel& model) {
