@@ -114,9 +114,11 @@ void compress_by_platens(System& s, long steps) {
 }
 
 // Runs the timed compression with the given friction law on a copy of the packing.
-void platen_compression(benchmark::State& state, int friction, Springs springs = Springs::linear) {
+void platen_compression(benchmark::State& state, int friction, Springs springs = Springs::linear,
+                        bool rolling = false) {
   System s = dense_packing(springs);
   s.model.friction = friction;
+  if (rolling) s.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
   const long steps = state.range(0);
   const long builds_before = s.neighbours.build_count();
   long steps_run = 0;
@@ -435,11 +437,16 @@ void BM_RateAndState(benchmark::State& state) { platen_compression(state, laws::
 void BM_HertzMindlin(benchmark::State& state) {
   platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::hertz_mindlin);
 }
+// Rolling resistance (mu_r 0.1 at pairs, free at the walls) on BM_Coulomb's packing and law.
+void BM_RollingResistance(benchmark::State& state) {
+  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear, true);
+}
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateAndState)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_HertzMindlin)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_RollingResistance)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -7,6 +7,7 @@ add_executable(creepdem_tests
   test_law_registry.cpp
   test_rate_and_state.cpp
   test_hertz_mindlin.cpp
+  test_rolling.cpp
   test_tangential.cpp
   test_conservation.cpp
   test_neighbour_list.cpp

@@ -119,6 +119,23 @@ TEST(Checkpoint, HertzMindlinRunResumedEqualsOneNeverStopped) {
   fs::remove_all(whole);
 }
 
+// Rolling resistance at pairs and walls: the rolling moments are saved and restored with the
+// histories, and final_contacts.csv reports them.
+TEST(Checkpoint, RollingResistanceRunResumedEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole_rolling");
+  const io::Scenario rolling = io::parse_scenario(
+      scenario_text(3, "rate_time_scale = 3\n",
+                    "rolling_law = \"elastic_plastic\"\nrolling_friction_coefficient = 0.1\n"
+                    "wall_rolling_friction_coefficient = 0.05\n"),
+      "checkpoint test", ".");
+  EXPECT_GE(expect_resumed_equals_uninterrupted(rolling, whole).first, 60);
+  const creepdem::testing::CsvTable contacts(whole / "final_contacts.csv");
+  double largest = 0.0;
+  for (std::size_t r = 0; r < contacts.size(); ++r) largest = std::max(largest, contacts.at(r, "rolling_moment_N_m"));
+  EXPECT_GT(largest, 0.0);
+  fs::remove_all(whole);
+}
+
 TEST(Checkpoint, AutomaticAccelerationResumedAnywhereEqualsOneNeverStopped) {
   const fs::path whole = test::scratch("whole_automatic");
   const auto [stops, run] = expect_resumed_equals_uninterrupted(automatic_scenario(), whole);

@@ -1,5 +1,5 @@
 // The pair loop's lanes against the one-contact kernels they are built from: on random contacts,
-// for every normal, tangential and friction law, the lanes give the same bits as the kernels applied contact by
+// for every normal, tangential and friction law and with rolling resistance, the lanes give the same bits as the kernels applied contact by
 // contact (geometry, contact-point velocity, elastic trial, friction, loads), as the walls and
 // outputs apply them.
 #include <gtest/gtest.h>
@@ -22,6 +22,7 @@ struct RandomContact {
   Vec3 branch, first_velocity, second_velocity, first_spin, second_spin;
   double first_radius, second_radius;
   ContactState state;
+  Vec3 rolling_moment;  // N m, on the first sphere
 };
 
 // Contacts of the Table 1 sample's kind: radii 0.75-1 mm, overlaps up to 1e-5 m, speeds of
@@ -52,6 +53,8 @@ std::vector<RandomContact> random_contacts(int count, std::uint64_t seed, Normal
     k.state.accumulated_slip = c % 3 == 0 ? 0.0 : 1e-6 * fraction(random);
     k.state.sliding_speed = 0.0;
     k.state.friction_memory = 1e-3 * fraction(random);
+    // Rolling moments from none to past a limit of mu_r = 0.1 (0.1 R* Fn).
+    k.rolling_moment = c % 5 == 0 ? Vec3{} : vector_of(0.12 * reduced_radius_of(k.first_radius, k.second_radius) * normal_force);
     contacts.push_back(k);
   }
   return contacts;
@@ -63,11 +66,13 @@ struct Loads {
   Vec3 force, moment;
   double normal_force;
   double stiffness = 0;  // N/m, the tangential spring's
+  Vec3 rolling_moment;   // N m
 };
 
 // One contact by the kernels, as the walls do it.
-template <typename Springs, typename FrictionLaw>
-Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionLaw& law, double time_step) {
+template <typename Springs, typename FrictionLaw, typename Rolling>
+Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionLaw& law, const Rolling& rolling,
+                 double time_step) {
   const SpherePair pair = sphere_pair_of_branch(k.branch, k.first_radius, k.second_radius);
   const ContactLevers levers = contact_levers(k.first_radius, k.second_radius, pair.overlap);
   const Vec3 relative = relative_contact_velocity(k.first_velocity, k.first_spin, levers.first, k.second_velocity,
@@ -75,7 +80,7 @@ Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionL
   const Vec3 tangential = tangential_part(relative, pair.unit_normal);
   const double reduced_radius = reduced_radius_of(k.first_radius, k.second_radius);
   const double stiffness = laws::tangential_stiffness(springs.tangential, pair.overlap, reduced_radius);
-  Loads out{{}, k.state, {}, {}, laws::normal_force(springs.normal, pair.overlap, reduced_radius)};
+  Loads out{{}, k.state, {}, {}, laws::normal_force(springs.normal, pair.overlap, reduced_radius), 0.0, {}};
   out.trial = laws::elastic_trial_force(laws::rotated_into_tangent_plane(k.state.shear_force, pair.unit_normal),
                                         tangential, time_step, stiffness);
   out.state.shear_force = out.trial;
@@ -83,18 +88,24 @@ Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionL
   laws::apply_friction(law, out.state, {out.normal_force, stiffness, time_step, norm(tangential)});
   out.force = contact_force(pair.unit_normal, out.normal_force, out.state.shear_force);
   out.moment = cross(pair.unit_normal, out.state.shear_force);
+  if constexpr (Rolling::active)
+    out.rolling_moment = laws::rolling_moment(rolling, k.rolling_moment, pair.unit_normal, k.first_spin - k.second_spin,
+                                              out.normal_force,
+                                              laws::normal_stiffness(springs.normal, pair.overlap, reduced_radius),
+                                              reduced_radius, time_step);
   return out;
 }
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
-template <typename Springs, typename FrictionLaw>
-void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, std::uint64_t seed) {
+template <typename Springs, typename FrictionLaw, typename Rolling>
+void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, const Rolling& rolling,
+                                std::uint64_t seed) {
   constexpr double time_step = 4.33e-7;
   const std::vector<RandomContact> contacts = random_contacts(
       PairLanes::size, seed, [&](double overlap, double r) { return laws::normal_force(springs.normal, overlap, r); });
   std::vector<ContactState> states;
-  std::vector<Vec3> first_velocity, first_spin, second_velocity, second_spin;
+  std::vector<Vec3> first_velocity, first_spin, second_velocity, second_spin, rolling_moments;
   PairLanes lanes;
   clear_overflow(lanes);
   for (int c = 0; c < PairLanes::size; ++c) {
@@ -104,6 +115,7 @@ void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, 
     first_spin.push_back(k.first_spin);
     second_velocity.push_back(k.second_velocity);
     second_spin.push_back(k.second_spin);
+    rolling_moments.push_back(k.rolling_moment);
     lanes.pair[c] = lanes.first[c] = lanes.second[c] = static_cast<std::uint32_t>(c);
     lanes.branch_x[c] = k.branch.x;
     lanes.branch_y[c] = k.branch.y;
@@ -114,13 +126,15 @@ void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, 
   lanes.friction.count = PairLanes::size;
   copy_into_lanes(lanes, first_velocity.data(), first_spin.data(), second_velocity.data(), second_spin.data(),
                   states.data());
-  contact_kinematics(lanes, states.data(), springs, time_step, true);
+  if constexpr (Rolling::active) copy_rolling_into_lanes(lanes, rolling_moments.data());
+  contact_kinematics(lanes, states.data(), springs, time_step, true, rolling);
   laws::apply_friction_lanes(law, lanes.friction, time_step);
   contact_loads(lanes);
 
-  int sliding = 0, newton = 0;
+  int sliding = 0, newton = 0, rolling_capped = 0;
   for (int c = 0; c < PairLanes::size; ++c) {
-    const Loads one = one_by_one(contacts[static_cast<std::size_t>(c)], springs, law, time_step);
+    const RandomContact& contact = contacts[static_cast<std::size_t>(c)];
+    const Loads one = one_by_one(contact, springs, law, rolling, time_step);
     const ContactState lane = lanes.friction.state(c);
     SCOPED_TRACE(testing::Message() << "contact " << c);
     EXPECT_TRUE(same_bits(lanes.friction.normal_force[c], one.normal_force));
@@ -137,6 +151,14 @@ void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, 
     EXPECT_TRUE(same_bits(lanes.moment_x[c], one.moment.x));
     EXPECT_TRUE(same_bits(lanes.moment_y[c], one.moment.y));
     EXPECT_TRUE(same_bits(lanes.moment_z[c], one.moment.z));
+    if constexpr (Rolling::active) {
+      EXPECT_TRUE(same_bits(lanes.rolling.x[c], one.rolling_moment.x));
+      EXPECT_TRUE(same_bits(lanes.rolling.y[c], one.rolling_moment.y));
+      EXPECT_TRUE(same_bits(lanes.rolling.z[c], one.rolling_moment.z));
+      const double limit = rolling.coefficient * reduced_radius_of(contact.first_radius, contact.second_radius) *
+                           one.normal_force;
+      rolling_capped += norm(one.rolling_moment) >= limit * (1.0 - 1e-12) ? 1 : 0;
+    }
     sliding += one.state.sliding_speed > 0.0 ? 1 : 0;
     if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
       const double spring = one.stiffness * law.rate.rate_prefactor * time_step;
@@ -144,8 +166,11 @@ void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, 
     }
   }
   // Both sides of a cap's branch were met: some contacts slid, some did not (under the slider
-  // every loaded contact creeps).
+  // every loaded contact creeps); some rolled at the limit, some below it.
   EXPECT_GT(sliding, 0);
+  if constexpr (Rolling::active) {
+    EXPECT_TRUE(rolling_capped > 0 && rolling_capped < PairLanes::size) << rolling_capped;
+  }
   if constexpr (std::is_same_v<FrictionLaw, laws::EyringSlider>) {
     // The slider's contacts met both of its solutions: the one-step one and Newton's.
     EXPECT_TRUE(newton > 0 && newton < PairLanes::size) << newton;
@@ -163,8 +188,9 @@ laws::ContactModel table1_model() {
 }
 
 // The check above for one friction law under every pair of normal and tangential laws.
-template <typename FrictionLaw>
-void expect_lanes_match_kernels_for_all_springs(laws::ContactModel model, const FrictionLaw& law) {
+template <typename FrictionLaw, typename Rolling = laws::NoRolling>
+void expect_lanes_match_kernels_for_all_springs(laws::ContactModel model, const FrictionLaw& law,
+                                                const Rolling& rolling = {}) {
   for (int normal = 0; normal < static_cast<int>(laws::NormalLaws::size); ++normal)
     for (int tangential = 0; tangential < static_cast<int>(laws::TangentialLaws::size); ++tangential) {
       model.normal = normal;
@@ -172,7 +198,7 @@ void expect_lanes_match_kernels_for_all_springs(laws::ContactModel model, const 
       SCOPED_TRACE(testing::Message() << laws::NormalLaws::names[static_cast<std::size_t>(normal)] << " + "
                                       << laws::TangentialLaws::names[static_cast<std::size_t>(tangential)]);
       laws::with_springs(model, [&](const auto& springs) {
-        for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(springs, law, seed);
+        for (std::uint64_t seed : {1, 2, 3}) expect_lanes_match_kernels(springs, law, rolling, seed);
       });
     }
 }
@@ -195,6 +221,13 @@ TEST(ContactKernels, LanesGiveTheOneContactBitsWithRateAndState) {
   const laws::ContactModel model = table1_model();
   expect_lanes_match_kernels_for_all_springs(model, laws::RateAndState::from(model.friction_values, 1.0));
   expect_lanes_match_kernels_for_all_springs(model, laws::RateAndStateSlip::from(model.friction_values, 1.0));
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsWithRollingResistance) {
+  const laws::ContactModel model = table1_model();
+  const laws::ElasticPlasticRolling rolling{0.1, 2.25};
+  expect_lanes_match_kernels_for_all_springs(model, laws::Coulomb{0.5}, rolling);
+  expect_lanes_match_kernels_for_all_springs(model, laws::EyringSlider::from(model.friction_values, 1.0), rolling);
 }
 
 }  // namespace

@@ -89,6 +89,24 @@ TEST(ThreadCount, HertzMindlinAgreesOnOneAndTwoThreads) {
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
 }
 
+// The same with rolling resistance, whose moments a cross pair leaves in its slot for its row's
+// sphere beside the shear force's.
+TEST(ThreadCount, RollingResistanceAgreesOnOneAndTwoThreads) {
+  System start = dense_sample(laws::friction_law_index<laws::EyringSlider>);
+  start.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
+  start.model.rolling_values.set("contact.wall_rolling_friction_coefficient", 0.05);
+  const System one = compress(start, 1, 1000);
+  const System two = compress(start, 2, 1000);
+  ASSERT_FALSE(two.pair_scratch.cross_pair.empty());
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
+  EXPECT_TRUE(same_bits(one.neighbours.rolling_moment(), two.neighbours.rolling_moment()));
+  for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
+  double largest = 0.0;
+  for (const Vec3& m : one.neighbours.rolling_moment()) largest = std::max(largest, norm(m));
+  EXPECT_GT(largest, 0.0);
+}
+
 // From 16,384 spheres the pair loop fetches data ahead and the cross pairs read their row
 // spheres from the copies that the other thread writes as it moves them (PairContributions::
 // ghost_*): the Table 1 sample tiled 2 x 2 x 2 (26,824 spheres) takes that path, on one thread

@@ -71,7 +71,9 @@ struct PairContributions {
   std::vector<std::uint32_t> cross_ghost;  // per slot: its row sphere's place in the copies
   // Per slot: what the cross pair gives its row's sphere, to be subtracted from its sums.
   std::vector<Vec3> cross_force_on_second;  // N; the row's sphere feels the opposite
-  std::vector<Vec3> cross_lever_moment;     // N m: lever_first * (n x Fs); the row's sphere's moment is minus this
+  // N m: lever_first * (n x Fs) less the rolling moment on the row's sphere; that sphere's
+  // torque loses this.
+  std::vector<Vec3> cross_lever_moment;
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<WallGroupLoad> wall_group_loads;

@@ -86,9 +86,16 @@ void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
   if (walls.enabled) sum_wall_groups(scratch, walls.loads);
 }
 
+void keep_histories_for(const laws::ContactModel& model, NeighbourList& neighbours, WallNeighbours& near_walls) {
+  const bool rolls = laws::rolls(model);
+  neighbours.keep_rolling_moments(rolls);
+  near_walls.keep_rolling_moments(rolls);
+}
+
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
                             WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
                             PairContributions& scratch) {
+  keep_histories_for(model, neighbours, near_walls);
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, team, scratch);
   // Called between steps, after whatever the caller changed: the copies afresh, rows shared anew or not.

@@ -13,6 +13,10 @@
 
 namespace creepdem {
 
+// Sizes the histories the model's laws keep beyond ContactState (the rolling moments), kept
+// through list rebuilds: called on one thread before the forces (compute_contact_forces does).
+void keep_histories_for(const laws::ContactModel& model, NeighbourList& neighbours, WallNeighbours& near_walls);
+
 // Refills particles.force, particles.torque and walls.loads for the current positions (sphere-
 // wall contacts only for the spheres `near_walls` lists);
 // tangential increments use the current (mid-step) velocities over `time_step`. Runs on the

@@ -14,7 +14,7 @@ namespace creepdem {
 
 std::size_t NeighbourList::memory_bytes() const {
   return capacity_bytes(row_start_) + capacity_bytes(partner_) + capacity_bytes(first_) + capacity_bytes(state_) +
-         capacity_bytes(reference_position_) +
+         capacity_bytes(rolling_) + capacity_bytes(reference_position_) +
          capacity_bytes(reference_radius_) + capacity_bytes(cell_start_) + capacity_bytes(cell_members_) +
          capacity_bytes(cell_of_) + capacity_bytes(new_row_start_) + capacity_bytes(new_partner_) +
          capacity_bytes(new_state_);
@@ -31,6 +31,15 @@ bool NeighbourList::needs_rebuild(const Particles& particles) const {
     exceeded |= rule.broken_by(i, particles.position[i], particles.radius[i]) ? 1 : 0;
   }
   return exceeded != 0;
+}
+
+void NeighbourList::keep_rolling_moments(bool keep) {
+  if (keep == keep_rolling_ && (!keep || rolling_.size() == state_.size())) return;
+  keep_rolling_ = keep;
+  if (keep)
+    rolling_.assign(state_.size(), Vec3{});
+  else
+    std::vector<Vec3>().swap(rolling_);
 }
 
 void NeighbourList::build_first(std::size_t n) {
@@ -129,18 +138,25 @@ void NeighbourList::build(const Particles& particles) {
 
   // Carry history over, row by row: both old and new rows are sorted.
   new_state_.assign(new_partner_.size(), ContactState{});
+  std::vector<Vec3> new_rolling(keep_rolling_ ? new_partner_.size() : 0);
+  const bool carry_rolling = keep_rolling_ && rolling_.size() == state_.size();
   if (row_start_.size() == n + 1) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t old_begin = row_start_[i], old_count = row_start_[i + 1] - row_start_[i];
       const std::size_t begin = new_row_start_[i], count = new_row_start_[i + 1] - new_row_start_[i];
-      carry_histories(std::span(partner_).subspan(old_begin, old_count),
-                      std::span(std::as_const(state_)).subspan(old_begin, old_count),
-                      std::span(new_partner_).subspan(begin, count), std::span(new_state_).subspan(begin, count));
+      const auto old_keys = std::span(std::as_const(partner_)).subspan(old_begin, old_count);
+      const auto keys = std::span(std::as_const(new_partner_)).subspan(begin, count);
+      carry_histories(old_keys, std::span(std::as_const(state_)).subspan(old_begin, old_count), keys,
+                      std::span(new_state_).subspan(begin, count));
+      if (carry_rolling)
+        carry_histories(old_keys, std::span(std::as_const(rolling_)).subspan(old_begin, old_count), keys,
+                        std::span(new_rolling).subspan(begin, count));
     }
   }
   row_start_.swap(new_row_start_);
   partner_.swap(new_partner_);
   state_.swap(new_state_);
+  rolling_.swap(new_rolling);
   // The old history (48 bytes a pair) is not kept between builds: it would be a fifth of the
   // memory per sphere. Allocating it at the next build costs little beside the build.
   std::vector<ContactState>().swap(new_state_);

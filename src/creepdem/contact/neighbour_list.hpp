@@ -43,6 +43,12 @@ class NeighbourList {
   const std::vector<std::uint32_t>& first() const { return first_; }
   std::vector<ContactState>& state() { return state_; }
   const std::vector<ContactState>& state() const { return state_; }
+  // Per pair, the rolling law's moment on the first sphere (N m), carried over rebuilds as the
+  // histories are; empty unless keep_rolling_moments(true).
+  std::vector<Vec3>& rolling_moment() { return rolling_; }
+  const std::vector<Vec3>& rolling_moment() const { return rolling_; }
+  // Starts (zero for every listed pair) or drops the rolling moments; nothing if already so.
+  void keep_rolling_moments(bool keep);
 
  private:
   void build_first(std::size_t sphere_count);
@@ -53,6 +59,8 @@ class NeighbourList {
   std::vector<std::uint32_t> partner_;
   std::vector<std::uint32_t> first_;
   std::vector<ContactState> state_;
+  std::vector<Vec3> rolling_;
+  bool keep_rolling_ = false;
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
   // Scratch reused between builds.

@@ -41,6 +41,9 @@ struct PairLanes {
   double moment_x[size], moment_y[size], moment_z[size];
   // Normal force, shear history and the friction law's results.
   laws::FrictionLanes friction;
+  // The rolling law's moment on the first sphere (N m): in, the history (copy_rolling_into_lanes);
+  // out, this step's. Untouched without a rolling law.
+  Vec3Lanes<size> rolling;
 };
 
 // Lane c noted (by the contact test) from slot `from`: the pair and its test's results.
@@ -87,19 +90,25 @@ inline void copy_into_lanes(PairLanes& p, const Vec3* first_velocity, const Vec3
   copy_into_lanes(spin, p.second, count, p.second_spin);
 }
 
+// The pairs' rolling moments copied into the lanes.
+inline void copy_rolling_into_lanes(PairLanes& p, const Vec3* rolling_moment) {
+  copy_into_lanes(rolling_moment, p.pair, p.friction.count, p.rolling);
+}
+
 // Contact geometry, relative velocity at the contact point, the shear history turned into the
 // new tangent plane and loaded by this step's tangential displacement (the elastic trial), the
 // normal force and the tangential stiffness, and (if `tangential_speed_needed`) the contact
-// point's tangential speed: the kernels of geometry/sphere_pair.hpp, contact/contact_point.hpp
-// and the spring laws (laws/spring_kernels.hpp, laws/linear_spring.hpp, laws/hertz_mindlin.hpp),
-// lane by lane. The branch and radii come from the contact test, the spheres' velocities and
+// point's tangential speed, and the rolling law's moment (where there is one): the kernels of geometry/sphere_pair.hpp, contact/contact_point.hpp
+// the spring laws (laws/spring_kernels.hpp, laws/linear_spring.hpp, laws/hertz_mindlin.hpp)
+// and laws/rolling.hpp, lane by lane. The branch and radii come from the contact test, the spheres' velocities and
 // spins and the shear histories from the lanes (copy_into_lanes); the contact point's last
 // speed is read by index, which the vector clones do with a gather. Always inlined: out of
 // line it is compiled for the baseline only.
-template <typename Normal, typename Tangential>
+template <typename Normal, typename Tangential, typename Rolling = laws::NoRolling>
 [[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const ContactState* __restrict state,
                                                       const laws::SpringLaws<Normal, Tangential>& springs,
-                                                      double time_step, bool tangential_speed_needed) {
+                                                      double time_step, bool tangential_speed_needed,
+                                                      const Rolling& rolling = {}) {
   laws::FrictionLanes& f = p.friction;
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
@@ -127,6 +136,14 @@ template <typename Normal, typename Tangential>
     f.shear_z[c] = shear.z;
     f.tangential_stiffness[c] = stiffness;
     f.normal_force[c] = laws::normal_force(springs.normal, overlap, reduced_radius);
+    if constexpr (Rolling::active) {
+      const Vec3 moment = laws::rolling_moment(
+          rolling, p.rolling.at(c), n, p.first_spin.at(c) - p.second_spin.at(c), f.normal_force[c],
+          laws::normal_stiffness(springs.normal, overlap, reduced_radius), reduced_radius, time_step);
+      p.rolling.x[c] = moment.x;
+      p.rolling.y[c] = moment.y;
+      p.rolling.z[c] = moment.z;
+    }
     f.current_tangential_speed[c] = tangential_speed_needed ? norm(tangential) : 0.0;
     p.normal_x[c] = n.x;
     p.normal_y[c] = n.y;

@@ -19,11 +19,12 @@ namespace {
 template <typename Laws>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* first_velocity, const Vec3* first_spin,
                                                 const Particles& particles, const ContactState* state,
-                                                const Laws& laws, double time_step) {
+                                                const Vec3* rolling_moment, const Laws& laws, double time_step) {
   copy_into_lanes(lanes, first_velocity, first_spin, particles.velocity.data(), particles.angular_velocity.data(),
                   state);
+  if constexpr (decltype(laws.rolling)::active) copy_rolling_into_lanes(lanes, rolling_moment);
   // Laws that do not read the tangential speed skip its square root.
-  contact_kinematics(lanes, state, laws, time_step, decltype(laws.friction)::needs_tangential_speed);
+  contact_kinematics(lanes, state, laws, time_step, decltype(laws.friction)::needs_tangential_speed, laws.rolling);
   apply_friction_lanes(laws.friction, lanes.friction, time_step);
   contact_loads(lanes);
 }
@@ -50,14 +51,18 @@ template <typename Laws>
 struct PairSweep {
   // The lanes and the separated list are left unset (not zeroed at every step): their counts
   // say how much of them holds anything.
-  PairSweep(Particles& particles_, ContactState* state_, const Laws& laws_, double time_step_,
-            PairContributions& out_)
-      : particles(particles_), state(state_), laws(laws_), time_step(time_step_), out(out_) {
+  PairSweep(Particles& particles_, ContactState* state_, Vec3* rolling_moment_, const Laws& laws_,
+            double time_step_, PairContributions& out_)
+      : particles(particles_), state(state_), rolling_moment(rolling_moment_), laws(laws_), time_step(time_step_),
+        out(out_) {
     clear_overflow(lanes);
   }
 
+  static constexpr bool rolls = decltype(Laws::rolling)::active;
+
   Particles& particles;
   ContactState* state;
+  Vec3* rolling_moment;  // per pair, where the rolling law keeps one
   const Laws& laws;  // laws::ContactLaws: the springs and the friction law
   double time_step;
   PairContributions& out;  // its slots: one pair, one thread
@@ -80,7 +85,8 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& swe
   // A cross pair's first sphere is noted by its place in the copies (ghost_*).
   const Vec3* first_velocity = cross ? out.ghost_velocity.data() : sweep.particles.velocity.data();
   const Vec3* first_spin = cross ? out.ghost_spin.data() : sweep.particles.angular_velocity.data();
-  solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.laws, sweep.time_step);
+  solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.rolling_moment,
+                      sweep.laws, sweep.time_step);
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
@@ -89,19 +95,30 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& swe
     state[k] = f.state(c);
     const Vec3 on_second{lanes.force_x[c], lanes.force_y[c], lanes.force_z[c]};
     const Vec3 moment_per_lever{lanes.moment_x[c], lanes.moment_y[c], lanes.moment_z[c]};
+    // What the first sphere's torque loses and the second's: the shear force's moments, and the
+    // rolling moment (on the first, its opposite on the second), one vector each, so that a
+    // cross pair's slot holds what the sphere's own row would subtract.
+    Vec3 off_first = lanes.lever_first[c] * moment_per_lever;
+    Vec3 off_second = lanes.lever_second[c] * moment_per_lever;
+    if constexpr (PairSweep<Laws>::rolls) {
+      const Vec3 rolling = lanes.rolling.at(c);
+      sweep.rolling_moment[k] = rolling;
+      off_first -= rolling;
+      off_second += rolling;
+    }
     // Both spheres through memory, the first too: its sums kept in registers over its row
     // needed a branch where each row ends, which the predictor could not foresee (BM_Coulomb,
     // BM_RateProcessSlider). Its row's pairs are consecutive.
     if constexpr (cross) {
       const std::uint32_t slot = out.cross_slot[k];
       out.cross_force_on_second[slot] = on_second;
-      out.cross_lever_moment[slot] = lanes.lever_first[c] * moment_per_lever;
+      out.cross_lever_moment[slot] = off_first;
     } else {
       force[i] -= on_second;
-      torque[i] -= lanes.lever_first[c] * moment_per_lever;
+      torque[i] -= off_first;
     }
     force[j] += on_second;
-    torque[j] -= lanes.lever_second[c] * moment_per_lever;
+    torque[j] -= off_second;
   }
   lanes.friction.count = 0;
 }
@@ -114,6 +131,7 @@ template <bool cross, typename Laws>
   for (int s = 0; s < sweep.separated_count; ++s) {
     const std::uint32_t k = sweep.separated[s];
     sweep.state[k] = ContactState{};
+    if constexpr (PairSweep<Laws>::rolls) sweep.rolling_moment[k] = Vec3{};
     if constexpr (cross) {
       const std::uint32_t slot = out.cross_slot[k];
       out.cross_force_on_second[slot] = out.cross_lever_moment[slot] = Vec3{};
@@ -331,7 +349,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   Vec3* force = particles.force.data();
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
-  PairSweep<Laws> sweep(particles, neighbours.state().data(), laws, time_step, out);
+  PairSweep<Laws> sweep(particles, neighbours.state().data(), neighbours.rolling_moment().data(), laws, time_step,
+                        out);
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = wall_seconds();

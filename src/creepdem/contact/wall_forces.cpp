@@ -19,11 +19,14 @@ inline Vec3 elastic_trial(ContactState& state, double tangential_stiffness, cons
 }
 
 // A wall is a flat: a sphere's contact with it has R* = r.
-template <typename Normal, typename Tangential>
+template <typename Normal, typename Tangential, typename Rolling>
 void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, const laws::Coulomb& wall_friction,
-                           Particles& particles, const Walls& walls, WallNeighbours& near_walls, double time_step,
-                           std::uint32_t first, std::uint32_t last, PairContributions& groups) {
+                           const Rolling& wall_rolling, Particles& particles, const Walls& walls,
+                           WallNeighbours& near_walls, double time_step, std::uint32_t first, std::uint32_t last,
+                           PairContributions& groups) {
   const bool frictional = wall_friction.friction_coefficient > 0.0;
+  bool rolls = false;  // a rolling law with a limit at walls
+  if constexpr (Rolling::active) rolls = wall_rolling.coefficient > 0.0;
   const Box box = walls.box;
   const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
   for (int axis = 0; axis < 3; ++axis) {
@@ -44,6 +47,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
       };
       const std::vector<std::uint32_t>& near = near_walls.spheres_near(w);
       ContactState* const states = near_walls.states_near(w).data();
+      Vec3* const rolling_moments = near_walls.rolling_near(w).data();
       const auto begin = static_cast<std::size_t>(std::lower_bound(near.begin(), near.end(), first) - near.begin());
       for (std::size_t n = begin; n < near.size() && near[n] < last; ++n) {
         const std::uint32_t i = near[n];
@@ -51,6 +55,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
         const WallContact contact = wall_contact(box, particles.position[i], particles.radius[i], axis, side);
         if (contact.normal_overlap <= 0.0) {
           state = ContactState{};  // apart: the history ends
+          if (rolls) rolling_moments[n] = Vec3{};
           continue;
         }
         const double normal_overlap = contact.normal_overlap;
@@ -72,6 +77,16 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
           force_on_sphere -= state.shear_force;
           particles.torque[i] -= lever * cross(unit_normal, state.shear_force);
         }
+        if constexpr (Rolling::active) {
+          if (rolls) {  // the moment on the sphere, the wall's spin 0
+            Vec3& moment = rolling_moments[n];
+            moment = laws::rolling_moment(wall_rolling, moment, unit_normal, particles.angular_velocity[i],
+                                          normal_force,
+                                          laws::normal_stiffness(springs.wall_normal, normal_overlap, radius),
+                                          radius, time_step);
+            particles.torque[i] += moment;
+          }
+        }
         particles.force[i] += force_on_sphere;
         if (i / wall_group != group) {
           close_group();
@@ -92,7 +107,10 @@ void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours
                         const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
                         PairContributions& groups) {
   laws::with_springs(model, [&](const auto& springs) {
-    sphere_wall_forces_of(springs, model.wall_friction, particles, walls, near_walls, time_step, first, last, groups);
+    laws::with_rolling(model, [&](const auto& rolling) {
+      sphere_wall_forces_of(springs, model.wall_friction, rolling.walls, particles, walls, near_walls, time_step,
+                            first, last, groups);
+    });
   });
 }
 

@@ -11,6 +11,7 @@ namespace creepdem {
 void WallNeighbours::build(const Particles& particles, const Box& box, double skin) {
   std::swap(near_, old_near_);
   std::swap(state_, old_state_);
+  std::swap(rolling_, old_rolling_);
   for (auto& list : near_) list.clear();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const double reach = particles.radius[i] + skin;
@@ -24,7 +25,10 @@ void WallNeighbours::build(const Particles& particles, const Box& box, double sk
   }
   for (std::size_t w = 0; w < near_.size(); ++w) {  // a sphere listed last time keeps its history
     state_[w].assign(near_[w].size(), ContactState{});
-    carry_histories(old_near_[w], old_state_[w], near_[w], state_[w]);
+    carry_histories<ContactState>(old_near_[w], old_state_[w], near_[w], state_[w]);
+    rolling_[w].assign(keep_rolling_ ? near_[w].size() : 0, Vec3{});
+    if (keep_rolling_ && old_rolling_[w].size() == old_near_[w].size())
+      carry_histories<Vec3>(old_near_[w], old_rolling_[w], near_[w], rolling_[w]);
   }
   reference_box_ = box;
   half_skin_ = 0.5 * skin;
@@ -46,13 +50,33 @@ const ContactState* WallNeighbours::state_of(int wall, std::uint32_t sphere) con
   return &state_[w][static_cast<std::size_t>(it - near_[w].begin())];
 }
 
-void WallNeighbours::clear() { *this = WallNeighbours{}; }
+Vec3 WallNeighbours::rolling_moment_of(int wall, std::uint32_t sphere) const {
+  const auto w = static_cast<std::size_t>(wall);
+  if (rolling_[w].size() != near_[w].size()) return {};
+  const auto it = std::lower_bound(near_[w].begin(), near_[w].end(), sphere);
+  if (it == near_[w].end() || *it != sphere) return {};
+  return rolling_[w][static_cast<std::size_t>(it - near_[w].begin())];
+}
+
+void WallNeighbours::keep_rolling_moments(bool keep) {
+  bool sized = true;
+  for (std::size_t w = 0; w < near_.size(); ++w) sized = sized && rolling_[w].size() == near_[w].size();
+  if (keep == keep_rolling_ && (!keep || sized)) return;
+  keep_rolling_ = keep;
+  for (std::size_t w = 0; w < near_.size(); ++w) rolling_[w].assign(keep ? near_[w].size() : 0, Vec3{});
+}
+
+void WallNeighbours::clear() {
+  const bool keep = keep_rolling_;
+  *this = WallNeighbours{};
+  keep_rolling_ = keep;
+}
 
 std::size_t WallNeighbours::memory_bytes() const {
   std::size_t bytes = 0;
   for (std::size_t w = 0; w < near_.size(); ++w)
     bytes += capacity_bytes(near_[w]) + capacity_bytes(state_[w]) + capacity_bytes(old_near_[w]) +
-             capacity_bytes(old_state_[w]);
+             capacity_bytes(old_state_[w]) + capacity_bytes(rolling_[w]) + capacity_bytes(old_rolling_[w]);
   return bytes;
 }
 

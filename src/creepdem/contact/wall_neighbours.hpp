@@ -34,9 +34,18 @@ class WallNeighbours {
   std::vector<ContactState>& states_near(int wall) { return state_[static_cast<std::size_t>(wall)]; }
   const std::vector<ContactState>& states_near(int wall) const { return state_[static_cast<std::size_t>(wall)]; }
 
+  // The rolling law's moments on the spheres (N m), entry n that of sphere spheres_near(wall)[n];
+  // empty unless keep_rolling_moments(true).
+  std::vector<Vec3>& rolling_near(int wall) { return rolling_[static_cast<std::size_t>(wall)]; }
+  const std::vector<Vec3>& rolling_near(int wall) const { return rolling_[static_cast<std::size_t>(wall)]; }
+  // Starts (zero for every listed sphere) or drops the rolling moments; nothing if already so.
+  void keep_rolling_moments(bool keep);
+
   // Sphere `sphere`'s history with `wall`, or nullptr if the sphere is not listed near it
   // (then it does not touch the wall, while the lists are valid).
   const ContactState* state_of(int wall, std::uint32_t sphere) const;
+  // Its rolling moment (N m), zero where it has none.
+  Vec3 rolling_moment_of(int wall, std::uint32_t sphere) const;
 
   // Drops the lists and their histories (after the spheres are renumbered, say): the next
   // build starts every sphere-wall contact afresh.
@@ -50,6 +59,8 @@ class WallNeighbours {
   // The last build's lists and histories, while the next build carries them over.
   std::array<std::vector<std::uint32_t>, wall_count> old_near_;
   std::array<std::vector<ContactState>, wall_count> old_state_;
+  std::array<std::vector<Vec3>, wall_count> rolling_, old_rolling_;
+  bool keep_rolling_ = false;
   Box reference_box_;
   double half_skin_ = -1.0;  // negative until the first build
 };

@@ -69,9 +69,11 @@ std::vector<KeySpec> contact_law_keys() {
       law_choice_key<laws::NormalLaws>("contact.normal_law", "normal force law"),
       law_choice_key<laws::TangentialLaws>("contact.tangential_law", "tangential law"),
       law_choice_key<laws::FrictionLaws>("contact.friction_law", "friction law"),
+      law_choice_key<laws::RollingLaws>("contact.rolling_law", "rolling resistance"),
   };
   for (const laws::LawKey& k : laws::contact_spring_keys()) keys.push_back(law_key(k, laws::spring_key_readers(k.key)));
   for (const laws::LawKey& k : laws::FrictionLaws::keys()) keys.push_back(law_key(k, laws::FrictionLaws::readers(k.key)));
+  for (const laws::LawKey& k : laws::RollingLaws::keys()) keys.push_back(law_key(k, laws::RollingLaws::readers(k.key)));
   return keys;
 }
 

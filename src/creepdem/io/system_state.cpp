@@ -1,6 +1,8 @@
 #include "creepdem/io/system_state.hpp"
 
 #include <algorithm>
+#include <span>
+#include <string>
 #include <stdexcept>
 
 namespace creepdem {
@@ -110,6 +112,80 @@ void read_wall_histories(io::BinaryReader& in, WallNeighbours& near_walls) {
   }
 }
 
+// The rolling moments that are not zero, by their spheres (pairs) and by sphere (each wall).
+void write_rolling_moments(io::BinaryWriter& out, const System& system) {
+  const NeighbourList& list = system.neighbours;
+  std::vector<std::uint32_t> first, partner;
+  std::vector<Vec3> moment;
+  for (std::size_t k = 0; k < list.rolling_moment().size(); ++k) {
+    if (list.rolling_moment()[k] == Vec3{}) continue;
+    first.push_back(list.first()[k]);
+    partner.push_back(list.partner()[k]);
+    moment.push_back(list.rolling_moment()[k]);
+  }
+  out.vector(first);
+  out.vector(partner);
+  out.vector(moment);
+  for (int wall = 0; wall < wall_count; ++wall) {
+    std::vector<std::uint32_t> sphere;
+    std::vector<Vec3> on_sphere;
+    const std::vector<Vec3>& moments = system.near_walls.rolling_near(wall);
+    for (std::size_t n = 0; n < moments.size(); ++n) {
+      if (moments[n] == Vec3{}) continue;
+      sphere.push_back(system.near_walls.spheres_near(wall)[n]);
+      on_sphere.push_back(moments[n]);
+    }
+    out.vector(sphere);
+    out.vector(on_sphere);
+  }
+}
+
+// Where a key (a sphere in a sorted list, or a partner in a row) lies, or throws naming `what`.
+std::size_t place_of(std::span<const std::uint32_t> sorted, std::size_t offset, std::uint32_t key,
+                     const std::string& what) {
+  const auto found = std::lower_bound(sorted.begin(), sorted.end(), key);
+  if (found == sorted.end() || *found != key) throw std::runtime_error(what);
+  return offset + static_cast<std::size_t>(found - sorted.begin());
+}
+
+void read_rolling_moments(io::BinaryReader& in, System& system) {
+  const auto first = in.vector<std::uint32_t>("rolling moments' first spheres");
+  const auto partner = in.vector<std::uint32_t>("rolling moments' partners");
+  const auto moment = in.vector<Vec3>("rolling moments");
+  if (first.size() != partner.size() || first.size() != moment.size())
+    throw std::runtime_error(fmt::format("checkpoint '{}': rolling moments of unequal lengths", in.source()));
+  NeighbourList& list = system.neighbours;
+  if (!first.empty() && list.rolling_moment().size() != list.pair_count())
+    throw std::runtime_error(fmt::format("checkpoint '{}' holds rolling moments, but the scenario has no rolling law "
+                                         "(contact.rolling_law): resume with the scenario the run began with",
+                                         in.source()));
+  const auto& row_start = list.row_start();
+  for (std::size_t n = 0; n < first.size(); ++n) {
+    const std::uint32_t i = first[n];
+    const std::size_t begin = i + 1 < row_start.size() ? row_start[i] : 0;
+    const std::size_t end = i + 1 < row_start.size() ? row_start[i + 1] : 0;
+    const std::size_t k = place_of(std::span(list.partner()).subspan(begin, end - begin), begin, partner[n],
+                                   fmt::format("checkpoint '{}': spheres {} and {} have a rolling moment but are "
+                                               "not neighbours", in.source(), i, partner[n]));
+    list.rolling_moment()[k] = moment[n];
+  }
+  for (int wall = 0; wall < wall_count; ++wall) {
+    const auto sphere = in.vector<std::uint32_t>("wall rolling moments' spheres");
+    const auto on_sphere = in.vector<Vec3>("wall rolling moments");
+    if (sphere.size() != on_sphere.size())
+      throw std::runtime_error(fmt::format("checkpoint '{}': wall rolling moments of unequal lengths", in.source()));
+    std::vector<Vec3>& moments = system.near_walls.rolling_near(wall);
+    const auto& near = system.near_walls.spheres_near(wall);
+    if (!sphere.empty() && moments.size() != near.size())
+      throw std::runtime_error(fmt::format("checkpoint '{}' holds rolling moments at walls, but the scenario has no "
+                                           "rolling law (contact.rolling_law)", in.source()));
+    for (std::size_t n = 0; n < sphere.size(); ++n)
+      moments[place_of(near, 0, sphere[n],
+                       fmt::format("checkpoint '{}': sphere {} has a rolling moment with wall {} but is not near it",
+                                   in.source(), sphere[n], wall))] = on_sphere[n];
+  }
+}
+
 }  // namespace
 
 void write_system_state(io::BinaryWriter& out, const System& system) {
@@ -124,9 +200,10 @@ void write_system_state(io::BinaryWriter& out, const System& system) {
   out.value(system.walls);
   write_pair_histories(out, system.neighbours);
   write_wall_histories(out, system.near_walls);
+  write_rolling_moments(out, system);
 }
 
-void read_system_state(io::BinaryReader& in, System& system) {
+void read_system_state(io::BinaryReader& in, System& system, bool with_rolling) {
   system.time = in.value<double>("time");
   system.step_count = in.value<long>("step count");
   system.time_step = in.value<double>("time step");
@@ -139,6 +216,7 @@ void read_system_state(io::BinaryReader& in, System& system) {
   system.build_lists();
   read_pair_histories(in, system.neighbours);
   read_wall_histories(in, system.near_walls);
+  if (with_rolling) read_rolling_moments(in, system);
 }
 
 }  // namespace creepdem

@@ -6,15 +6,17 @@
 
 namespace creepdem {
 
-// The spheres, walls, clock, time step, skin, rate-process inputs and every contact history
-// (by its spheres, or sphere and wall). Only between steps (not while the spheres are ahead:
-// std::logic_error).
+// The spheres, walls, clock, time step, skin, rate-process inputs and every contact history and
+// rolling moment (by its spheres, or sphere and wall). Only between steps (not while the
+// spheres are ahead: std::logic_error).
 void write_system_state(io::BinaryWriter& out, const System& system);
 
 // Restores what write_system_state wrote into `system`, whose contact model (but for the
-// rate-process inputs, which a stage may have set) comes from its scenario. The lists are built afresh and the histories set by their keys; the
-// forces and wall loads are the saved ones, not recomputed (a force evaluation would move the
-// histories on). Results do not depend on when the lists were built (NeighbourSkin tests).
-void read_system_state(io::BinaryReader& in, System& system);
+// rate-process inputs, which a stage may have set) comes from its scenario. The lists are
+// built afresh and the histories set by their keys; the forces and wall loads are the saved
+// ones, not recomputed (a force evaluation would move the histories on). Results do not depend
+// on when the lists were built (NeighbourSkin tests). `with_rolling`: the file holds the
+// rolling moments (files written before they existed do not).
+void read_system_state(io::BinaryReader& in, System& system, bool with_rolling = true);
 
 }  // namespace creepdem

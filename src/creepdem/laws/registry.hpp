@@ -9,7 +9,8 @@
 // A new friction law: a header with its type (as laws/coulomb.hpp) and its kernels
 // (apply_friction on one ContactState, apply_friction_lanes over FrictionLanes), one entry in
 // FrictionLaws, and its tests. A new normal or tangential law: a header with its type and
-// kernels (as laws/hertz_mindlin.hpp), one entry in its list, and its tests.
+// kernels (as laws/hertz_mindlin.hpp), one entry in its list, and its tests; a rolling law
+// likewise (laws/rolling.hpp).
 #include <algorithm>
 #include <optional>
 #include <vector>
@@ -20,12 +21,14 @@
 #include "creepdem/laws/linear_spring.hpp"
 #include "creepdem/laws/rate_and_state.hpp"
 #include "creepdem/laws/rate_process.hpp"
+#include "creepdem/laws/rolling.hpp"
 
 namespace creepdem::laws {
 
 using NormalLaws = LawList<LinearNormal, HertzNormal>;
 using TangentialLaws = LawList<LinearTangential, MindlinTangential>;
 using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState, RateAndStateSlip>;
+using RollingLaws = LawList<NoRolling, ElasticPlasticRolling>;
 
 template <typename Law>
 inline constexpr int friction_law_index = FrictionLaws::index_of<Law>();
@@ -60,6 +63,9 @@ struct ContactModel {
   double rate_time_scale = 1.0;
 
   Coulomb wall_friction{0.0};  // walls are frictionless unless set
+
+  int rolling = RollingLaws::index_of<NoRolling>();     // the law's place in RollingLaws
+  LawValues rolling_values = RollingLaws::defaults();  // the rolling laws' keys
 };
 
 // A run's springs: the normal and tangential laws of sphere pairs and of sphere-wall contacts.
@@ -71,11 +77,34 @@ struct SpringLaws {
   Tangential wall_tangential;
 };
 
-// The springs and the friction law of sphere pairs: what the pair loop is compiled for.
-template <typename Normal, typename Tangential, typename Friction>
+// The springs, the friction law and the rolling law of sphere pairs: what the pair loop is
+// compiled for.
+template <typename Normal, typename Tangential, typename Friction, typename Rolling>
 struct ContactLaws : SpringLaws<Normal, Tangential> {
   Friction friction;
+  Rolling rolling;
 };
+
+// A run's rolling law, of sphere pairs and of sphere-wall contacts.
+template <typename Rolling>
+struct RollingResistance {
+  Rolling pairs;
+  Rolling walls;
+};
+
+// Calls use(resistance) with the model's RollingResistance.
+template <typename Use>
+void with_rolling(const ContactModel& model, Use&& use) {
+  RollingLaws::visit(model.rolling, [&]<typename Rolling>(std::type_identity<Rolling>) {
+    const Rolling pairs = Rolling::from(model.rolling_values);
+    use(RollingResistance<Rolling>{pairs, Rolling::for_walls(pairs, model.rolling_values)});
+  });
+}
+
+// True where the model's rolling law keeps a history per contact.
+inline bool rolls(const ContactModel& model) {
+  return RollingLaws::property(model.rolling, []<typename Law>(std::type_identity<Law>) { return Law::active; });
+}
 
 // Calls use(springs) with the model's SpringLaws.
 template <typename Use>
@@ -96,9 +125,13 @@ void with_springs(const ContactModel& model, Use&& use) {
 inline double largest_stiffness(const ContactModel& model, double largest_radius) {
   double k = 0.0;
   with_springs(model, [&](const auto& s) {
-    k = std::max({s.normal.largest_stiffness(0.5 * largest_radius), s.wall_normal.largest_stiffness(largest_radius),
-                  s.tangential.largest_stiffness(0.5 * largest_radius),
+    const double pair_normal = s.normal.largest_stiffness(0.5 * largest_radius);
+    const double wall_normal = s.wall_normal.largest_stiffness(largest_radius);
+    k = std::max({pair_normal, wall_normal, s.tangential.largest_stiffness(0.5 * largest_radius),
                   s.wall_tangential.largest_stiffness(largest_radius)});
+    with_rolling(model, [&](const auto& rolling) {
+      k = std::max({k, rolling.pairs.largest_stiffness(pair_normal), rolling.walls.largest_stiffness(wall_normal)});
+    });
   });
   return k;
 }
@@ -116,7 +149,9 @@ template <typename Use>
 void with_contact_laws(const ContactModel& model, Use&& use) {
   with_springs(model, [&]<typename Normal, typename Tangential>(const SpringLaws<Normal, Tangential>& springs) {
     with_friction_law(model, [&]<typename Friction>(const Friction& friction) {
-      use(ContactLaws<Normal, Tangential, Friction>{springs, friction});
+      with_rolling(model, [&]<typename Rolling>(const RollingResistance<Rolling>& rolling) {
+        use(ContactLaws<Normal, Tangential, Friction, Rolling>{springs, friction, rolling.pairs});
+      });
     });
   });
 }
@@ -148,6 +183,11 @@ inline std::optional<double> design_overlap_ratio(const ContactModel& model) {
 inline std::string spring_log_line(const ContactModel& model) {
   const auto line = [&]<typename Law>(std::type_identity<Law>) { return Law::log_line(model.spring_values); };
   return NormalLaws::property(model.normal, line) + TangentialLaws::property(model.tangential, line);
+}
+
+inline std::string rolling_log_line(const ContactModel& model) {
+  return RollingLaws::property(
+      model.rolling, [&]<typename Law>(std::type_identity<Law>) { return Law::log_line(model.rolling_values); });
 }
 
 inline std::string friction_log_line(const ContactModel& model) {

@@ -29,30 +29,40 @@ void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums&
   const auto& row_start = s.neighbours.row_start();
   const auto& partner = s.neighbours.partner();
   const auto& state = s.neighbours.state();
+  const auto& rolling_moment = s.neighbours.rolling_moment();
   const Particles& p = s.particles;
   laws::with_springs(s.model, [&](const auto& springs) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-        const std::uint32_t j = partner[k];
-        const SpherePair pair = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
-        const double normal_overlap = pair.overlap;
-        if (normal_overlap <= 0.0) continue;
-        const Vec3& branch = pair.branch;
-        const double reduced_radius = reduced_radius_of(p.radius[i], p.radius[j]);
-        const double normal_force = laws::normal_force(springs.normal, normal_overlap, reduced_radius);
-        const Vec3 force_on_j = contact_force(pair.unit_normal, normal_force, state[k].shear_force);
-        add_outer(sums.fabric_stress, branch, force_on_j);
-        ++sums.sphere_contacts;
-        if (state[k].sliding_speed > sliding_threshold) ++sums.sliding;
-        sums.sliding_speeds.push_back(state[k].sliding_speed);
-        sums.mobilised_friction += norm(state[k].shear_force) / normal_force;
-        sums.force_magnitude += norm(force_on_j);
-        sums.elastic_energy +=
-            laws::normal_energy(springs.normal, normal_overlap, reduced_radius) +
-            laws::tangential_energy(state[k].shear_force,
-                                    laws::tangential_stiffness(springs.tangential, normal_overlap, reduced_radius));
+    laws::with_rolling(s.model, [&]<typename Rolling>(const laws::RollingResistance<Rolling>& rolling) {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+          const std::uint32_t j = partner[k];
+          const SpherePair pair = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
+          const double normal_overlap = pair.overlap;
+          if (normal_overlap <= 0.0) continue;
+          const Vec3& branch = pair.branch;
+          const double reduced_radius = reduced_radius_of(p.radius[i], p.radius[j]);
+          const double normal_force = laws::normal_force(springs.normal, normal_overlap, reduced_radius);
+          const Vec3 force_on_j = contact_force(pair.unit_normal, normal_force, state[k].shear_force);
+          add_outer(sums.fabric_stress, branch, force_on_j);
+          ++sums.sphere_contacts;
+          if (state[k].sliding_speed > sliding_threshold) ++sums.sliding;
+          sums.sliding_speeds.push_back(state[k].sliding_speed);
+          sums.mobilised_friction += norm(state[k].shear_force) / normal_force;
+          sums.force_magnitude += norm(force_on_j);
+          sums.elastic_energy +=
+              laws::normal_energy(springs.normal, normal_overlap, reduced_radius) +
+              laws::tangential_energy(state[k].shear_force,
+                                      laws::tangential_stiffness(springs.tangential, normal_overlap, reduced_radius));
+          if constexpr (Rolling::active) {
+            // None kept yet where the law was switched on after the last step.
+            const Vec3 moment = k < rolling_moment.size() ? rolling_moment[k] : Vec3{};
+            sums.elastic_energy += laws::rolling_energy(
+                rolling.pairs, moment, laws::normal_stiffness(springs.normal, normal_overlap, reduced_radius),
+                reduced_radius);
+          }
+        }
       }
-    }
+    });
   });
 }
 
@@ -61,30 +71,36 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
   const Particles& p = s.particles;
   const Box& box = s.walls.box;
   laws::with_springs(s.model, [&](const auto& springs) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      for (int axis = 0; axis < 3; ++axis) {
-        for (int side = 0; side < 2; ++side) {
-          const WallContact contact = wall_contact(box, p.position[i], p.radius[i], axis, side);
-          if (contact.normal_overlap <= 0.0) continue;
-          const double gap = contact.gap, normal_overlap = contact.normal_overlap;
-          const Vec3& unit_normal = contact.unit_normal;
-          // Touching implies listed near the wall; unlisted (lists never built), it has no history.
-          const ContactState* history = s.near_walls.state_of(wall_index(axis, side), static_cast<std::uint32_t>(i));
-          const Vec3 shear = history != nullptr ? history->shear_force : Vec3{};
-          const double radius = p.radius[i];  // a wall contact's R*
-          const double normal_force = laws::normal_force(springs.wall_normal, normal_overlap, radius);
-          // The wall is the "second body": branch from the centre to the contact point on the wall plane.
-          const Vec3 force_on_wall = contact_force(unit_normal, normal_force, shear);
-          add_outer(sums.fabric_stress, gap * unit_normal, force_on_wall);
-          ++sums.wall_contacts;
-          sums.force_magnitude += norm(force_on_wall);
-          sums.elastic_energy +=
-              laws::normal_energy(springs.wall_normal, normal_overlap, radius) +
-              laws::tangential_energy(
-                  shear, laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius));
+    laws::with_rolling(s.model, [&]<typename Rolling>(const laws::RollingResistance<Rolling>& rolling) {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        for (int axis = 0; axis < 3; ++axis) {
+          for (int side = 0; side < 2; ++side) {
+            const WallContact contact = wall_contact(box, p.position[i], p.radius[i], axis, side);
+            if (contact.normal_overlap <= 0.0) continue;
+            const double gap = contact.gap, normal_overlap = contact.normal_overlap;
+            const Vec3& unit_normal = contact.unit_normal;
+            // Touching implies listed near the wall; unlisted (lists never built), it has no history.
+            const ContactState* history = s.near_walls.state_of(wall_index(axis, side), static_cast<std::uint32_t>(i));
+            const Vec3 shear = history != nullptr ? history->shear_force : Vec3{};
+            const double radius = p.radius[i];  // a wall contact's R*
+            const double normal_force = laws::normal_force(springs.wall_normal, normal_overlap, radius);
+            // The wall is the "second body": branch from the centre to the contact point on the wall plane.
+            const Vec3 force_on_wall = contact_force(unit_normal, normal_force, shear);
+            add_outer(sums.fabric_stress, gap * unit_normal, force_on_wall);
+            ++sums.wall_contacts;
+            sums.force_magnitude += norm(force_on_wall);
+            sums.elastic_energy +=
+                laws::normal_energy(springs.wall_normal, normal_overlap, radius) +
+                laws::tangential_energy(
+                    shear, laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius));
+            if constexpr (Rolling::active)
+              sums.elastic_energy += laws::rolling_energy(
+                  rolling.walls, s.near_walls.rolling_moment_of(wall_index(axis, side), static_cast<std::uint32_t>(i)),
+                  laws::normal_stiffness(springs.wall_normal, normal_overlap, radius), radius);
+          }
         }
       }
-    }
+    });
   });
 }
 

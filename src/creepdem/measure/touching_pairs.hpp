@@ -13,6 +13,7 @@ struct TouchingPair {
   std::uint32_t j;
   double normal_force;     // N, the normal law's over the overlap
   double shear_force;      // N, magnitude
+  double rolling_moment;   // N m, magnitude (0 without a rolling law)
   const ContactState& state;
 };
 
@@ -21,6 +22,7 @@ template <typename Visit>
 void for_each_touching_pair(const System& s, Visit&& visit) {
   const Particles& p = s.particles;
   const auto& row_start = s.neighbours.row_start();
+  const std::vector<Vec3>& rolling = s.neighbours.rolling_moment();
   laws::with_springs(s.model, [&](const auto& springs) {
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
@@ -30,7 +32,8 @@ void for_each_touching_pair(const System& s, Visit&& visit) {
         const ContactState& state = s.neighbours.state()[k];
         const double normal_force =
             laws::normal_force(springs.normal, normal_overlap, reduced_radius_of(p.radius[i], p.radius[j]));
-        visit(TouchingPair{i, j, normal_force, norm(state.shear_force), state});
+        visit(TouchingPair{i, j, normal_force, norm(state.shear_force), k < rolling.size() ? norm(rolling[k]) : 0.0,
+                           state});
       }
   });
 }

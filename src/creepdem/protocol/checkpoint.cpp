@@ -15,9 +15,11 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-// Format 5 added the checksums; format 4 (without them) is still read.
-constexpr std::uint32_t format_version = 5;
+// Format 6 added the rolling moments, format 5 the checksums; formats 5 and 4 (without them) are
+// still read.
+constexpr std::uint32_t format_version = 6;
 constexpr std::uint32_t unchecked_format_version = 4;
+constexpr std::uint32_t first_checked_format_version = 5;
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -29,7 +31,7 @@ struct Layout {
   bool readable() const {
     Layout same_machine = *this;
     same_machine.version = format_version;
-    return same_machine == Layout{} && (version == format_version || version == unchecked_format_version);
+    return same_machine == Layout{} && version >= unchecked_format_version && version <= format_version;
   }
 };
 
@@ -157,7 +159,7 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
   for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in));
   run.timeseries_bytes = in.value<std::uint64_t>("timeseries length");
   run.creep_rates_bytes = in.value<std::uint64_t>("creep rates length");
-  const bool checked = found.version == format_version;
+  const bool checked = found.version >= first_checked_format_version;
   run.timeseries_crc32 = run.creep_rates_crc32 = std::nullopt;
   if (checked) {
     run.timeseries_crc32 = in.value<std::uint32_t>("timeseries checksum");
@@ -165,7 +167,7 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
   }
   run.log = in.text("run log");
   run.snapshot_times = in.vector<double>("snapshot times");
-  read_system_state(in, system);
+  read_system_state(in, system, found.version == format_version);
   if (checked) {
     const std::uint32_t content = in.checksum();
     if (in.value<std::uint32_t>("checksum") != content)

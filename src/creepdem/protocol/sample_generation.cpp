@@ -88,9 +88,11 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
 void grow_to_full_size(System& system, const GenerationSettings& s, const std::vector<double>& full_radii) {
   Particles& particles = system.particles;
   if (full_radii.size() != particles.size()) throw std::logic_error("grow_to_full_size: one full radius per sphere");
-  // Growth is a packing method, not the test: Coulomb friction at the growth coefficient.
+  // Growth is a packing method, not the test: Coulomb friction at the growth coefficient, the
+  // spheres free to roll.
   const laws::ContactModel test_model = system.model;
   system.model.friction = laws::friction_law_index<laws::Coulomb>;
+  system.model.rolling = laws::RollingLaws::index_of<laws::NoRolling>();
   system.model.friction_values.set("contact.friction_coefficient", s.growth_friction_coefficient);
   system.walls.velocity = {};
   system.prepare();
@@ -105,6 +107,7 @@ void grow_to_full_size(System& system, const GenerationSettings& s, const std::v
   for (long step = 0; step < s.settle_steps; ++step)
     step + 1 < s.settle_steps ? system.step_opening_next() : system.step();
   system.model = test_model;
+  keep_histories_for(system.model, system.neighbours, system.near_walls);
   // Generation is not part of the test: the clock starts with the first stage.
   system.time = 0.0;
   system.step_count = 0;

@@ -35,6 +35,7 @@ void System::rebuild_lists(bool spheres_moved_too_far) {
 }
 
 void System::build_lists() {
+  keep_histories_for(model, neighbours, near_walls);
   neighbours.build(particles);
   near_walls.build(particles, walls.box, neighbours.skin());
 }
@@ -54,6 +55,7 @@ void System::advance(bool open_next) {
   const bool opened = next_step_opened_;
   if (opened && time_step != opened_time_step_)
     throw std::logic_error("System: the time step changed while the spheres were half a step ahead");
+  keep_histories_for(model, neighbours, near_walls);  // the model may have changed since the last step
   const bool no_reference = !neighbours.has_reference(n);  // never built, or the skin changed
   if (no_reference && !opened) update_neighbours();
   const int team = thread_team_size(static_cast<std::int64_t>(n));
