@@ -87,11 +87,12 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 // The small packing (~200 spheres at 200 kPa), squeezed by moving platens for 300 steps so
 // that spheres move, spin and press on every wall.
-System loaded_packing() {
+System loaded_packing(bool rolling = false) {
   const io::SpherePacking packing = io::read_sphere_file(fs::path(CREEPDEM_SOURCE_DIR) / "examples/small_packing.csv");
   System s;
   for (std::size_t i = 0; i < packing.centre.size(); ++i) s.particles.add_sphere(packing.centre[i], packing.radius[i], 2650.0);
   s.walls.box = packing.walls();
+  if (rolling) s.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
   s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
   s.neighbours.set_skin(1e-4);
   s.prepare();
@@ -162,6 +163,33 @@ TEST(ParaView, SnapshotHoldsTheSystemBitForBit) {
     EXPECT_NEAR(0.5 * (stress[wall_index(axis, 0)] + stress[wall_index(axis, 1)]), s.walls.stress(axis),
                 1e-12 * s.walls.stress(axis));
   fs::remove_all(dir);
+}
+
+// With a rolling law each contact carries its rolling moment's magnitude, that of the pair's
+// history; without one the array is absent.
+TEST(ParaView, ContactsCarryTheRollingMomentWithARollingLaw) {
+  const System s = loaded_packing(true);
+  const fs::path dir = test::scratch("paraview_rolling");
+  io::write_snapshot(dir, 1, s);
+  const VtpFile contacts(dir / "contacts_000001.vtp");
+  const auto ends = contacts.get<std::int64_t>("Lines/connectivity");
+  const auto moment = contacts.get<double>("CellData/rolling_moment_N_m");
+  ASSERT_EQ(2 * moment.size(), ends.size());
+  const NeighbourList& list = s.neighbours;
+  double largest = 0.0;
+  for (std::size_t c = 0; c < moment.size(); ++c) {
+    const auto [i, j] = std::minmax(ends[2 * c], ends[2 * c + 1]);
+    const auto row = list.partner().begin();
+    const auto at = std::lower_bound(row + list.row_start()[i], row + list.row_start()[i + 1], j);
+    EXPECT_EQ(moment[c], norm(list.rolling_moment()[static_cast<std::size_t>(at - row)]));
+    largest = std::max(largest, moment[c]);
+  }
+  EXPECT_GT(largest, 0.0);
+  const fs::path plain_dir = test::scratch("paraview_plain");
+  io::write_snapshot(plain_dir, 1, loaded_packing());
+  EXPECT_EQ(VtpFile(plain_dir / "contacts_000001.vtp").arrays.count("CellData/rolling_moment_N_m"), 0u);
+  fs::remove_all(dir);
+  fs::remove_all(plain_dir);
 }
 
 TEST(ParaView, HalfAStepAheadIsRefused) {

@@ -148,8 +148,9 @@ py::dict run(const PyScenario& s, const std::filesystem::path& out, int threads,
 
 py::dict contacts(const System& s) {
   std::vector<std::int64_t> i_of, j_of;
-  std::vector<double> normal, shear, sliding, slip;
+  std::vector<double> normal, shear, sliding, slip, rolling;
   for_each_touching_pair(s, [&](const TouchingPair& c) {
+    rolling.push_back(c.rolling_moment);
     i_of.push_back(static_cast<std::int64_t>(c.i));
     j_of.push_back(c.j);
     normal.push_back(c.normal_force);
@@ -164,6 +165,7 @@ py::dict contacts(const System& s) {
   d["shear_force_N"] = array_of(shear);
   d["sliding_speed_m_per_s"] = array_of(sliding);
   d["accumulated_slip_m"] = array_of(slip);
+  if (laws::rolls(s.model)) d["rolling_moment_N_m"] = array_of(rolling);  // as final_contacts.csv
   return d;
 }
 

@@ -92,6 +92,24 @@ def test_system_holds_the_sample_and_steps_on_its_clock(tmp_path):
     assert np.array_equal(again.positions, system.positions)
 
 
+def test_contacts_report_the_rolling_moment_with_a_rolling_law():
+    packing = ROOT / "examples" / "small_packing.csv"
+    text = (f'[sample]\nsource = "file"\nfile = "{packing}"\nnumbering = "file"\n'
+            '[contact]\nrolling_law = "elastic_plastic"\nrolling_friction_coefficient = 0.2\n'
+            '[[stage]]\nmax_duration = 0.001\n')
+    system = creepdem.System(creepdem.Scenario.from_text(text))
+    system.set_wall_inward_speed(2, 0.01)
+    system.step(300)
+    c = system.contacts()
+    r = system.radii
+    reduced = r[c["sphere_i"]] * r[c["sphere_j"]] / (r[c["sphere_i"]] + r[c["sphere_j"]])
+    # Never past the limit mu_r R* Fn (round-off of the cap), and some contacts carry a moment.
+    assert (c["rolling_moment_N_m"] <= 0.2 * reduced * c["normal_force_N"] * (1 + 1e-12)).all()
+    assert c["rolling_moment_N_m"].max() > 0
+    plain = creepdem.System(creepdem.Scenario.from_text(text.replace('rolling_law = "elastic_plastic"', 'rolling_law = "none"')))
+    assert "rolling_moment_N_m" not in plain.contacts()
+
+
 def _long_hold(packing):
     """The small packing held between fixed walls for 0.2 s: about 460,000 steps, seconds of work."""
     return creepdem.Scenario.from_text(

@@ -133,13 +133,16 @@ std::string snapshot_name(const char* what, long index) { return fmt::format("{}
 struct ContactNetwork {
   std::vector<std::int64_t> ends;  // i, j of each contact
   std::vector<double> normal_force, shear_force, mobilised_friction, sliding_speed;
+  std::vector<double> rolling_moment;  // with a rolling law only
   std::vector<std::int32_t> contacts_per_sphere;
 };
 
 ContactNetwork contact_network(const System& s) {
   ContactNetwork net;
   net.contacts_per_sphere.assign(s.particles.size(), 0);
+  const bool rolls = laws::rolls(s.model);
   for_each_touching_pair(s, [&](const TouchingPair& c) {
+    if (rolls) net.rolling_moment.push_back(c.rolling_moment);
     net.ends.insert(net.ends.end(), {static_cast<std::int64_t>(c.i), static_cast<std::int64_t>(c.j)});
     net.normal_force.push_back(c.normal_force);
     net.shear_force.push_back(c.shear_force);
@@ -178,6 +181,7 @@ void write_contacts(const std::filesystem::path& file, const System& s, const Co
   out.add(Section::cell_data, "shear_force_N", 1, net.shear_force);
   out.add(Section::cell_data, "mobilised_friction", 1, net.mobilised_friction);
   out.add(Section::cell_data, "sliding_speed_m_per_s", 1, net.sliding_speed);
+  if (laws::rolls(s.model)) out.add(Section::cell_data, "rolling_moment_N_m", 1, net.rolling_moment);
   out.add(Section::points, "", 3, flattened(s.particles.position));
   add_cells(out, Section::lines, net.ends, 2);
   out.write(file);
