@@ -11,6 +11,7 @@
 
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/io/sweep_file.hpp"
+#include "creepdem/protocol/stage.hpp"
 
 namespace creepdem {
 namespace {
@@ -147,6 +148,26 @@ TEST(Cli, VersionAndHelpKeys) {
 }  // namespace creepdem
 
 namespace creepdem {
+// The lateral stress paths read their keys into the stage's controls; holding the lateral
+// stress is refused under a path that sets it.
+TEST(Scenario, LateralStressPathsReadTheirKeys) {
+  const io::Scenario s = io::parse_scenario(
+      "[[stage]]\nlateral_control = \"stress_ratio\"\nstress_ratio = 0.45\naxial_stress = 2e6\n"
+      "stop_at_target_stress = true\n"
+      "[[stage]]\nlateral_control = \"mean_stress\"\nmean_stress = 1.5e6\naxial_control = \"velocity\"\n",
+      "paths", ".");
+  const StageSettings k = StageSettings::from(s.stages[0]), p = StageSettings::from(s.stages[1]);
+  EXPECT_EQ(k.controls[0].mode, WallControl::stress_ratio);
+  EXPECT_EQ(k.controls[1].stress_ratio, 0.45);
+  EXPECT_EQ(target_stress_of(k.controls[0], 2e6), 0.45 * 2e6);
+  EXPECT_EQ(p.controls[1].mode, WallControl::mean_stress);
+  EXPECT_EQ(target_stress_of(p.controls[0], 3e6), 0.75e6);  // (3 x 1.5 - 3) / 2 MPa
+  EXPECT_NE(error_of("[[stage]]\nlateral_control = \"stress_ratio\"\nhold_lateral_stress = true\n")
+                .find("'stage.hold_lateral_stress' = true needs stage.lateral_control = \"stress\""),
+            std::string::npos);
+  EXPECT_NE(error_of("[[stage]]\nstress_ratio = 0\n").find("stage.stress_ratio"), std::string::npos);
+}
+
 namespace {
 
 // Every scenario shipped in examples/ is valid against the registry as it is now.

@@ -159,10 +159,16 @@ std::vector<KeySpec> make_registry() {
       text_key("stage.name", "stage", "name of the stage in outputs"),
       choice_key("stage.axial_control", "stress", {"stress", "velocity", "fixed"},
                  "control of the z walls (platens)"),
-      choice_key("stage.lateral_control", "stress", {"stress", "velocity", "fixed"},
-                 "control of the x and y walls"),
+      choice_key("stage.lateral_control", "stress", {"stress", "velocity", "fixed", "stress_ratio", "mean_stress"},
+                 "control of the x and y walls (stress_ratio: sigma_xx = sigma_yy = stage.stress_ratio x sigma_zz; "
+                 "mean_stress: the lateral stress that holds p at stage.mean_stress; fixed: no lateral strain, "
+                 "as K0 consolidation)"),
       real_key("stage.axial_stress", "Pa", 1e6, non_negative, "target sigma_zz for stress control"),
       real_key("stage.lateral_stress", "Pa", 1e6, non_negative, "target sigma_xx and sigma_yy for stress control"),
+      real_key("stage.stress_ratio", "-", 1.0, {0.0, 10.0, true},
+               "K = sigma_xx / sigma_zz = sigma_yy / sigma_zz held by lateral_control = \"stress_ratio\""),
+      real_key("stage.mean_stress", "Pa", 1e6, positive,
+               "p = (sigma_xx + sigma_yy + sigma_zz) / 3 held by lateral_control = \"mean_stress\""),
       real_key("stage.axial_velocity", "m/s", 0.001, {-10.0, 10.0, false},
                "speed of each platen under velocity control, inward positive"),
       real_key("stage.lateral_velocity", "m/s", 0.0, {-10.0, 10.0, false},

@@ -88,12 +88,20 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "<= stage.max_rate_time_scale = {}",
                                       source, k + 1, stage.text("stage.name"), stage.real("stage.rate_time_scale"),
                                       stage.real("stage.max_rate_time_scale")));
+    const std::string& lateral = stage.text("stage.lateral_control");
+    const bool lateral_stress = lateral == "stress" || lateral == "stress_ratio" || lateral == "mean_stress";
     if (stage.boolean("stage.stop_at_target_stress") && stage.text("stage.axial_control") != "stress" &&
-        stage.text("stage.lateral_control") != "stress")
+        !lateral_stress)
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.stop_at_target_stress' = true needs a "
-                                      "stress-controlled wall (stage.axial_control or stage.lateral_control = "
-                                      "\"stress\"): with none, no stress target can be reached",
+                                      "stress-controlled wall (stage.axial_control = \"stress\", or "
+                                      "stage.lateral_control = \"stress\", \"stress_ratio\" or \"mean_stress\"): "
+                                      "with none, no stress target can be reached",
                                       source, k + 1, stage.text("stage.name")));
+    if (stage.boolean("stage.hold_lateral_stress") && lateral != "stress")
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.hold_lateral_stress' = true needs "
+                                      "stage.lateral_control = \"stress\" (it holds the lateral stress the stage "
+                                      "starts at), not \"{}\"",
+                                      source, k + 1, stage.text("stage.name"), lateral));
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

@@ -13,6 +13,8 @@ namespace {
 WallControl control_from(const std::string& name) {
   if (name == "stress") return WallControl::stress;
   if (name == "velocity") return WallControl::velocity;
+  if (name == "stress_ratio") return WallControl::stress_ratio;
+  if (name == "mean_stress") return WallControl::mean_stress;
   return WallControl::fixed;
 }
 
@@ -39,8 +41,10 @@ std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& s
 StageSettings StageSettings::from(const io::ParameterSet& p) {
   StageSettings s;
   s.name = p.text("stage.name");
-  AxisControl lateral{control_from(p.text("stage.lateral_control")), p.real("stage.lateral_stress"),
-                      p.real("stage.lateral_velocity"), p.real("stage.velocity_ramp_time")};
+  const WallControl lateral_mode = control_from(p.text("stage.lateral_control"));
+  AxisControl lateral{lateral_mode,
+                      lateral_mode == WallControl::mean_stress ? p.real("stage.mean_stress") : p.real("stage.lateral_stress"),
+                      p.real("stage.lateral_velocity"), p.real("stage.velocity_ramp_time"), p.real("stage.stress_ratio")};
   AxisControl axial{control_from(p.text("stage.axial_control")), p.real("stage.axial_stress"),
                     p.real("stage.axial_velocity"), p.real("stage.velocity_ramp_time")};
   s.controls = {lateral, lateral, axial};
@@ -85,10 +89,11 @@ const char* to_string(StageEnd end) {
 bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
   for (int axis = 0; axis < 3; ++axis) {
     const AxisControl& c = stage.controls[axis];
-    if (c.mode != WallControl::stress) continue;
+    if (!stress_controlled(c)) continue;
+    const double target = target_stress_of(c, m.wall_stress.z);
     // Relative error, with 1 Pa as the floor so a zero target stays meaningful; NaN is never near.
-    const double scale = std::max(std::abs(c.target_stress), 1.0);
-    if (!(std::abs(m.wall_stress[axis] - c.target_stress) <= stage.stress_tolerance * scale)) return false;
+    const double scale = std::max(std::abs(target), 1.0);
+    if (!(std::abs(m.wall_stress[axis] - target) <= stage.stress_tolerance * scale)) return false;
   }
   return m.unbalanced_force_ratio <= stage.unbalanced_force_tolerance;
 }

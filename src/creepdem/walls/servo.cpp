@@ -34,7 +34,10 @@ void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& control
         break;
       }
       case WallControl::stress:
-        walls.set_inward_speed(axis, servo_inward_speed(walls, axis, control.target_stress, servo, time_step));
+      case WallControl::stress_ratio:
+      case WallControl::mean_stress:
+        walls.set_inward_speed(
+            axis, servo_inward_speed(walls, axis, target_stress_of(control, walls.stress(2)), servo, time_step));
         break;
     }
   }

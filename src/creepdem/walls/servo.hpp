@@ -1,5 +1,8 @@
 #pragma once
-// Boundary control per pair of opposite walls: fixed, given velocity, or stress servo.
+// Boundary control per pair of opposite walls: fixed, given velocity, or stress servo to a
+// target of its own, or (lateral walls) to a target that follows the axial stress: a fixed
+// ratio sigma_lateral = K sigma_axial (anisotropic consolidation), or the lateral stress that
+// keeps the mean stress p = (2 sigma_lateral + sigma_axial) / 3 at its target.
 #include <array>
 #include <string_view>
 
@@ -7,14 +10,30 @@
 
 namespace creepdem {
 
-enum class WallControl { fixed, velocity, stress };
+enum class WallControl { fixed, velocity, stress, stress_ratio, mean_stress };
 
 struct AxisControl {
   WallControl mode = WallControl::fixed;
-  double target_stress = 0.0;  // Pa, for stress control
+  double target_stress = 0.0;  // Pa, for stress control; the mean stress p for mean_stress
   double inward_speed = 0.0;   // m/s each wall, compression positive, for velocity control
   double ramp_time = 0.0;      // s, velocity rises linearly from 0 over this time
+  double stress_ratio = 1.0;   // K = sigma_lateral / sigma_axial, for stress_ratio
 };
+
+// True for the controls that servo the walls to a stress.
+inline bool stress_controlled(const AxisControl& control) {
+  return control.mode == WallControl::stress || control.mode == WallControl::stress_ratio ||
+         control.mode == WallControl::mean_stress;
+}
+
+// The stress a stress-controlled axis aims at (Pa), given the axial stress now.
+inline double target_stress_of(const AxisControl& control, double axial_stress) {
+  switch (control.mode) {
+    case WallControl::stress_ratio: return control.stress_ratio * axial_stress;
+    case WallControl::mean_stress: return 1.5 * control.target_stress - 0.5 * axial_stress;
+    default: return control.target_stress;
+  }
+}
 
 struct ServoSettings {
   double gain_factor = 0.5;   // alpha_servo: fraction of the stress error removed per step

@@ -1,0 +1,136 @@
+// The stress paths of soil testing on a small sample between servo walls: anisotropic
+// consolidation at K = sigma3/sigma1 (lateral walls at K times the axial stress), K0
+// consolidation (lateral walls fixed), shearing at constant mean stress p, and creep held at
+// the anisotropic state a K stage ends in. Each holds its path within 0.5 % at every
+// measurement past the first few (the servo's lag is a fraction of its one-step error).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "creepdem/integrate/integrator.hpp"
+#include "creepdem/measure/measurements.hpp"
+#include "creepdem/protocol/sample_generation.hpp"
+#include "creepdem/protocol/stage.hpp"
+
+namespace creepdem {
+namespace {
+
+// About 200 spheres in 8 x 8 x 16 mm, Coulomb mu = 0.5, isotropic at 200 kPa.
+System isotropic_sample() {
+  System s;
+  GenerationSettings g;
+  g.box = {{0, 0, 0}, {0.008, 0.008, 0.016}};
+  g.seed = 3;
+  g.growth_steps = 5000;
+  g.settle_steps = 2000;
+  s.model.friction_values.set("contact.friction_coefficient", 0.5);
+  const auto radii = place_spheres(s, g);
+  s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
+  s.neighbours.set_skin(1.5e-4);
+  grow_to_full_size(s, g, radii);
+  StageSettings iso;
+  for (auto& c : iso.controls) c = {WallControl::stress, 2e5, 0.0, 0.0};
+  iso.max_duration = 0.2;
+  iso.stop_at_target_stress = true;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  EXPECT_EQ(run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet).end, StageEnd::target_reached);
+  return s;
+}
+
+struct Recorded {
+  StageOutcome outcome;
+  std::vector<Measurement> rows;
+};
+
+Recorded run(System& s, const StageSettings& stage) {
+  Recorded r;
+  StrainReference reference = StrainReference::of(s.walls.box);
+  io::Progress quiet("never");
+  const Recorder every{200, {}, [&](const Measurement& m, const StageClock&) { r.rows.push_back(m); }};
+  r.outcome = run_stage(s, stage, ServoSettings{}, reference, every, quiet);
+  return r;
+}
+
+// Platens at a constant speed (12.5 %/s), lateral walls under `lateral`, for `duration` s.
+StageSettings compression(const AxisControl& lateral, double duration) {
+  StageSettings stage;
+  stage.name = "path";
+  stage.controls = {lateral, lateral, AxisControl{WallControl::velocity, 0, 1e-3, 0}};  // 12.5 %/s
+  stage.max_duration = duration;
+  stage.zero_strain = true;
+  return stage;
+}
+
+// The lateral walls at K times the axial stress while the axial servo raises sigma1 from the
+// isotropic state; the stage ends on its target, within its tolerance.
+StageSettings k_consolidation(double k, double axial_stress) {
+  StageSettings stage;
+  stage.name = "K consolidation";
+  const AxisControl lateral{WallControl::stress_ratio, 0, 0, 0, k};
+  stage.controls = {lateral, lateral, AxisControl{WallControl::stress, axial_stress, 0, 0}};
+  stage.max_duration = 0.2;
+  stage.stop_at_target_stress = true;
+  return stage;
+}
+
+// From a K state, the platens go on at a constant speed with the lateral walls at K times the
+// axial stress (a loading path of constant stress ratio): it holds at every measurement.
+TEST(StressPaths, AnisotropicConsolidationHoldsTheLateralStressAtKTimesTheAxial) {
+  System s = isotropic_sample();
+  const double k = 0.5;
+  ASSERT_EQ(run(s, k_consolidation(k, 4e5)).outcome.end, StageEnd::target_reached);
+  const Recorded r = run(s, compression({WallControl::stress_ratio, 0, 0, 0, k}, 0.04));
+  ASSERT_GT(r.rows.size(), 20u);
+  for (std::size_t n = 5; n < r.rows.size(); ++n) {
+    const Measurement& m = r.rows[n];
+    for (int lateral = 0; lateral < 2; ++lateral) EXPECT_NEAR(m.wall_stress[lateral] / m.wall_stress.z, k, 0.005 * k) << n;
+  }
+  EXPECT_GT(r.rows.back().wall_stress.z, 1.5 * 4e5);  // it loaded further along the path
+}
+
+TEST(StressPaths, AnisotropicConsolidationEndsOnTargetThenCreepHoldsTheState) {
+  System s = isotropic_sample();
+  const Recorded r = run(s, k_consolidation(0.5, 8e5));
+  ASSERT_EQ(r.outcome.end, StageEnd::target_reached);
+  const Measurement& m = r.outcome.last;
+  EXPECT_NEAR(m.wall_stress.z, 8e5, 0.005 * 8e5);  // the stage's tolerance
+  EXPECT_NEAR(m.wall_stress.x, 4e5, 0.005 * 8e5);
+  EXPECT_NEAR(m.wall_stress.y, 4e5, 0.005 * 8e5);
+
+  // Creep held at that anisotropic state: sigma1 and sigma3 stay where the stage left them.
+  StageSettings creep;
+  creep.name = "creep";
+  creep.controls = {AxisControl{WallControl::stress, 0, 0, 0}, AxisControl{WallControl::stress, 0, 0, 0},
+                    AxisControl{WallControl::stress, 0, 0, 0}};
+  creep.hold_axial_stress = creep.hold_lateral_stress = true;
+  creep.max_duration = 0.01;
+  const Recorded held = run(s, creep);
+  ASSERT_GT(held.rows.size(), 10u);
+  for (std::size_t n = 1; n < held.rows.size(); ++n)
+    for (int axis = 0; axis < 3; ++axis)
+      EXPECT_NEAR(held.rows[n].wall_stress[axis], m.wall_stress[axis], 0.005 * m.wall_stress[axis]) << n;
+}
+
+TEST(StressPaths, K0ConsolidationKeepsTheLateralStrainZero) {
+  System s = isotropic_sample();
+  const Recorded r = run(s, compression({WallControl::fixed, 0, 0, 0}, 0.04));
+  const Measurement& m = r.rows.back();
+  EXPECT_EQ(m.strain.x, 0.0);
+  EXPECT_EQ(m.strain.y, 0.0);
+  EXPECT_GT(m.strain.z, 1e-3);
+  // K0 of a loading granular sample lies below 1: the lateral stress grows less than the axial.
+  EXPECT_LT(m.wall_stress.x - 2e5, m.wall_stress.z - 2e5);
+}
+
+TEST(StressPaths, ShearingAtConstantMeanStressHoldsP) {
+  System s = isotropic_sample();
+  const double p = 2e5;
+  const Recorded r = run(s, compression({WallControl::mean_stress, p, 0, 0}, 0.04));
+  ASSERT_GT(r.rows.size(), 20u);
+  for (std::size_t n = 5; n < r.rows.size(); ++n) EXPECT_NEAR(r.rows[n].mean_stress, p, 0.005 * p) << n;
+  EXPECT_GT(r.rows.back().deviator_stress, 0.3 * p);  // sheared: q grew while p stayed
+}
+
+}  // namespace
+}  // namespace creepdem
