@@ -6,6 +6,7 @@
 
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/protocol/random.hpp"
+#include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/simulation/system.hpp"
 
 namespace creepdem::testing {
@@ -19,6 +20,23 @@ inline System free_system(double friction_coefficient = 0.0) {
   s.damping = 0.0;
   s.model.friction_values.set("contact.friction_coefficient", friction_coefficient);
   s.neighbours.set_skin(1e-4);
+  return s;
+}
+
+// About 200 spheres generated in 8 x 8 x 16 mm (seed 3), Coulomb friction `friction`, before
+// any stage: a sample small enough for tests of stages and stresses.
+inline System small_sample(double friction) {
+  System s;
+  GenerationSettings g;
+  g.box = {{0, 0, 0}, {0.008, 0.008, 0.016}};
+  g.seed = 3;
+  g.growth_steps = 5000;
+  g.settle_steps = 2000;
+  s.model.friction_values.set("contact.friction_coefficient", friction);
+  const auto radii = place_spheres(s, g);
+  s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
+  s.neighbours.set_skin(1.5e-4);
+  grow_to_full_size(s, g, radii);
   return s;
 }
 

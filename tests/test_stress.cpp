@@ -9,24 +9,12 @@
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
 #include "creepdem/integrate/integrator.hpp"
+#include "helpers.hpp"
 
 namespace creepdem {
 namespace {
 
-System small_sample(double friction) {
-  System s;
-  GenerationSettings g;
-  g.box = {{0, 0, 0}, {0.008, 0.008, 0.016}};
-  g.seed = 3;
-  g.growth_steps = 5000;
-  g.settle_steps = 2000;
-  s.model.friction_values.set("contact.friction_coefficient", friction);
-  const auto radii = place_spheres(s, g);
-  s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
-  s.neighbours.set_skin(1.5e-4);
-  grow_to_full_size(s, g, radii);
-  return s;
-}
+using testing::small_sample;
 
 StageSettings isotropic(double pressure) {
   StageSettings stage;

@@ -11,23 +11,14 @@
 #include "creepdem/measure/measurements.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
+#include "helpers.hpp"
 
 namespace creepdem {
 namespace {
 
-// About 200 spheres in 8 x 8 x 16 mm, Coulomb mu = 0.5, isotropic at 200 kPa.
+// The tests' small sample, Coulomb mu = 0.5, isotropic at 200 kPa.
 System isotropic_sample() {
-  System s;
-  GenerationSettings g;
-  g.box = {{0, 0, 0}, {0.008, 0.008, 0.016}};
-  g.seed = 3;
-  g.growth_steps = 5000;
-  g.settle_steps = 2000;
-  s.model.friction_values.set("contact.friction_coefficient", 0.5);
-  const auto radii = place_spheres(s, g);
-  s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());
-  s.neighbours.set_skin(1.5e-4);
-  grow_to_full_size(s, g, radii);
+  System s = testing::small_sample(0.5);
   StageSettings iso;
   for (auto& c : iso.controls) c = {WallControl::stress, 2e5, 0.0, 0.0};
   iso.max_duration = 0.2;
