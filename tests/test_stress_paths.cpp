@@ -123,5 +123,53 @@ TEST(StressPaths, ShearingAtConstantMeanStressHoldsP) {
   EXPECT_GT(r.rows.back().deviator_stress, 0.3 * p);  // sheared: q grew while p stayed
 }
 
+// Undrained-like shearing of the dry sample: the lateral walls move out as the platens move in,
+// so that the volume stays (to 1e-6: the walls' discrete steps leave 3 (v dt/L)^2 a step),
+// and the sample's dilatancy shows in the lateral stress instead of in its volume.
+TEST(StressPaths, ConstantVolumeShearingKeepsTheVolume) {
+  System s = isotropic_sample();
+  const double volume = s.walls.box.volume();
+  const Recorded r = run(s, compression({WallControl::constant_volume, 0, 0, 0}, 0.04));
+  ASSERT_GT(r.rows.size(), 20u);
+  for (const Measurement& m : r.rows) EXPECT_NEAR(m.volume, volume, 1e-6 * volume);
+  EXPECT_GT(r.rows.back().strain.z, 4e-3);
+  EXPECT_LT(r.rows.back().strain.x, -2e-3);  // the lateral walls moved out
+  EXPECT_GT(r.rows.back().deviator_stress, 0.2 * 2e5);
+}
+
+// Stress relaxation, the twin of creep: sheared, then every wall fixed, the Eyring slider's
+// contacts go on slipping and the deviator stress falls, ever more slowly. The stage is
+// accelerated 100 times (the walls are fixed: the sample is at rest but for creep).
+TEST(StressPaths, RelaxationWithFixedWallsDecelerates) {
+  System s = isotropic_sample();
+  s.model.friction = laws::friction_law_index<laws::EyringSlider>;
+  run(s, compression({WallControl::stress, 2e5, 0, 0}, 0.03));
+  StageSettings relax;
+  relax.name = "relaxation";
+  relax.controls = {AxisControl{WallControl::fixed}, AxisControl{WallControl::fixed}, AxisControl{WallControl::fixed}};
+  relax.max_duration = 0.032;
+  relax.rate_time_scale = 100.0;
+  const Recorded r = run(s, relax);
+  const double start = r.rows.front().time;
+  // The deviator stress at t (s of simulated time since the stage began), linear between rows.
+  const auto q_at = [&](double t) {
+    for (std::size_t n = 1; n < r.rows.size(); ++n)
+      if (r.rows[n].time - start >= t) {
+        const Measurement &a = r.rows[n - 1], &b = r.rows[n];
+        const double f = (t - (a.time - start)) / (b.time - a.time);
+        return a.deviator_stress + f * (b.deviator_stress - a.deviator_stress);
+      }
+    return r.rows.back().deviator_stress;
+  };
+  // The mean rate of fall (Pa/s) early, past the platens' stop (the first 0.5 ms), and a decade
+  // later: q falls in both, and the late rate is less than half the early one (on this sample
+  // about a fifth; a 200-sphere sample also has rearrangement bursts of a few kPa, which
+  // change the late rate by less than a tenth of the early one).
+  const double early = (q_at(0.0005) - q_at(0.003)) / 0.0025, late = (q_at(0.01) - q_at(0.03)) / 0.02;
+  EXPECT_GT(late, 0.0);
+  EXPECT_LT(late, 0.5 * early);
+  EXPECT_LT(r.rows.back().deviator_stress, 0.9 * r.rows.front().deviator_stress);  // it relaxed
+}
+
 }  // namespace
 }  // namespace creepdem

@@ -159,10 +159,11 @@ std::vector<KeySpec> make_registry() {
       text_key("stage.name", "stage", "name of the stage in outputs"),
       choice_key("stage.axial_control", "stress", {"stress", "velocity", "fixed"},
                  "control of the z walls (platens)"),
-      choice_key("stage.lateral_control", "stress", {"stress", "velocity", "fixed", "stress_ratio", "mean_stress"},
+      choice_key("stage.lateral_control", "stress",
+                 {"stress", "velocity", "fixed", "stress_ratio", "mean_stress", "constant_volume"},
                  "control of the x and y walls (stress_ratio: sigma_xx = sigma_yy = stage.stress_ratio x sigma_zz; "
-                 "mean_stress: the lateral stress that holds p at stage.mean_stress; fixed: no lateral strain, "
-                 "as K0 consolidation)"),
+                 "mean_stress: the lateral stress that holds p at stage.mean_stress; constant_volume: moving "
+                 "with the platens so that the volume stays; fixed: no lateral strain, as K0 consolidation)"),
       real_key("stage.axial_stress", "Pa", 1e6, non_negative, "target sigma_zz for stress control"),
       real_key("stage.lateral_stress", "Pa", 1e6, non_negative, "target sigma_xx and sigma_yy for stress control"),
       real_key("stage.stress_ratio", "-", 1.0, {0.0, 10.0, true},

@@ -15,6 +15,7 @@ WallControl control_from(const std::string& name) {
   if (name == "velocity") return WallControl::velocity;
   if (name == "stress_ratio") return WallControl::stress_ratio;
   if (name == "mean_stress") return WallControl::mean_stress;
+  if (name == "constant_volume") return WallControl::constant_volume;
   return WallControl::fixed;
 }
 

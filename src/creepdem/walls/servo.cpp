@@ -22,7 +22,8 @@ double servo_inward_speed(const Walls& walls, int axis, double target_stress, co
 
 void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
                          double time_step, double time_in_stage) {
-  for (int axis = 0; axis < 3; ++axis) {
+  // The platens first: a constant-volume lateral pair follows their speed of this step.
+  for (int axis : {2, 0, 1}) {
     const AxisControl& control = controls[axis];
     switch (control.mode) {
       case WallControl::fixed:
@@ -39,6 +40,12 @@ void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& control
         walls.set_inward_speed(
             axis, servo_inward_speed(walls, axis, target_stress_of(control, walls.stress(2)), servo, time_step));
         break;
+      case WallControl::constant_volume: {
+        // dLx/Lx = dLy/Ly = -dLz/(2 Lz), each length shrinking by twice its walls' inward speed.
+        const double platen = walls.velocity[wall_index(2, 0)];
+        walls.set_inward_speed(axis, -0.5 * walls.box.length(axis) / walls.box.length(2) * platen);
+        break;
+      }
     }
   }
 }

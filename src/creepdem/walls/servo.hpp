@@ -2,7 +2,9 @@
 // Boundary control per pair of opposite walls: fixed, given velocity, or stress servo to a
 // target of its own, or (lateral walls) to a target that follows the axial stress: a fixed
 // ratio sigma_lateral = K sigma_axial (anisotropic consolidation), or the lateral stress that
-// keeps the mean stress p = (2 sigma_lateral + sigma_axial) / 3 at its target.
+// keeps the mean stress p = (2 sigma_lateral + sigma_axial) / 3 at its target; or (lateral
+// walls) at the speed that keeps the box's volume as the platens move (undrained-like
+// shearing of a dry sample).
 #include <array>
 #include <string_view>
 
@@ -10,7 +12,7 @@
 
 namespace creepdem {
 
-enum class WallControl { fixed, velocity, stress, stress_ratio, mean_stress };
+enum class WallControl { fixed, velocity, stress, stress_ratio, mean_stress, constant_volume };
 
 struct AxisControl {
   WallControl mode = WallControl::fixed;
