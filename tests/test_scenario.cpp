@@ -159,13 +159,25 @@ TEST(Scenario, LateralStressPathsReadTheirKeys) {
   const StageSettings k = StageSettings::from(s.stages[0]), p = StageSettings::from(s.stages[1]);
   EXPECT_EQ(k.controls[0].mode, WallControl::stress_ratio);
   EXPECT_EQ(k.controls[1].stress_ratio, 0.45);
-  EXPECT_EQ(target_stress_of(k.controls[0], 2e6), 0.45 * 2e6);
+  EXPECT_EQ(target_stress_of(k.controls[0], 2e6, 0.0), 0.45 * 2e6);
   EXPECT_EQ(p.controls[1].mode, WallControl::mean_stress);
-  EXPECT_EQ(target_stress_of(p.controls[0], 3e6), 0.75e6);  // (3 x 1.5 - 3) / 2 MPa
+  EXPECT_EQ(target_stress_of(p.controls[0], 3e6, 0.0), 0.75e6);  // (3 x 1.5 - 3) / 2 MPa
   EXPECT_NE(error_of("[[stage]]\nlateral_control = \"stress_ratio\"\nhold_lateral_stress = true\n")
                 .find("'stage.hold_lateral_stress' = true needs stage.lateral_control = \"stress\""),
             std::string::npos);
   EXPECT_NE(error_of("[[stage]]\nstress_ratio = 0\n").find("stage.stress_ratio"), std::string::npos);
+  // A target that varies in time: a ramp and a cycle on the axial stress, a ramp on the lateral.
+  const io::Scenario varying = io::parse_scenario(
+      "[[stage]]\naxial_stress = 1e6\naxial_stress_rate = 2e6\naxial_stress_amplitude = 1e5\n"
+      "axial_stress_period = 0.04\nlateral_stress_rate = -1e6\n",
+      "varying", ".");
+  const StageSettings v = StageSettings::from(varying.stages[0]);
+  EXPECT_DOUBLE_EQ(target_stress_of(v.controls[2], 0.0, 0.01), 1e6 + 2e6 * 0.01 + 1e5);  // a quarter period
+  EXPECT_DOUBLE_EQ(target_stress_of(v.controls[0], 0.0, 0.01), 1e6 - 1e6 * 0.01);
+  EXPECT_NE(error_of("[contact]\nfriction_law = \"rate_process\"\n[[stage]]\naxial_stress_rate = 1e6\n"
+                     "rate_time_scale = 10\n")
+                .find("cannot be combined with an accelerated stage"),
+            std::string::npos);
 }
 
 namespace {

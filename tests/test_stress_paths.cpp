@@ -5,6 +5,7 @@
 // measurement past the first few (the servo's lag is a fraction of its one-step error).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "creepdem/integrate/integrator.hpp"
@@ -169,6 +170,38 @@ TEST(StressPaths, RelaxationWithFixedWallsDecelerates) {
   EXPECT_GT(late, 0.0);
   EXPECT_LT(late, 0.5 * early);
   EXPECT_LT(r.rows.back().deviator_stress, 0.9 * r.rows.front().deviator_stress);  // it relaxed
+}
+
+// A cyclic axial stress target (200 kPa +- 100 kPa, period 40 ms) with the lateral stress held:
+// the platens' servo drives the stress through the whole cycle, to within 2 % of both
+// extremes, and follows the target with a lag: its gain assumes the walls' contact stiffness
+// while the sample behind them is softer, the more so as it unloads (the stress trails by up
+// to 4.5 kPa there, 1.5 kPa while loading). A lag d behind a sinusoid of amplitude A leaves an
+// RMS error of sqrt(2) A sin(pi d / T); the RMS error is held to 3 % of A, a lag under 0.7 %
+// of the period.
+TEST(StressPaths, CyclicAxialStressFollowsItsTarget) {
+  System s = isotropic_sample();
+  StageSettings cycle;
+  cycle.name = "cycles";
+  AxisControl axial{WallControl::stress, 2e5, 0, 0};
+  axial.stress_amplitude = 1e5;
+  axial.stress_period = 0.04;
+  cycle.controls = {AxisControl{WallControl::stress, 2e5, 0, 0}, AxisControl{WallControl::stress, 2e5, 0, 0}, axial};
+  cycle.max_duration = 0.04;
+  const Recorded r = run(s, cycle);
+  ASSERT_GT(r.rows.size(), 50u);
+  const double start = r.rows.front().time;
+  double highest = 0.0, lowest = 1e9, squares = 0.0;
+  for (std::size_t n = 1; n < r.rows.size(); ++n) {
+    const double error = r.rows[n].wall_stress.z - target_stress_of(axial, 0.0, r.rows[n].time - start);
+    squares += error * error;
+    highest = std::max(highest, r.rows[n].wall_stress.z);
+    lowest = std::min(lowest, r.rows[n].wall_stress.z);
+  }
+  const double rms = std::sqrt(squares / static_cast<double>(r.rows.size() - 1));
+  EXPECT_LT(rms, 0.03 * 1e5);
+  EXPECT_GT(highest, 3e5 - 0.02 * 1e5);
+  EXPECT_LT(lowest, 1e5 + 0.02 * 1e5);
 }
 
 }  // namespace

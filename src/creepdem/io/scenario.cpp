@@ -97,6 +97,13 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "stage.lateral_control = \"stress\", \"stress_ratio\" or \"mean_stress\"): "
                                       "with none, no stress target can be reached",
                                       source, k + 1, stage.text("stage.name")));
+    const bool varying = stage.real("stage.axial_stress_rate") != 0.0 || stage.real("stage.axial_stress_amplitude") != 0.0 ||
+                         stage.real("stage.lateral_stress_rate") != 0.0;
+    if (varying && (stage.boolean("stage.auto_acceleration") || stage.real("stage.rate_time_scale") != 1.0))
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): a stress target that varies in time (stage.*_stress_rate, "
+                                      "stage.axial_stress_amplitude) runs on simulated time and cannot be combined with "
+                                      "an accelerated stage (stage.rate_time_scale, stage.auto_acceleration)",
+                                      source, k + 1, stage.text("stage.name")));
     if (stage.boolean("stage.hold_lateral_stress") && lateral != "stress")
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.hold_lateral_stress' = true needs "
                                       "stage.lateral_control = \"stress\" (it holds the lateral stress the stage "

@@ -25,8 +25,8 @@ constexpr long check_every_steps = 100;
 // The first stop condition the measurement meets, if any. All but the stress target read the
 // walls' fields alone (measure_walls): checks between outputs measure nothing else.
 std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& stage,
-                                    const analysis::LogTimeRate& rate) {
-  if (stage.stop_at_target_stress && stress_target_reached(m, stage)) return StageEnd::target_reached;
+                                    const analysis::LogTimeRate& rate, double time_in_stage) {
+  if (stage.stop_at_target_stress && stress_target_reached(m, stage, time_in_stage)) return StageEnd::target_reached;
   if (stage.stop_axial_strain && (stage.stop_axial_strain_below ? m.axial_strain <= *stage.stop_axial_strain
                                                                    : m.axial_strain >= *stage.stop_axial_strain))
     return StageEnd::strain_reached;
@@ -48,6 +48,10 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
                       p.real("stage.lateral_velocity"), p.real("stage.velocity_ramp_time"), p.real("stage.stress_ratio")};
   AxisControl axial{control_from(p.text("stage.axial_control")), p.real("stage.axial_stress"),
                     p.real("stage.axial_velocity"), p.real("stage.velocity_ramp_time")};
+  axial.stress_rate = p.real("stage.axial_stress_rate");
+  axial.stress_amplitude = p.real("stage.axial_stress_amplitude");
+  axial.stress_period = p.real("stage.axial_stress_period");
+  lateral.stress_rate = p.real("stage.lateral_stress_rate");
   s.controls = {lateral, lateral, axial};
   s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
   s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");
@@ -87,11 +91,11 @@ const char* to_string(StageEnd end) {
   return "?";
 }
 
-bool stress_target_reached(const Measurement& m, const StageSettings& stage) {
+bool stress_target_reached(const Measurement& m, const StageSettings& stage, double time_in_stage) {
   for (int axis = 0; axis < 3; ++axis) {
     const AxisControl& c = stage.controls[axis];
     if (!stress_controlled(c)) continue;
-    const double target = target_stress_of(c, m.wall_stress.z);
+    const double target = target_stress_of(c, m.wall_stress.z, time_in_stage);
     // Relative error, with 1 Pa as the floor so a zero target stays meaningful; NaN is never near.
     const double scale = std::max(std::abs(target), 1.0);
     if (!(std::abs(m.wall_stress[axis] - target) <= stage.stress_tolerance * scale)) return false;
@@ -254,7 +258,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
       acceleration.check(simulated_since_check, m.axial_strain, m.mean_stress);
       simulated_since_check = 0.0;
       progress.update(system.time - start_time, step, physical_now(), acceleration.scale());
-      if (const auto reason = stop_reason(m, stage, rate)) {
+      if (const auto reason = stop_reason(m, stage, rate, system.time - start_time)) {
         outcome.end = *reason;
         stopped = true;
       } else if (physical_now() >= physical_limit * (1.0 - 1e-12)) {

@@ -86,8 +86,9 @@ struct StageOutcome {
   std::vector<analysis::RateSample> rates;     // log-time axial strain rate over the stage
 };
 
-// True when every stress-controlled axis is within tolerance of its target and the sample is at rest.
-bool stress_target_reached(const Measurement& m, const StageSettings& stage);
+// True when every stress-controlled axis is within tolerance of its target at `time_in_stage`
+// (s) and the sample is at rest.
+bool stress_target_reached(const Measurement& m, const StageSettings& stage, double time_in_stage = 0.0);
 
 // `steps` steps under fixed wall controls, the servo acting before each step, nothing measured
 // or recorded (`start_time`: the time the controls' ramps count from). All but the last open

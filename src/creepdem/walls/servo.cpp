@@ -38,7 +38,8 @@ void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& control
       case WallControl::stress_ratio:
       case WallControl::mean_stress:
         walls.set_inward_speed(
-            axis, servo_inward_speed(walls, axis, target_stress_of(control, walls.stress(2)), servo, time_step));
+            axis, servo_inward_speed(walls, axis, target_stress_of(control, walls.stress(2), time_in_stage),
+                                                servo, time_step));
         break;
       case WallControl::constant_volume: {
         // dLx/Lx = dLy/Ly = -dLz/(2 Lz), each length shrinking by twice its walls' inward speed.

@@ -6,6 +6,8 @@
 // walls) at the speed that keeps the box's volume as the platens move (undrained-like
 // shearing of a dry sample).
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <string_view>
 
 #include "creepdem/walls/walls.hpp"
@@ -20,6 +22,11 @@ struct AxisControl {
   double inward_speed = 0.0;   // m/s each wall, compression positive, for velocity control
   double ramp_time = 0.0;      // s, velocity rises linearly from 0 over this time
   double stress_ratio = 1.0;   // K = sigma_lateral / sigma_axial, for stress_ratio
+  // A stress target that varies in time (stress control): target_stress + stress_rate t +
+  // stress_amplitude sin(2 pi t / stress_period), t the simulated time in the stage.
+  double stress_rate = 0.0;       // Pa/s
+  double stress_amplitude = 0.0;  // Pa
+  double stress_period = 1.0;     // s
 };
 
 // True for the controls that servo the walls to a stress.
@@ -28,13 +35,19 @@ inline bool stress_controlled(const AxisControl& control) {
          control.mode == WallControl::mean_stress;
 }
 
-// The stress a stress-controlled axis aims at (Pa), given the axial stress now.
-inline double target_stress_of(const AxisControl& control, double axial_stress) {
+// The stress a stress-controlled axis aims at (Pa), given the axial stress now and the time
+// in the stage (s).
+inline double target_stress_of(const AxisControl& control, double axial_stress, double time_in_stage) {
   switch (control.mode) {
     case WallControl::stress_ratio: return control.stress_ratio * axial_stress;
     case WallControl::mean_stress: return 1.5 * control.target_stress - 0.5 * axial_stress;
-    default: return control.target_stress;
+    default: break;
   }
+  double target = control.target_stress;
+  if (control.stress_rate != 0.0) target += control.stress_rate * time_in_stage;
+  if (control.stress_amplitude != 0.0)
+    target += control.stress_amplitude * std::sin(2.0 * std::numbers::pi * time_in_stage / control.stress_period);
+  return target;
 }
 
 struct ServoSettings {
