@@ -63,7 +63,7 @@ struct PairSweep {
   Particles& particles;
   ContactState* state;
   Vec3* rolling_moment;  // per pair, where the rolling law keeps one
-  const Laws& laws;  // laws::ContactLaws: the springs and the friction law
+  const Laws& laws;  // laws::ContactLaws: the springs, the friction law and the rolling law
   double time_step;
   PairContributions& out;  // its slots: one pair, one thread
   PairLanes lanes;         // lanes.friction.count starts at 0
