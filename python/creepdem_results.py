@@ -51,6 +51,28 @@ class Run:
         starts = np.array([self.physical_stage_start_time(int(s)) for s in r["stage"]])
         return starts + r["physical_time_in_stage_s"], r["physical_axial_strain_rate_per_s"]
 
+    def relaxation_rates(self, stage, first_window=1e-4, per_decade=5):
+        """(time in the stage, rate of fall of q in Pa/s) over windows evenly spaced in log time:
+        window k spans [t_k, t_k 10^(1/per_decade)], t_0 = first_window (s of physical time from
+        the stage's first row), the rate the fall of the deviator stress across it (linear between
+        timeseries rows) over its length. The relaxation twin of creep_rates.csv, from
+        timeseries.csv: a stage with fixed walls relaxes at a rate that falls with log time."""
+        mask = self.series["stage"] == stage
+        if not mask.any():
+            raise KeyError(f"{self.folder}: no timeseries rows in stage {stage}")
+        t = self.physical_time()[mask]
+        t = t - t[0]
+        q = self.series["q_Pa"][mask]
+        ratio = 10.0 ** (1.0 / per_decade)
+        times, rates = [], []
+        start = first_window
+        while start * ratio <= t[-1]:
+            end = start * ratio
+            times.append(np.sqrt(start * end))
+            rates.append((np.interp(start, t, q) - np.interp(end, t, q)) / (end - start))
+            start = end
+        return np.array(times), np.array(rates)
+
     def rows(self, first_stage, last_stage=None):
         """Boolean mask of timeseries rows in stages first_stage..last_stage (inclusive)."""
         last_stage = first_stage if last_stage is None else last_stage
