@@ -62,6 +62,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
         const Vec3& unit_normal = contact.unit_normal;  // the wall pushes back along -normal
         const double radius = particles.radius[i];
         const double normal_force = laws::normal_force(springs.wall_normal, normal_overlap, radius);
+        const double normal_stiffness = laws::normal_stiffness(springs.wall_normal, normal_overlap, radius);
         Vec3 force_on_sphere = -normal_force * unit_normal;
         if (frictional) {
           // Lever to the contact point on the wall plane; the wall moves only along its normal.
@@ -81,9 +82,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
           if (rolls) {  // the moment on the sphere, the wall's spin 0
             Vec3& moment = rolling_moments[n];
             moment = laws::rolling_moment(wall_rolling, moment, unit_normal, particles.angular_velocity[i],
-                                          normal_force,
-                                          laws::normal_stiffness(springs.wall_normal, normal_overlap, radius),
-                                          radius, time_step);
+                                          normal_force, normal_stiffness, radius, time_step);
             particles.torque[i] += moment;
           }
         }
@@ -93,7 +92,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
           group = i / wall_group;
         }
         sum_force += normal_force;
-        sum_stiffness += laws::normal_stiffness(springs.wall_normal, normal_overlap, radius);
+        sum_stiffness += normal_stiffness;
         ++contacts;
       }
       if (first < last) close_group();

@@ -43,19 +43,22 @@ bool WallNeighbours::walls_moved(const Box& box) const {
   return false;
 }
 
+std::optional<std::size_t> WallNeighbours::slot_of(int wall, std::uint32_t sphere) const {
+  const auto& near = near_[static_cast<std::size_t>(wall)];
+  const auto it = std::lower_bound(near.begin(), near.end(), sphere);
+  if (it == near.end() || *it != sphere) return std::nullopt;
+  return static_cast<std::size_t>(it - near.begin());
+}
+
 const ContactState* WallNeighbours::state_of(int wall, std::uint32_t sphere) const {
-  const auto w = static_cast<std::size_t>(wall);
-  const auto it = std::lower_bound(near_[w].begin(), near_[w].end(), sphere);
-  if (it == near_[w].end() || *it != sphere) return nullptr;
-  return &state_[w][static_cast<std::size_t>(it - near_[w].begin())];
+  const auto slot = slot_of(wall, sphere);
+  return slot ? &state_[static_cast<std::size_t>(wall)][*slot] : nullptr;
 }
 
 Vec3 WallNeighbours::rolling_moment_of(int wall, std::uint32_t sphere) const {
   const auto w = static_cast<std::size_t>(wall);
-  if (rolling_[w].size() != near_[w].size()) return {};
-  const auto it = std::lower_bound(near_[w].begin(), near_[w].end(), sphere);
-  if (it == near_[w].end() || *it != sphere) return {};
-  return rolling_[w][static_cast<std::size_t>(it - near_[w].begin())];
+  const auto slot = rolling_[w].size() == near_[w].size() ? slot_of(wall, sphere) : std::nullopt;
+  return slot ? rolling_[w][*slot] : Vec3{};
 }
 
 void WallNeighbours::keep_rolling_moments(bool keep) {

@@ -7,6 +7,7 @@
 // sphere, most never used) was a scattered write per listed sphere, and 288 bytes a sphere.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "creepdem/geometry/box.hpp"
@@ -54,6 +55,9 @@ class WallNeighbours {
   std::size_t memory_bytes() const;
 
  private:
+  // Where `sphere` lies in the wall's list, if it is listed.
+  std::optional<std::size_t> slot_of(int wall, std::uint32_t sphere) const;
+
   std::array<std::vector<std::uint32_t>, wall_count> near_;
   std::array<std::vector<ContactState>, wall_count> state_;
   // The last build's lists and histories, while the next build carries them over.

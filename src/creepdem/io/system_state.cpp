@@ -1,8 +1,8 @@
 #include "creepdem/io/system_state.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <span>
-#include <string>
 #include <stdexcept>
 
 namespace creepdem {
@@ -44,6 +44,22 @@ Particles read_particles(io::BinaryReader& in) {
   return p;
 }
 
+// Where `key` lies in a sorted list (a row's partners, a wall's spheres), if it is there.
+std::optional<std::size_t> slot_in(std::span<const std::uint32_t> sorted, std::uint32_t key) {
+  const auto found = std::lower_bound(sorted.begin(), sorted.end(), key);
+  if (found == sorted.end() || *found != key) return std::nullopt;
+  return static_cast<std::size_t>(found - sorted.begin());
+}
+
+// Where pair (i, j) lies in the neighbour list, if it is listed.
+std::optional<std::size_t> pair_slot(const NeighbourList& list, std::uint32_t i, std::uint32_t j) {
+  const auto& row_start = list.row_start();
+  if (i + 1 >= row_start.size()) return std::nullopt;
+  const std::size_t begin = row_start[i];
+  const auto slot = slot_in(std::span(list.partner()).subspan(begin, row_start[i + 1] - begin), j);
+  return slot ? std::optional<std::size_t>(begin + *slot) : std::nullopt;
+}
+
 // Pair histories by their spheres (first, partner): the list they lay in is not saved.
 void write_pair_histories(io::BinaryWriter& out, const NeighbourList& list) {
   std::vector<std::uint32_t> first, partner;
@@ -65,19 +81,13 @@ void read_pair_histories(io::BinaryReader& in, NeighbourList& list) {
   const auto state = in.vector<ContactState>("pair histories");
   if (first.size() != partner.size() || first.size() != state.size())
     throw std::runtime_error(fmt::format("checkpoint '{}': pair histories of unequal lengths", in.source()));
-  const auto& row_start = list.row_start();
-  const auto& partners = list.partner();
   for (std::size_t n = 0; n < first.size(); ++n) {
-    const std::uint32_t i = first[n];
     // A contact with a history touched at its last step, so it is within the list's reach.
-    const bool in_range = i + 1 < row_start.size();
-    const auto begin = partners.begin() + (in_range ? row_start[i] : 0);
-    const auto end = partners.begin() + (in_range ? row_start[i + 1] : 0);
-    const auto found = std::lower_bound(begin, end, partner[n]);
-    if (found == end || *found != partner[n])
-      throw std::runtime_error(fmt::format(
-          "checkpoint '{}': spheres {} and {} have a contact history but are not neighbours", in.source(), i, partner[n]));
-    list.state()[static_cast<std::size_t>(found - partners.begin())] = state[n];
+    const auto k = pair_slot(list, first[n], partner[n]);
+    if (!k)
+      throw std::runtime_error(fmt::format("checkpoint '{}': spheres {} and {} have a contact history but are not "
+                                           "neighbours", in.source(), first[n], partner[n]));
+    list.state()[*k] = state[n];
   }
 }
 
@@ -101,13 +111,12 @@ void read_wall_histories(io::BinaryReader& in, WallNeighbours& near_walls) {
     const auto state = in.vector<ContactState>("wall histories");
     if (sphere.size() != state.size())
       throw std::runtime_error(fmt::format("checkpoint '{}': wall histories of unequal lengths", in.source()));
-    const auto& near = near_walls.spheres_near(wall);
     for (std::size_t n = 0; n < sphere.size(); ++n) {
-      const auto found = std::lower_bound(near.begin(), near.end(), sphere[n]);
-      if (found == near.end() || *found != sphere[n])
+      const auto slot = slot_in(near_walls.spheres_near(wall), sphere[n]);
+      if (!slot)
         throw std::runtime_error(fmt::format("checkpoint '{}': sphere {} has a history with wall {} but is not near it",
                                              in.source(), sphere[n], wall));
-      near_walls.states_near(wall)[static_cast<std::size_t>(found - near.begin())] = state[n];
+      near_walls.states_near(wall)[*slot] = state[n];
     }
   }
 }
@@ -140,14 +149,6 @@ void write_rolling_moments(io::BinaryWriter& out, const System& system) {
   }
 }
 
-// Where a key (a sphere in a sorted list, or a partner in a row) lies, or throws naming `what`.
-std::size_t place_of(std::span<const std::uint32_t> sorted, std::size_t offset, std::uint32_t key,
-                     const std::string& what) {
-  const auto found = std::lower_bound(sorted.begin(), sorted.end(), key);
-  if (found == sorted.end() || *found != key) throw std::runtime_error(what);
-  return offset + static_cast<std::size_t>(found - sorted.begin());
-}
-
 void read_rolling_moments(io::BinaryReader& in, System& system) {
   const auto first = in.vector<std::uint32_t>("rolling moments' first spheres");
   const auto partner = in.vector<std::uint32_t>("rolling moments' partners");
@@ -159,15 +160,12 @@ void read_rolling_moments(io::BinaryReader& in, System& system) {
     throw std::runtime_error(fmt::format("checkpoint '{}' holds rolling moments, but the scenario has no rolling law "
                                          "(contact.rolling_law): resume with the scenario the run began with",
                                          in.source()));
-  const auto& row_start = list.row_start();
   for (std::size_t n = 0; n < first.size(); ++n) {
-    const std::uint32_t i = first[n];
-    const std::size_t begin = i + 1 < row_start.size() ? row_start[i] : 0;
-    const std::size_t end = i + 1 < row_start.size() ? row_start[i + 1] : 0;
-    const std::size_t k = place_of(std::span(list.partner()).subspan(begin, end - begin), begin, partner[n],
-                                   fmt::format("checkpoint '{}': spheres {} and {} have a rolling moment but are "
-                                               "not neighbours", in.source(), i, partner[n]));
-    list.rolling_moment()[k] = moment[n];
+    const auto k = pair_slot(list, first[n], partner[n]);
+    if (!k)
+      throw std::runtime_error(fmt::format("checkpoint '{}': spheres {} and {} have a rolling moment but are not "
+                                           "neighbours", in.source(), first[n], partner[n]));
+    list.rolling_moment()[*k] = moment[n];
   }
   for (int wall = 0; wall < wall_count; ++wall) {
     const auto sphere = in.vector<std::uint32_t>("wall rolling moments' spheres");
@@ -179,10 +177,13 @@ void read_rolling_moments(io::BinaryReader& in, System& system) {
     if (!sphere.empty() && moments.size() != near.size())
       throw std::runtime_error(fmt::format("checkpoint '{}' holds rolling moments at walls, but the scenario has no "
                                            "rolling law (contact.rolling_law)", in.source()));
-    for (std::size_t n = 0; n < sphere.size(); ++n)
-      moments[place_of(near, 0, sphere[n],
-                       fmt::format("checkpoint '{}': sphere {} has a rolling moment with wall {} but is not near it",
-                                   in.source(), sphere[n], wall))] = on_sphere[n];
+    for (std::size_t n = 0; n < sphere.size(); ++n) {
+      const auto slot = slot_in(near, sphere[n]);
+      if (!slot)
+        throw std::runtime_error(fmt::format("checkpoint '{}': sphere {} has a rolling moment with wall {} but is not "
+                                             "near it", in.source(), sphere[n], wall));
+      moments[*slot] = on_sphere[n];
+    }
   }
 }
 
