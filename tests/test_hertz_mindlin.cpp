@@ -58,7 +58,7 @@ TEST(HertzMindlin, ForceIsHertzsOfTheOverlapAndTangentialStiffnessMindlins) {
   s.particles.velocity[1] = {0, du / 1e-6, 0};
   for (int step = 1; step <= 20; ++step) {
     s.particles.position[1].y += du;
-    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1e-6, s.pair_scratch);
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, 1e-6, s.pair_scratch);
   }
   // The force's parts along the current normal and across it (the path tilts the normal by 1e-6).
   const auto [normal_force, shear] = testing::force_parts(s, 0, 1);
@@ -150,7 +150,7 @@ TEST(HertzMindlin, ShearingFollowsTheStartOfTheCattaneoMindlinCurveThenSlides) {
   bool slid = false;
   for (int step = 1; step <= steps; ++step) {
     s.particles.position[1].y += du;
-    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1e-6, s.pair_scratch);
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, 1e-6, s.pair_scratch);
     // Normal and shear parts of the force about the current normal (the sphere's path tilts it).
     const auto [normal_now, shear] = testing::force_parts(s, 0, 1);
     const double x = step * du / slip_displacement;

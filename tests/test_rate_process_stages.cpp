@@ -73,7 +73,7 @@ TEST(RateProcessScenario, AStageEndedByAnErrorLeavesTheContactsUnaccelerated) {
   StrainReference reference = StrainReference::of(s.walls.box);
   io::Progress quiet("never");
   EXPECT_THROW(run_stage(s, stage, ServoSettings{}, reference, Recorder{}, quiet), PhysicsError);
-  EXPECT_EQ(s.model.rate_time_scale, 1.0);
+  EXPECT_EQ(s.rate_time_scale, 1.0);
 }
 
 // A small paper-mode sample compressed and sheared briefly (its contacts have slid), then one

@@ -80,7 +80,7 @@ struct PressedSphere {
   double spin(double torque, long steps, double* angle_out = nullptr) {
     double angle = 0.0, largest = 0.0;
     for (long step = 0; step < steps; ++step) {
-      compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, time_step, s.pair_scratch);
+      compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, time_step, s.pair_scratch);
       s.particles.angular_velocity[0].x += time_step * (s.particles.torque[0].x + torque) / inertia;
       angle += s.particles.angular_velocity[0].x * time_step;
       largest = std::max(largest, angle);
@@ -139,7 +139,7 @@ TEST(RollingResistance, SpinningPairStopsAfterTheRotationItsEnergyPaysFor) {
   double relative_angle = 0.0;
   long steps = 0;
   while (s.particles.angular_velocity[0].x - s.particles.angular_velocity[1].x > 0.0 && steps < 10000000) {
-    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, dt, s.pair_scratch);
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, dt, s.pair_scratch);
     for (std::size_t i = 0; i < 2; ++i)
       s.particles.angular_velocity[i] += s.particles.torque[i] * (dt * s.particles.inverse_inertia[i]);
     relative_angle += (s.particles.angular_velocity[0].x - s.particles.angular_velocity[1].x) * dt;

@@ -24,7 +24,7 @@ TEST(Tangential, StickThenSlipAtCoulombLimit) {
   bool slid = false;
   for (int step = 1; step <= 3000; ++step) {
     s.particles.position[1].y += speed * dt;
-    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, dt, s.pair_scratch);
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, dt, s.pair_scratch);
     const auto [normal_force, shear] = testing::force_parts(s, 0, 1);
     const Vec3 branch = s.particles.position[1] - s.particles.position[0];
     const double limit = mu * normal_force;

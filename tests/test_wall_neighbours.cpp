@@ -69,7 +69,7 @@ TEST(WallNeighbours, AWallMovingAloneTriggersARebuild) {
 TEST(WallNeighbours, HistoriesFollowTheirSpheresThroughRebuilds) {
   System s;
   s.damping = 0.0;
-  s.model.wall_friction.friction_coefficient = 0.5;
+  s.model.wall_friction_coefficient = 0.5;
   const double side = 0.01, r = 1e-3, overlap = 1e-5, speed = 1e-3, dt = 1e-6;
   s.walls.box = {{0, 0, 0}, {side, side, side}};
   s.neighbours.set_skin(1e-4);
@@ -78,7 +78,7 @@ TEST(WallNeighbours, HistoriesFollowTheirSpheresThroughRebuilds) {
   const int wall = wall_index(0, 1);
   const double increment = s.model.spring_values.real("contact.tangential_stiffness") * speed * dt;  // N of shear a step
   const double normal_force = s.model.spring_values.real("contact.normal_stiffness") * overlap;  // walls' kn: unset, kn
-  ASSERT_LT(300 * increment, 0.1 * s.model.wall_friction.friction_coefficient * normal_force);
+  ASSERT_LT(300 * increment, 0.1 * s.model.wall_friction_coefficient * normal_force);
   s.particles.velocity[1] = {0, speed, 0};
   for (int step = 1; step <= 300; ++step) {
     if (step == 151) {
@@ -89,7 +89,7 @@ TEST(WallNeighbours, HistoriesFollowTheirSpheresThroughRebuilds) {
     for (std::size_t i = 0; i < 2; ++i) s.particles.position[i].y += s.particles.velocity[i].y * dt;
     s.build_lists();
     ASSERT_EQ(s.near_walls.states_near(wall).size(), s.near_walls.spheres_near(wall).size());
-    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, dt, s.pair_scratch);
+    compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, dt, s.pair_scratch);
     // Round-off: n additions of one increment, each rounding by at most half an ulp.
     const double tolerance = 1e-12 * step * increment;
     EXPECT_NEAR(std::abs(s.particles.force[1].y), step * increment, tolerance) << "step " << step;

@@ -40,9 +40,10 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
 }
 
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch, const StepClosing* closing, bool forces_cleared) {
-  all_pair_forces(particles, neighbours, model, time_step, forces_cleared, scratch);  // ends in a barrier
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double rate_time_scale,
+                            double time_step, PairContributions& scratch, const StepClosing* closing,
+                            bool forces_cleared) {
+  all_pair_forces(particles, neighbours, model, rate_time_scale, time_step, forces_cleared, scratch);  // ends in a barrier
   // Then each thread finishes its spheres, with no barrier between: the cross pairs' shares,
   // then every sphere's walls (a sphere takes its walls after its pairs), then the closing.
   const auto blocks = static_cast<std::int64_t>(scratch.finish_start.size()) - 1;
@@ -54,7 +55,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
     add_cross_shares(particles, neighbours, scratch, first, last);
     if (walls.enabled)
-      sphere_wall_forces(particles, walls, near_walls, model, time_step, first, last, scratch);
+      sphere_wall_forces(particles, walls, near_walls, model, rate_time_scale, time_step, first, last, scratch);
     if (closing != nullptr)
       for (std::uint32_t begin = first; begin < last; begin += closing_chunk) {
         const std::uint32_t end = std::min(begin + closing_chunk, last);
@@ -93,15 +94,16 @@ void keep_histories_for(const laws::ContactModel& model, NeighbourList& neighbou
 }
 
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch) {
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double rate_time_scale,
+                            double time_step, PairContributions& scratch) {
   keep_histories_for(model, neighbours, near_walls);
   const int team = thread_team_size(static_cast<std::int64_t>(particles.size()));
   begin_contact_forces(particles, neighbours, walls, team, scratch);
   // Called between steps, after whatever the caller changed: the copies afresh, rows shared anew or not.
   copy_ghosts(particles, scratch, 0, static_cast<std::uint32_t>(particles.size()));
 #pragma omp parallel num_threads(team) if (team > 1)
-  contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, scratch, nullptr, false);
+  contact_forces_in_team(particles, neighbours, walls, near_walls, model, rate_time_scale, time_step, scratch, nullptr,
+                         false);
   finish_wall_loads(walls, scratch);
 }
 

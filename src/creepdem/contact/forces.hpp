@@ -19,11 +19,12 @@ void keep_histories_for(const laws::ContactModel& model, NeighbourList& neighbou
 
 // Refills particles.force, particles.torque and walls.loads for the current positions (sphere-
 // wall contacts only for the spheres `near_walls` lists);
-// tangential increments use the current (mid-step) velocities over `time_step`. Runs on the
+// tangential increments use the current (mid-step) velocities over `time_step`; the rate-process
+// laws accelerated `rate_time_scale` times (laws/registry.hpp). Runs on the
 // OpenMP threads available; results do not depend on their number.
 void compute_contact_forces(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch);
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double rate_time_scale,
+                            double time_step, PairContributions& scratch);
 
 // compute_contact_forces in two parts, for a step that runs in one parallel region. First, on
 // one thread: the rows shared in `blocks` (when the list has changed) and the loads cleared.
@@ -40,8 +41,9 @@ void copy_ghosts(const Particles& particles, PairContributions& out, std::uint32
 // sphere's force and torque at zero (it opened this step). No barrier at the end: the team must
 // meet (the region's end) before anyone reads the forces.
 void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Walls& walls,
-                            WallNeighbours& near_walls, const laws::ContactModel& model, double time_step,
-                            PairContributions& scratch, const StepClosing* closing, bool forces_cleared);
+                            WallNeighbours& near_walls, const laws::ContactModel& model, double rate_time_scale,
+                            double time_step, PairContributions& scratch, const StepClosing* closing,
+                            bool forces_cleared);
 
 // Each block's phase times between two copies of PairContributions::phase_seconds, the earlier
 // first; empty where the number of blocks changed between them.

@@ -372,8 +372,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
 }  // namespace
 
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                     double time_step, bool forces_cleared, PairContributions& scratch) {
-  laws::with_contact_laws(model, [&](const auto& laws) {
+                     double rate_time_scale, double time_step, bool forces_cleared, PairContributions& scratch) {
+  laws::with_contact_laws(model, rate_time_scale, [&](const auto& laws) {
     pair_forces(particles, neighbours, laws, time_step, forces_cleared, scratch);
   });
 }

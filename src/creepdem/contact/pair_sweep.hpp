@@ -15,7 +15,7 @@ namespace creepdem {
 // (an `omp for` over the blocks, ending in its barrier). `forces_cleared`: the last step's
 // closing left every sphere's force and torque at zero.
 void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws::ContactModel& model,
-                     double time_step, bool forces_cleared, PairContributions& scratch);
+                     double rate_time_scale, double time_step, bool forces_cleared, PairContributions& scratch);
 
 // The cross pairs' shares of the spheres in [first, last) whose rows end in cross pairs, added
 // after their other pairs in ascending index: the end of the one-thread sum.

@@ -19,12 +19,11 @@ inline Vec3 elastic_trial(ContactState& state, double tangential_stiffness, cons
 }
 
 // A wall is a flat: a sphere's contact with it has R* = r.
-template <typename Normal, typename Tangential, typename Rolling>
-void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, const laws::Coulomb& wall_friction,
-                           const Rolling& wall_rolling, Particles& particles, const Walls& walls,
+template <typename Normal, typename Tangential, typename Friction, typename Rolling>
+void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, const Friction& wall_friction,
+                           bool frictional, const Rolling& wall_rolling, Particles& particles, const Walls& walls,
                            WallNeighbours& near_walls, double time_step, std::uint32_t first, std::uint32_t last,
                            PairContributions& groups) {
-  const bool frictional = wall_friction.friction_coefficient > 0.0;
   bool rolls = false;  // a rolling law with a limit at walls
   if constexpr (Rolling::active) rolls = wall_rolling.coefficient > 0.0;
   const Box box = walls.box;
@@ -103,12 +102,15 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
 }  // namespace
 
 void sphere_wall_forces(Particles& particles, const Walls& walls, WallNeighbours& near_walls,
-                        const laws::ContactModel& model, double time_step, std::uint32_t first, std::uint32_t last,
-                        PairContributions& groups) {
+                        const laws::ContactModel& model, double rate_time_scale, double time_step,
+                        std::uint32_t first, std::uint32_t last, PairContributions& groups) {
+  const bool frictional = laws::frictional_walls(model);
   laws::with_springs(model, [&](const auto& springs) {
-    laws::with_rolling(model, [&](const auto& rolling) {
-      sphere_wall_forces_of(springs, model.wall_friction, rolling.walls, particles, walls, near_walls, time_step,
-                            first, last, groups);
+    laws::with_wall_friction_law(model, rate_time_scale, [&](const auto& friction) {
+      laws::with_rolling(model, [&](const auto& rolling) {
+        sphere_wall_forces_of(springs, friction, frictional, rolling.walls, particles, walls, near_walls, time_step,
+                              first, last, groups);
+      });
     });
   });
 }

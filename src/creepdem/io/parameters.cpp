@@ -116,8 +116,12 @@ std::vector<KeySpec> make_registry() {
                "shear modulus G of the walls (steel: 79 GPa) [read by: hertz, mindlin]", "contact.shear_modulus"),
       real_key("contact.wall_poisson_ratio", "-", std::nullopt, {0.0, 0.5, false},
                "Poisson ratio nu of the walls [read by: hertz, mindlin]", "contact.poisson_ratio"),
+      law_choice_key<laws::FrictionLaws>("contact.wall_friction_law",
+                                         "friction law of sphere-wall contacts: \"coulomb\" of "
+                                         "contact.wall_friction_coefficient, any other with the grains' keys"),
       real_key("contact.wall_friction_coefficient", "-", 0.0, {0.0, 10.0, false},
-               "Coulomb mu of sphere-wall contacts (0: frictionless walls)"),
+               "Coulomb mu of sphere-wall contacts where contact.wall_friction_law = \"coulomb\" (0: frictionless "
+               "walls)"),
 
       // Time integration.
       real_key("integration.time_step", "s", std::nullopt, positive, "time step",

@@ -83,6 +83,14 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "at the pace of the dynamics)",
                                       source, k + 1, stage.text("stage.name"), accelerable_friction_laws(),
                                       g.text("contact.friction_law")));
+    const std::string& walls = g.text("contact.wall_friction_law");
+    const bool accelerated = stage.real("stage.rate_time_scale") != 1.0 || stage.boolean("stage.auto_acceleration");
+    if (accelerated && walls != laws::Coulomb::name && !accelerable_friction_law(walls))
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): an accelerated stage (stage.rate_time_scale, "
+                                      "stage.auto_acceleration) needs contact.wall_friction_law = \"{}\" or {} (the "
+                                      "walls' \"{}\" would slide at another pace than the grains)",
+                                      source, k + 1, stage.text("stage.name"), laws::Coulomb::name,
+                                      accelerable_friction_laws(), walls));
     if (stage.real("stage.rate_time_scale") > stage.real("stage.max_rate_time_scale"))
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.rate_time_scale' = {} is not allowed: expected "
                                       "<= stage.max_rate_time_scale = {}",

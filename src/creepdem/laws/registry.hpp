@@ -11,8 +11,11 @@
 // FrictionLaws, and its tests. A new normal or tangential law: a header with its type and
 // kernels (as laws/hertz_mindlin.hpp), one entry in its list, and its tests; a rolling law
 // likewise (laws/rolling.hpp).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "creepdem/laws/coulomb.hpp"
@@ -57,12 +60,10 @@ struct ContactModel {
   int friction = friction_law_index<Coulomb>;            // the law's place in FrictionLaws
   LawValues friction_values = FrictionLaws::defaults();  // every friction law's keys, stages' changes applied
 
-  // Creep acceleration (stage.rate_time_scale): every contact's slip rate at given forces is
-  // this many times eq. (1)'s, so a quasi-static sample follows the same path this many times
-  // sooner. 1 outside such stages.
-  double rate_time_scale = 1.0;
-
-  Coulomb wall_friction{0.0};  // walls are frictionless unless set
+  // The walls' friction law (contact.wall_friction_law): Coulomb of its own coefficient, or a
+  // law of the list with the grains' keys.
+  int wall_friction = friction_law_index<Coulomb>;
+  double wall_friction_coefficient = 0.0;  // mu of Coulomb walls (0: frictionless)
 
   int rolling = RollingLaws::index_of<NoRolling>();     // the law's place in RollingLaws
   LawValues rolling_values = RollingLaws::defaults();  // the rolling laws' keys
@@ -136,19 +137,40 @@ inline double largest_stiffness(const ContactModel& model, double largest_radius
   return k;
 }
 
-// Calls use(law) with the model's friction law built for this step.
+// The laws are built for each step from the model and the running stage's creep acceleration
+// (stage.rate_time_scale): every rate-process contact's slip rate at given forces is
+// `rate_time_scale` times eq. (1)'s, so a quasi-static sample follows the same path that many
+// times sooner (1 outside accelerated stages). The model itself is never accelerated.
+
+// Calls use(law) with the model's friction law of sphere pairs.
 template <typename Use>
-void with_friction_law(const ContactModel& model, Use&& use) {
+void with_friction_law(const ContactModel& model, double rate_time_scale, Use&& use) {
   FrictionLaws::visit(model.friction, [&]<typename Law>(std::type_identity<Law>) {
-    use(Law::from(model.friction_values, model.rate_time_scale));
+    use(Law::from(model.friction_values, rate_time_scale));
   });
 }
 
-// Calls use(laws) with the model's ContactLaws built for this step.
+// Calls use(law) with the model's friction law of sphere-wall contacts.
 template <typename Use>
-void with_contact_laws(const ContactModel& model, Use&& use) {
+void with_wall_friction_law(const ContactModel& model, double rate_time_scale, Use&& use) {
+  FrictionLaws::visit(model.wall_friction, [&]<typename Law>(std::type_identity<Law>) {
+    if constexpr (std::is_same_v<Law, Coulomb>)
+      use(Coulomb{model.wall_friction_coefficient});
+    else
+      use(Law::from(model.friction_values, rate_time_scale));
+  });
+}
+
+// True where sphere-wall contacts carry a shear force.
+inline bool frictional_walls(const ContactModel& model) {
+  return model.wall_friction != friction_law_index<Coulomb> || model.wall_friction_coefficient > 0.0;
+}
+
+// Calls use(laws) with the model's ContactLaws of sphere pairs.
+template <typename Use>
+void with_contact_laws(const ContactModel& model, double rate_time_scale, Use&& use) {
   with_springs(model, [&]<typename Normal, typename Tangential>(const SpringLaws<Normal, Tangential>& springs) {
-    with_friction_law(model, [&]<typename Friction>(const Friction& friction) {
+    with_friction_law(model, rate_time_scale, [&]<typename Friction>(const Friction& friction) {
       with_rolling(model, [&]<typename Rolling>(const RollingResistance<Rolling>& rolling) {
         use(ContactLaws<Normal, Tangential, Friction, Rolling>{springs, friction, rolling.pairs});
       });
@@ -193,6 +215,15 @@ inline std::string rolling_log_line(const ContactModel& model) {
 inline std::string friction_log_line(const ContactModel& model) {
   return friction_law_property(
       model, [&]<typename Law>(std::type_identity<Law>) { return Law::log_line(model.friction_values); });
+}
+
+inline std::string wall_friction_log_line(const ContactModel& model) {
+  if (!frictional_walls(model)) return "walls: frictionless\n";
+  if (model.wall_friction == friction_law_index<Coulomb>)
+    return fmt::format("walls: Coulomb friction, mu = {}\n", model.wall_friction_coefficient);
+  const auto name = FrictionLaws::property(model.wall_friction,
+                                           []<typename Law>(std::type_identity<Law>) { return Law::name; });
+  return fmt::format("walls: friction law \"{}\" with the grains' keys\n", name);
 }
 
 }  // namespace creepdem::laws

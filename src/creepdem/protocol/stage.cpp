@@ -127,17 +127,17 @@ double inertial_length(const Particles& particles) {
 }
 
 // A stage's creep acceleration on the contacts while it runs, and none once it ends, however it
-// ends (finished, stopped at a checkpoint, or by an error): later stages and outputs see eq. (1).
+// ends (finished, stopped at a checkpoint, or by an error): later stages see eq. (1).
 class StageAcceleration {
  public:
-  explicit StageAcceleration(laws::ContactModel& model) : model_(model) {}
+  explicit StageAcceleration(System& system) : system_(system) {}
   StageAcceleration(const StageAcceleration&) = delete;
   StageAcceleration& operator=(const StageAcceleration&) = delete;
-  ~StageAcceleration() { model_.rate_time_scale = 1.0; }
-  void set(double scale) { model_.rate_time_scale = scale; }
+  ~StageAcceleration() { system_.rate_time_scale = 1.0; }
+  void set(double scale) { system_.rate_time_scale = scale; }
 
  private:
-  laws::ContactModel& model_;
+  System& system_;
 };
 
 // Every contact counts as not yet slid (stage.reset_friction_state).
@@ -189,7 +189,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   }
   // A negative strain limit is one of extension, reached from above.
   stage.stop_axial_strain_below = stage.stop_axial_strain && *stage.stop_axial_strain < 0.0;
-  StageAcceleration contacts_accelerated(system.model);  // for this stage alone, resumed or not
+  StageAcceleration contacts_accelerated(system);  // for this stage alone, resumed or not
   contacts_accelerated.set(acceleration.scale());
   const auto physical_now = [&] {
     return automatic ? physical_time : stage.rate_time_scale * (system.time - start_time);

@@ -27,7 +27,8 @@ laws::ContactModel contact_model_from(const io::ParameterSet& g) {
   for (const auto& [key, value] : model.friction_values.entries()) model.friction_values.set(key, g.real(key));
   model.wall = {g.optional_real("contact.wall_normal_stiffness"), g.optional_real("contact.wall_shear_modulus"),
                 g.optional_real("contact.wall_poisson_ratio")};
-  model.wall_friction = {g.real("contact.wall_friction_coefficient")};
+  model.wall_friction = *laws::FrictionLaws::find(g.text("contact.wall_friction_law"));
+  model.wall_friction_coefficient = g.real("contact.wall_friction_coefficient");
   model.rolling = *laws::RollingLaws::find(g.text("contact.rolling_law"));
   for (const auto& [key, value] : model.rolling_values.entries()) model.rolling_values.set(key, g.real(key));
   return model;
@@ -173,7 +174,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
              box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
   log << laws::spring_log_line(system.model) << laws::friction_log_line(system.model)
-      << laws::rolling_log_line(system.model);
+      << laws::wall_friction_log_line(system.model) << laws::rolling_log_line(system.model);
   const double critical = critical_time_step(system.particles, system.max_stiffness());
   fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
              system.time_step, critical, system.neighbours.skin(), system.damping);

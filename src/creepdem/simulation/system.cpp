@@ -21,7 +21,7 @@ SphereBlocks force_blocks(const PairContributions& partition) {
 void System::prepare() {
   build_lists();
   // The initial forces are evaluated with zero tangential increment (the past is unknown).
-  compute_contact_forces(particles, neighbours, walls, near_walls, model, 0.0, pair_scratch);
+  compute_contact_forces(particles, neighbours, walls, near_walls, model, rate_time_scale, 0.0, pair_scratch);
 }
 
 void System::update_neighbours() {
@@ -90,8 +90,8 @@ void System::advance(bool open_next) {
     // The rule of the list as it stands now, rebuilt or not, for the next step's drift.
     const ListReference next_reference = neighbours.reference();
     const StepClosing closing{time_step, damping, open_next ? &next_reference : nullptr, &next_moved_too_far};
-    contact_forces_in_team(particles, neighbours, walls, near_walls, model, time_step, pair_scratch, &closing,
-                           opened);
+    contact_forces_in_team(particles, neighbours, walls, near_walls, model, rate_time_scale, time_step, pair_scratch,
+                           &closing, opened);
   }
   finish_wall_loads(walls, pair_scratch);
   next_step_opened_ = open_next;

@@ -12,7 +12,10 @@ namespace creepdem {
 struct System {
   Particles particles;
   Walls walls;
-  laws::ContactModel model;
+  laws::ContactModel model;  // the contact laws and their parameters: the material, never accelerated
+  // The running stage's creep acceleration of the rate-process contacts (stage.rate_time_scale,
+  // laws/registry.hpp); 1 outside accelerated stages.
+  double rate_time_scale = 1.0;
   NeighbourList neighbours;
   WallNeighbours near_walls;  // per wall, the spheres within a skin of it, and their histories
   PairContributions pair_scratch;  // per-pair force workspace, reused every step
