@@ -8,6 +8,7 @@ add_executable(creepdem_tests
   test_rate_and_state.cpp
   test_hertz_mindlin.cpp
   test_rolling.cpp
+  test_twisting.cpp
   test_wall_friction.cpp
   test_stress_paths.cpp
   test_tangential.cpp

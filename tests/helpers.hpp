@@ -2,8 +2,11 @@
 // Small systems for tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
+#include "creepdem/contact/forces.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/protocol/random.hpp"
 #include "creepdem/protocol/sample_generation.hpp"
@@ -39,6 +42,40 @@ inline System small_sample(double friction) {
   grow_to_full_size(s, g, radii);
   return s;
 }
+
+// A sphere of radius `radius` pressed `overlap` into the bottom wall of a large box, under
+// `rolling_law` with `wall_key` (the walls' mu_r or mu_t) set to `coefficient`, held in place
+// and spun by a torque about one axis: tests integrate its spin alone (no damping), the
+// engine gives the wall's moment.
+struct SphereOnFloor {
+  System s = free_system();
+  double inertia;
+
+  SphereOnFloor(int rolling_law, std::string_view wall_key, double coefficient, double radius, double overlap) {
+    s.walls.enabled = true;
+    s.walls.box = {{-0.01, -0.01, 0.0}, {0.01, 0.01, 0.02}};
+    s.model.rolling = rolling_law;
+    s.model.rolling_values.set(wall_key, coefficient);
+    s.particles.add_sphere({0, 0, radius - overlap}, radius, density);
+    inertia = 1.0 / s.particles.inverse_inertia[0];
+    s.prepare();
+  }
+
+  // Spins the sphere about `axis` under `torque` for `steps` of `time_step`; returns the
+  // largest angle it turned (rad).
+  double spin(int axis, double torque, long steps, double time_step) {
+    double angle = 0.0, largest = 0.0;
+    for (long step = 0; step < steps; ++step) {
+      compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, time_step, s.pair_scratch);
+      s.particles.angular_velocity[0][axis] += time_step * (s.particles.torque[0][axis] + torque) / inertia;
+      angle += s.particles.angular_velocity[0][axis] * time_step;
+      largest = std::max(largest, angle);
+    }
+    return largest;
+  }
+  // The wall's moment on the sphere.
+  Vec3 moment() const { return s.near_walls.rolling_moment_of(wall_index(2, 0), 0); }
+};
 
 inline double sphere_mass(double radius) { return density * 4.0 / 3.0 * M_PI * radius * radius * radius; }
 

@@ -89,14 +89,18 @@ Loads one_by_one(const RandomContact& k, const Springs& springs, const FrictionL
   out.force = contact_force(pair.unit_normal, out.normal_force, out.state.shear_force);
   out.moment = cross(pair.unit_normal, out.state.shear_force);
   if constexpr (Rolling::active)
-    out.rolling_moment = laws::rolling_moment(rolling, k.rolling_moment, pair.unit_normal, k.first_spin - k.second_spin,
-                                              out.normal_force,
-                                              laws::normal_stiffness(springs.normal, pair.overlap, reduced_radius),
-                                              reduced_radius, time_step);
+    out.rolling_moment = laws::rolling_moment(
+        rolling, k.rolling_moment, pair.unit_normal, k.first_spin - k.second_spin,
+        {out.normal_force, laws::normal_stiffness(springs.normal, pair.overlap, reduced_radius), stiffness,
+         pair.overlap, reduced_radius, time_step});
   return out;
 }
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// mu_r of a rolling law (with or without twisting).
+double rolling_coefficient(const laws::ElasticPlasticRolling& law) { return law.coefficient; }
+double rolling_coefficient(const laws::ElasticPlasticTwisting& law) { return law.rolling.coefficient; }
 
 template <typename Springs, typename FrictionLaw, typename Rolling>
 void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, const Rolling& rolling,
@@ -155,7 +159,7 @@ void expect_lanes_match_kernels(const Springs& springs, const FrictionLaw& law, 
       EXPECT_TRUE(same_bits(lanes.rolling.x[c], one.rolling_moment.x));
       EXPECT_TRUE(same_bits(lanes.rolling.y[c], one.rolling_moment.y));
       EXPECT_TRUE(same_bits(lanes.rolling.z[c], one.rolling_moment.z));
-      const double limit = rolling.coefficient * reduced_radius_of(contact.first_radius, contact.second_radius) *
+      const double limit = rolling_coefficient(rolling) * reduced_radius_of(contact.first_radius, contact.second_radius) *
                            one.normal_force;
       rolling_capped += norm(one.rolling_moment) >= limit * (1.0 - 1e-12) ? 1 : 0;
     }
@@ -228,6 +232,13 @@ TEST(ContactKernels, LanesGiveTheOneContactBitsWithRollingResistance) {
   const laws::ElasticPlasticRolling rolling{0.1, 2.25};
   expect_lanes_match_kernels_for_all_springs(model, laws::Coulomb{0.5}, rolling);
   expect_lanes_match_kernels_for_all_springs(model, laws::EyringSlider::from(model.friction_values, 1.0), rolling);
+}
+
+TEST(ContactKernels, LanesGiveTheOneContactBitsWithTwistingResistance) {
+  const laws::ContactModel model = table1_model();
+  const laws::ElasticPlasticTwisting twisting{{0.1, 2.25}, 0.5};
+  expect_lanes_match_kernels_for_all_springs(model, laws::Coulomb{0.5}, twisting);
+  expect_lanes_match_kernels_for_all_springs(model, laws::EyringSlider::from(model.friction_values, 1.0), twisting);
 }
 
 }  // namespace

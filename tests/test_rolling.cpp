@@ -25,6 +25,11 @@ constexpr double time_step = 1e-7;    // s, 0.04 sqrt(m/kn): the rotations resol
 
 laws::ElasticPlasticRolling law() { return {coefficient, 2.25}; }
 
+// A contact of the kernel tests: Table 1's springs, overlap Fn / kn.
+laws::RollingInput input(double normal_force, double reduced_radius) {
+  return {normal_force, kn, kn, normal_force / kn, reduced_radius, time_step};
+}
+
 // kr = 2.25 (mu_r R*)^2 kn and the limit mu_r R* Fn, by hand.
 double rolling_stiffness(double reduced_radius) {
   return 2.25 * coefficient * coefficient * reduced_radius * reduced_radius * kn;
@@ -37,7 +42,7 @@ TEST(RollingResistance, MomentSticksAtTheRollingStiffnessThenHoldsTheLimit) {
   const Vec3 n{0, 0, 1}, spin{50.0, 0, 0};  // the first sphere turning about x, the second at rest
   Vec3 moment{};
   for (int step = 1; step <= 4000; ++step) {
-    moment = laws::rolling_moment(law(), moment, n, spin, normal_force, kn, reduced_radius, time_step);
+    moment = laws::rolling_moment(law(), moment, n, spin, input(normal_force, reduced_radius));
     const double elastic = kr * 50.0 * time_step * step;  // |M| while it sticks
     // Round-off only: the same sum of equal increments, capped by one division.
     EXPECT_NEAR(-moment.x, std::min(elastic, limit), 1e-12 * limit);
@@ -49,45 +54,22 @@ TEST(RollingResistance, MomentSticksAtTheRollingStiffnessThenHoldsTheLimit) {
 
 TEST(RollingResistance, TwistAboutTheNormalIsFreeAndTheHistoryTurnsWithTheTangentPlane) {
   const Vec3 n{0, 0, 1};
-  EXPECT_EQ(laws::rolling_moment(law(), {}, n, {0, 0, 5.0}, 1.0, kn, 0.5e-3, time_step), Vec3{});
+  EXPECT_EQ(laws::rolling_moment(law(), {}, n, {0, 0, 5.0}, input(1.0, 0.5e-3)), Vec3{});
   // A moment about x, the normal turned by 30 degrees about y: the same magnitude, in the new plane.
   const Vec3 moment{-2e-5, 0, 0};
   const Vec3 turned{std::cos(M_PI / 6), 0, std::sin(M_PI / 6)};
-  const Vec3 after = laws::rolling_moment(law(), moment, turned, {}, 1.0, kn, 0.5e-3, time_step);
+  const Vec3 after = laws::rolling_moment(law(), moment, turned, {}, input(1.0, 0.5e-3));
   EXPECT_NEAR(norm(after), 2e-5, 1e-18);
   EXPECT_NEAR(dot(after, turned), 0.0, 1e-20);
 }
 
-// A sphere pressed on the bottom wall (overlap 1 um, Fn = 1 N), held in place, spun by a torque
-// T about x: the test integrates its spin alone (no damping), the engine gives the wall's moment.
-struct PressedSphere {
-  System s = testing::free_system();
-  double normal_force = kn * 1e-6;
-  double limit = coefficient * radius * normal_force;  // R* = r at a wall
-  double inertia;
-
-  PressedSphere() {
-    s.walls.enabled = true;
-    s.walls.box = {{-0.01, -0.01, 0.0}, {0.01, 0.01, 0.02}};
-    s.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
-    s.model.rolling_values.set("contact.wall_rolling_friction_coefficient", coefficient);
-    s.particles.add_sphere({0, 0, radius - 1e-6}, radius, testing::density);
-    inertia = 1.0 / s.particles.inverse_inertia[0];
-    s.prepare();
-  }
-
-  // Spins the sphere under `torque` for `steps`; returns the largest angle it turned (rad).
-  double spin(double torque, long steps, double* angle_out = nullptr) {
-    double angle = 0.0, largest = 0.0;
-    for (long step = 0; step < steps; ++step) {
-      compute_contact_forces(s.particles, s.neighbours, s.walls, s.near_walls, s.model, 1.0, time_step, s.pair_scratch);
-      s.particles.angular_velocity[0].x += time_step * (s.particles.torque[0].x + torque) / inertia;
-      angle += s.particles.angular_velocity[0].x * time_step;
-      largest = std::max(largest, angle);
-    }
-    if (angle_out != nullptr) *angle_out = angle;
-    return largest;
-  }
+// A sphere pressed on the bottom wall (overlap 1 um, Fn = 1 N), spun about x.
+struct PressedSphere : testing::SphereOnFloor {
+  double limit = coefficient * radius * kn * 1e-6;  // R* = r at a wall
+  PressedSphere()
+      : SphereOnFloor(laws::RollingLaws::index_of<laws::ElasticPlasticRolling>(),
+                      "contact.wall_rolling_friction_coefficient", coefficient, radius, 1e-6) {}
+  double spin(double torque, long steps) { return SphereOnFloor::spin(0, torque, steps, time_step); }
 };
 
 TEST(RollingResistance, SphereOnAWallUnderATorqueBelowTheLimitStays) {
@@ -99,7 +81,7 @@ TEST(RollingResistance, SphereOnAWallUnderATorqueBelowTheLimitStays) {
   // discretisation of a swing resolved by 880 steps, (2 pi / 880)^2 at most.
   const double largest = p.spin(torque, 20000);
   EXPECT_NEAR(largest, 2.0 * torque / kr, 0.001 * 2.0 * torque / kr);
-  EXPECT_LT(norm(p.s.near_walls.rolling_moment_of(wall_index(2, 0), 0)), p.limit);
+  EXPECT_LT(norm(p.moment()), p.limit);
 }
 
 TEST(RollingResistance, SphereOnAWallUnderATorqueAboveTheLimitSpinsUpAtTheExcess) {
@@ -111,7 +93,7 @@ TEST(RollingResistance, SphereOnAWallUnderATorqueAboveTheLimitSpinsUpAtTheExcess
   const double gained = p.s.particles.angular_velocity[0].x - before;
   // Rolling at the limit: d(omega)/dt = (T - mu_r r Fn) / I exactly, up to round-off.
   EXPECT_NEAR(gained, 10000 * time_step * (torque - p.limit) / p.inertia, 1e-9 * gained);
-  EXPECT_NEAR(-p.s.near_walls.rolling_moment_of(wall_index(2, 0), 0).x, p.limit, 1e-12 * p.limit);
+  EXPECT_NEAR(-p.moment().x, p.limit, 1e-12 * p.limit);
 }
 
 // Two spheres pressed together (overlap 1 um), the first spinning at w0 about an axis in the
@@ -191,7 +173,7 @@ TEST(RollingResistance, SphereBetweenTwoWallsSpinsDownThroughTheIntegrator) {
 TEST(RollingResistance, MeasuredElasticEnergyCountsTheRollingSpring) {
   PressedSphere p;
   p.spin(0.3 * p.limit, 200);
-  const Vec3 moment = p.s.near_walls.rolling_moment_of(wall_index(2, 0), 0);
+  const Vec3 moment = p.moment();
   ASSERT_GT(norm(moment), 0.0);
   const double normal = 0.5 * kn * 1e-6 * 1e-6;
   const double rolling = 0.5 * norm_squared(moment) / rolling_stiffness(radius);

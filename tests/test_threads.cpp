@@ -89,11 +89,11 @@ TEST(ThreadCount, HertzMindlinAgreesOnOneAndTwoThreads) {
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
 }
 
-// The same with rolling resistance, whose moments a cross pair leaves in its slot for its row's
-// sphere beside the shear force's.
-TEST(ThreadCount, RollingResistanceAgreesOnOneAndTwoThreads) {
+// The same with rolling resistance (and twisting), whose moments a cross pair leaves in its
+// slot for its row's sphere beside the shear force's.
+void expect_rolling_law_agrees_on_one_and_two_threads(int rolling_law) {
   System start = dense_sample(laws::friction_law_index<laws::EyringSlider>);
-  start.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
+  start.model.rolling = rolling_law;
   start.model.rolling_values.set("contact.wall_rolling_friction_coefficient", 0.05);
   const System one = compress(start, 1, 1000);
   const System two = compress(start, 2, 1000);
@@ -105,6 +105,14 @@ TEST(ThreadCount, RollingResistanceAgreesOnOneAndTwoThreads) {
   double largest = 0.0;
   for (const Vec3& m : one.neighbours.rolling_moment()) largest = std::max(largest, norm(m));
   EXPECT_GT(largest, 0.0);
+}
+
+TEST(ThreadCount, RollingResistanceAgreesOnOneAndTwoThreads) {
+  expect_rolling_law_agrees_on_one_and_two_threads(laws::RollingLaws::index_of<laws::ElasticPlasticRolling>());
+}
+
+TEST(ThreadCount, TwistingResistanceAgreesOnOneAndTwoThreads) {
+  expect_rolling_law_agrees_on_one_and_two_threads(laws::RollingLaws::index_of<laws::ElasticPlasticTwisting>());
 }
 
 // From 16,384 spheres the pair loop fetches data ahead and the cross pairs read their row

@@ -138,8 +138,9 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     f.normal_force[c] = laws::normal_force(springs.normal, overlap, reduced_radius);
     if constexpr (Rolling::active) {
       const Vec3 moment = laws::rolling_moment(
-          rolling, p.rolling.at(c), n, p.first_spin.at(c) - p.second_spin.at(c), f.normal_force[c],
-          laws::normal_stiffness(springs.normal, overlap, reduced_radius), reduced_radius, time_step);
+          rolling, p.rolling.at(c), n, p.first_spin.at(c) - p.second_spin.at(c),
+          {f.normal_force[c], laws::normal_stiffness(springs.normal, overlap, reduced_radius), stiffness, overlap,
+           reduced_radius, time_step});
       p.rolling.x[c] = moment.x;
       p.rolling.y[c] = moment.y;
       p.rolling.z[c] = moment.z;

@@ -25,7 +25,7 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
                            WallNeighbours& near_walls, double time_step, std::uint32_t first, std::uint32_t last,
                            PairContributions& groups) {
   bool rolls = false;  // a rolling law with a limit at walls
-  if constexpr (Rolling::active) rolls = wall_rolling.coefficient > 0.0;
+  if constexpr (Rolling::active) rolls = wall_rolling.resists();
   const Box box = walls.box;
   const std::size_t group_count = groups.wall_group_loads.size() / wall_count;
   for (int axis = 0; axis < 3; ++axis) {
@@ -80,8 +80,11 @@ void sphere_wall_forces_of(const laws::SpringLaws<Normal, Tangential>& springs, 
         if constexpr (Rolling::active) {
           if (rolls) {  // the moment on the sphere, the wall's spin 0
             Vec3& moment = rolling_moments[n];
+            const double tangential_stiffness =
+                laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius);
             moment = laws::rolling_moment(wall_rolling, moment, unit_normal, particles.angular_velocity[i],
-                                          normal_force, normal_stiffness, radius, time_step);
+                                          {normal_force, normal_stiffness, tangential_stiffness, normal_overlap,
+                                           radius, time_step});
             particles.torque[i] += moment;
           }
         }

@@ -31,7 +31,7 @@ namespace creepdem::laws {
 using NormalLaws = LawList<LinearNormal, HertzNormal>;
 using TangentialLaws = LawList<LinearTangential, MindlinTangential>;
 using FrictionLaws = LawList<Coulomb, EyringSlider, RateProcessPaper, RateAndState, RateAndStateSlip>;
-using RollingLaws = LawList<NoRolling, ElasticPlasticRolling>;
+using RollingLaws = LawList<NoRolling, ElasticPlasticRolling, ElasticPlasticTwisting>;
 
 template <typename Law>
 inline constexpr int friction_law_index = FrictionLaws::index_of<Law>();

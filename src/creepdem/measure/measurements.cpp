@@ -57,8 +57,10 @@ void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums&
             // None kept yet where the law was switched on after the last step.
             const Vec3 moment = k < rolling_moment.size() ? rolling_moment[k] : Vec3{};
             sums.elastic_energy += laws::rolling_energy(
-                rolling.pairs, moment, laws::normal_stiffness(springs.normal, normal_overlap, reduced_radius),
-                reduced_radius);
+                rolling.pairs, moment, pair.unit_normal,
+                {normal_force, laws::normal_stiffness(springs.normal, normal_overlap, reduced_radius),
+                 laws::tangential_stiffness(springs.tangential, normal_overlap, reduced_radius), normal_overlap,
+                 reduced_radius, 0.0});
           }
         }
       }
@@ -96,7 +98,10 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
             if constexpr (Rolling::active)
               sums.elastic_energy += laws::rolling_energy(
                   rolling.walls, s.near_walls.rolling_moment_of(wall_index(axis, side), static_cast<std::uint32_t>(i)),
-                  laws::normal_stiffness(springs.wall_normal, normal_overlap, radius), radius);
+                  unit_normal,
+                  {normal_force, laws::normal_stiffness(springs.wall_normal, normal_overlap, radius),
+                   laws::tangential_stiffness(springs.wall_tangential, normal_overlap, radius), normal_overlap, radius,
+                   0.0});
           }
         }
       }
