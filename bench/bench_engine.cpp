@@ -115,10 +115,10 @@ void compress_by_platens(System& s, long steps) {
 
 // Runs the timed compression with the given friction law on a copy of the packing.
 void platen_compression(benchmark::State& state, int friction, Springs springs = Springs::linear,
-                        bool rolling = false) {
+                        int rolling = laws::RollingLaws::index_of<laws::NoRolling>()) {
   System s = dense_packing(springs);
   s.model.friction = friction;
-  if (rolling) s.model.rolling = laws::RollingLaws::index_of<laws::ElasticPlasticRolling>();
+  s.model.rolling = rolling;
   const long steps = state.range(0);
   const long builds_before = s.neighbours.build_count();
   long steps_run = 0;
@@ -439,7 +439,13 @@ void BM_HertzMindlin(benchmark::State& state) {
 }
 // Rolling resistance (mu_r 0.1 at pairs, free at the walls) on BM_Coulomb's packing and law.
 void BM_RollingResistance(benchmark::State& state) {
-  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear, true);
+  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear,
+                     laws::RollingLaws::index_of<laws::ElasticPlasticRolling>());
+}
+// The same with twisting resistance (mu_t 0.5) beside the rolling spring.
+void BM_TwistingResistance(benchmark::State& state) {
+  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear,
+                     laws::RollingLaws::index_of<laws::ElasticPlasticTwisting>());
 }
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -447,6 +453,7 @@ BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repeti
 BENCHMARK(BM_RateAndState)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_HertzMindlin)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RollingResistance)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TwistingResistance)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
