@@ -215,23 +215,35 @@ def stress_ratio(run, stage_name, qmax):
 PAPER_FIG10_POINT = (0.29, 3e-3)  # q/qmax, %/min at 10 minutes (105 kJ/mol)
 
 
+def sample_seed(run):
+    """The run's sample.seed (its config.toml), or None for a packing read from a file."""
+    sample = tomllib.loads((run.folder / "config.toml").read_text()).get("sample", {})
+    return sample.get("seed") if sample.get("source", "generate") == "generate" else None
+
+
 def fig10(runs, args):
-    points = []
+    """One line per packing (sample.seed): runs of several seeds show the scatter between
+    samples that look the same."""
+    by_seed = {}
     for run in runs:
         ratio = stress_ratio(run, args.stage, args.qmax)
         rate, m = rate_at(run, args.time, args.stage)
-        points.append((ratio, rate, m))
-        print(f"{run.name}: q/qmax = {ratio:.3f}: rate {rate:.4g} /s ({rate * PER_S_TO_PERCENT_PER_MIN:.4g} %/min) at "
-              f"{args.time:g} s, m = {m:.3f}")
-    points.sort()
-    ratio = np.array([p[0] for p in points])
+        seed = sample_seed(run)
+        by_seed.setdefault(seed, []).append((ratio, rate, m))
+        print(f"{run.name}: seed {seed}, q/qmax = {ratio:.3f}: rate {rate:.4g} /s "
+              f"({rate * PER_S_TO_PERCENT_PER_MIN:.4g} %/min) at {args.time:g} s, m = {m:.3f}")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
-    top.semilogy(ratio, [p[1] * PER_S_TO_PERCENT_PER_MIN for p in points], "o-", label="creepdem")
+    several = len(by_seed) > 1
+    for seed, points in sorted(by_seed.items(), key=lambda item: (item[0] is None, item[0])):
+        points.sort()
+        ratio = np.array([p[0] for p in points])
+        label = f"creepdem, seed {seed}" if several else "creepdem"
+        line, = top.semilogy(ratio, [p[1] * PER_S_TO_PERCENT_PER_MIN for p in points], "o-", label=label)
+        bottom.plot(ratio, [p[2] for p in points], "o-", color=line.get_color(), label=label if several else None)
     top.semilogy(*PAPER_FIG10_POINT, "s", color="k", label="Kwok & Bolton (2010), q/qmax = 0.29")
     top.set_ylabel(f"axial strain rate at {args.time:g} s, %/min")
     top.legend(fontsize=8)
     top.grid(alpha=0.3, which="both")
-    bottom.plot(ratio, [p[2] for p in points], "o-")
     bottom.axhspan(-1.0, -0.8, color="0.9", label="the paper: -1 to -0.8")
     bottom.set_xlabel("q/qmax")
     bottom.set_ylabel("creep slope m")

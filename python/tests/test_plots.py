@@ -102,6 +102,7 @@ def test_fig10_rate_and_slope_against_stress_ratio(small_run, tmp_path, capsys):
     assert abs(float(line.split("q/qmax = ")[1].split(":")[0]) - 0.3e6 / 1.5e6) < 0.005  # q within 0.5 % of the stop
     assert float(line.split("rate ")[1].split(" /s")[0]) > 0
     assert float(line.split("m = ")[1]) < 0  # primary creep
+    assert "seed 7," in line  # the packing, from the run's config.toml
 
 
 def test_series_table_reads_each_creep_stage(small_run, capsys):
