@@ -29,6 +29,8 @@ set(creepdem_sources
   creepdem/io/atomic_file.cpp
   creepdem/io/folder_lock.cpp
   creepdem/io/sphere_file.cpp
+  creepdem/io/schedule_file.cpp
+  creepdem/io/text_fields.cpp
   creepdem/io/timeseries.cpp
   creepdem/io/progress.cpp
   creepdem/io/contact_file.cpp

@@ -204,5 +204,31 @@ TEST(StressPaths, CyclicAxialStressFollowsItsTarget) {
   EXPECT_LT(lowest, 1e5 + 0.02 * 1e5);
 }
 
+// Stepped and ramped loading from a table (AxisControl::schedule): 200 kPa, a step to 300 kPa
+// at 10 ms, held, then down to 150 kPa from 25 to 35 ms, held. The platens' servo reaches each
+// held value within 1 % before the hold ends (the cyclic test above shows its lag while the
+// target moves).
+TEST(StressPaths, ScheduledAxialStressStepsRampsAndHolds) {
+  System s = isotropic_sample();
+  StageSettings stepped;
+  stepped.name = "stepped";
+  AxisControl axial{WallControl::stress, 0, 0, 0};
+  axial.schedule = std::make_shared<const StressSchedule>(
+      StressSchedule{{0.0, 0.01, 0.01, 0.025, 0.035}, {2e5, 2e5, 3e5, 3e5, 1.5e5}});
+  stepped.controls = {AxisControl{WallControl::stress, 2e5, 0, 0}, AxisControl{WallControl::stress, 2e5, 0, 0}, axial};
+  stepped.max_duration = 0.045;
+  const Recorded r = run(s, stepped);
+  const double start = r.rows.front().time;
+  const auto axial_stress_at = [&](double t) {
+    for (const Measurement& m : r.rows)
+      if (m.time - start >= t) return m.wall_stress.z;
+    return r.rows.back().wall_stress.z;
+  };
+  EXPECT_NEAR(axial_stress_at(0.009), 2e5, 0.01 * 2e5);
+  EXPECT_NEAR(axial_stress_at(0.024), 3e5, 0.01 * 3e5);
+  EXPECT_NEAR(axial_stress_at(0.044), 1.5e5, 0.01 * 1.5e5);
+  EXPECT_NEAR(r.rows.back().wall_stress.x, 2e5, 0.01 * 2e5);  // the lateral stress held
+}
+
 }  // namespace
 }  // namespace creepdem

@@ -39,7 +39,7 @@ System dense_sample(int friction) {
 }
 
 // Platen compression with servo lateral walls.
-constexpr std::array<AxisControl, 3> platen_compression = {AxisControl{WallControl::stress, 1e6, 0, 0},
+const std::array<AxisControl, 3> platen_compression = {AxisControl{WallControl::stress, 1e6, 0, 0},
                                                            AxisControl{WallControl::stress, 1e6, 0, 0},
                                                            AxisControl{WallControl::velocity, 0, 0.001, 0}};
 

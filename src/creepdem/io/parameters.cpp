@@ -175,6 +175,12 @@ std::vector<KeySpec> make_registry() {
       real_key("stage.axial_stress_amplitude", "Pa", 0.0, non_negative,
                "amplitude of a sinusoidal cycle added to the axial stress target (cyclic loading)"),
       real_key("stage.axial_stress_period", "s", 0.01, positive, "period of that cycle, in the stage's simulated time"),
+      text_key("stage.axial_stress_schedule", "",
+               "table of times (s, simulated, from the stage's start) and axial stresses (Pa), one 'time stress' "
+               "row per line, for axial_control = \"stress\": the target linear between rows, a step where a time "
+               "repeats (a file name, relative to the scenario; \"\": none)"),
+      text_key("stage.lateral_stress_schedule", "",
+               "the same for the lateral stress, for lateral_control = \"stress\""),
       real_key("stage.lateral_stress_rate", "Pa/s", 0.0, {-1e12, 1e12, false},
                "lateral stress target rising (falling) at this rate from lateral_stress"),
       real_key("stage.stress_ratio", "-", 1.0, {0.0, 10.0, true},

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 
 #include "creepdem/io/toml_values.hpp"
@@ -117,6 +118,22 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                       "stage.lateral_control = \"stress\" (it holds the lateral stress the stage "
                                       "starts at), not \"{}\"",
                                       source, k + 1, stage.text("stage.name"), lateral));
+    for (const auto& [key, control, control_key] :
+         {std::tuple{"stage.axial_stress_schedule", stage.text("stage.axial_control"), "stage.axial_control"},
+          std::tuple{"stage.lateral_stress_schedule", lateral, "stage.lateral_control"}}) {
+      if (stage.text(key).empty()) continue;
+      const auto refuse = [&](const std::string& why) {
+        throw ScenarioError(fmt::format("{}: stage {} ('{}'): key '{}' = \"{}\" {}", source, k + 1,
+                                        stage.text("stage.name"), key, stage.text(key), why));
+      };
+      if (control != "stress") refuse(fmt::format("needs {} = \"stress\", not \"{}\"", control_key, control));
+      if (varying) refuse("replaces the stage's other time-varying targets (stage.*_stress_rate, amplitude): set one");
+      if (stage.boolean("stage.auto_acceleration") || stage.real("stage.rate_time_scale") != 1.0)
+        refuse("runs on simulated time and cannot be combined with an accelerated stage");
+      const bool held = std::string_view(key) == "stage.axial_stress_schedule" ? stage.boolean("stage.hold_axial_stress")
+                                                                              : stage.boolean("stage.hold_lateral_stress");
+      if (held) refuse("and holding the stress the stage starts at exclude each other");
+    }
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

@@ -88,7 +88,11 @@ class ScenarioRun {
         folder_(folder),
         options_(options),
         log_(out),
-        scenario_toml_(io::resolved_scenario_toml(scenario)) {}
+        scenario_toml_(io::resolved_scenario_toml(scenario)) {
+    // Every stage's settings, its schedule files read, before anything is written.
+    for (const io::ParameterSet& stage : scenario.stages)
+      stages_.push_back(StageSettings::from(stage, scenario.base_directory));
+  }
 
   // The system built or resumed, the folder locked and its outputs opened.
   void open();
@@ -117,6 +121,7 @@ class ScenarioRun {
   const RunOptions& options_;
   RunLog log_;
   const std::string scenario_toml_;
+  std::vector<StageSettings> stages_;
   RunProgress saved_;
   System system_;
   std::optional<io::FolderLock> lock_;
@@ -140,7 +145,7 @@ void ScenarioRun::open() {
     log_.continue_from(saved_.log);
     log_.write(fmt::format("resumed from {} in stage {} '{}' after {} of its steps, t = {:.6g} s\n",
                            checkpoint_path(folder_).string(), saved_.stage,
-                           StageSettings::from(scenario_.stages[saved_.stage]).name, saved_.within_stage.step,
+                           stages_[saved_.stage].name, saved_.within_stage.step,
                            system_.time));
   } else {
     if (std::filesystem::exists(checkpoint_path(folder_)))
@@ -282,7 +287,7 @@ void ScenarioRun::log_stage_end(std::size_t k, const StageSettings& stage, const
 }
 
 bool ScenarioRun::run_stage_at(std::size_t k) {
-  const StageSettings stage = StageSettings::from(scenario_.stages[k]);
+  const StageSettings& stage = stages_[k];
   const StageProgress* resume_from = options_.resume && k == saved_.stage ? &saved_.within_stage : nullptr;
   io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system_.time,
                      g_.real("output.reference_pressure"), 0.0, stage.rate_time_scale,

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "creepdem/io/schedule_file.hpp"
+#include "creepdem/io/scenario.hpp"
 #include "creepdem/protocol/health.hpp"
 
 namespace creepdem {
@@ -37,9 +39,21 @@ std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& s
   return std::nullopt;
 }
 
+// The stage's stress schedule under `key`, or none.
+std::shared_ptr<const StressSchedule> schedule_of(const io::ParameterSet& p, const char* key,
+                                                  const std::filesystem::path& base_directory) {
+  const std::string& file = p.text(key);
+  if (file.empty()) return nullptr;
+  try {
+    return std::make_shared<const StressSchedule>(io::read_stress_schedule(base_directory / file));
+  } catch (const std::runtime_error& e) {
+    throw io::ScenarioError(fmt::format("stage '{}': key '{}' = \"{}\": {}", p.text("stage.name"), key, file, e.what()));
+  }
+}
+
 }  // namespace
 
-StageSettings StageSettings::from(const io::ParameterSet& p) {
+StageSettings StageSettings::from(const io::ParameterSet& p, const std::filesystem::path& base_directory) {
   StageSettings s;
   s.name = p.text("stage.name");
   const WallControl lateral_mode = control_from(p.text("stage.lateral_control"));
@@ -52,6 +66,8 @@ StageSettings StageSettings::from(const io::ParameterSet& p) {
   axial.stress_amplitude = p.real("stage.axial_stress_amplitude");
   axial.stress_period = p.real("stage.axial_stress_period");
   lateral.stress_rate = p.real("stage.lateral_stress_rate");
+  axial.schedule = schedule_of(p, "stage.axial_stress_schedule", base_directory);
+  lateral.schedule = schedule_of(p, "stage.lateral_stress_schedule", base_directory);
   s.controls = {lateral, lateral, axial};
   s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
   s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");

@@ -1,5 +1,6 @@
 #pragma once
 // A stage of a laboratory test: a wall control per axis held until a stop condition.
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -52,7 +53,9 @@ struct StageSettings {
   bool reset_friction_state = false;        // every contact counts as not yet slid at the start
 
   // stop_mobilisation * peak_deviator_stress becomes stop_deviator_stress.
-  static StageSettings from(const io::ParameterSet& stage);
+  // `base_directory`: where a stress schedule's relative file name resolves (the scenario's);
+  // throws io::ScenarioError naming the stage and key of an unreadable schedule.
+  static StageSettings from(const io::ParameterSet& stage, const std::filesystem::path& base_directory = ".");
 };
 
 // Where and how often a stage reports its measurements.

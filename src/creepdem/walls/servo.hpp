@@ -7,9 +7,11 @@
 // shearing of a dry sample).
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string_view>
 
+#include "creepdem/walls/stress_schedule.hpp"
 #include "creepdem/walls/walls.hpp"
 
 namespace creepdem {
@@ -27,6 +29,8 @@ struct AxisControl {
   double stress_rate = 0.0;       // Pa/s
   double stress_amplitude = 0.0;  // Pa
   double stress_period = 1.0;     // s
+  // Or a table of times and stresses (stress control), in place of target_stress and the above.
+  std::shared_ptr<const StressSchedule> schedule = nullptr;
 };
 
 // True for the controls that servo the walls to a stress.
@@ -43,6 +47,7 @@ inline double target_stress_of(const AxisControl& control, double axial_stress, 
     case WallControl::mean_stress: return 1.5 * control.target_stress - 0.5 * axial_stress;
     default: break;
   }
+  if (control.schedule) return control.schedule->at(time_in_stage);
   double target = control.target_stress;
   if (control.stress_rate != 0.0) target += control.stress_rate * time_in_stage;
   if (control.stress_amplitude != 0.0)
