@@ -105,6 +105,44 @@ def creep_stages(run, stage_settings):
     return out
 
 
+def is_relaxation_stage(settings):
+    """A relaxation stage holds the platens still (stage.axial_control = "fixed") while a
+    deviator stress remains to relax."""
+    return settings.get("axial_control") == "fixed"
+
+
+def relaxation_stages(run, stage_settings):
+    """(index, name, time in stage, rate of fall of q) of the relaxation stages whose deviator
+    stress falls over at least two log-time windows (Run.relaxation_rates, from the first row's
+    time step onwards)."""
+    out = []
+    for s, settings in zip(run.stages, stage_settings):
+        if not is_relaxation_stage(settings):
+            continue
+        index = int(s["stage"])
+        rows = run.series["stage"] == index
+        if np.count_nonzero(rows) < 3:
+            continue
+        t = run.physical_time()[rows]
+        first_window = max(t[1] - t[0], 1e-12)  # the first row's spacing: the shortest window the rows resolve
+        times, rates = run.relaxation_rates(index, first_window=first_window, per_decade=5)
+        keep = rates > 0
+        if np.count_nonzero(keep) >= 2:
+            out.append((index, s["name"], times[keep], rates[keep]))
+    return out
+
+
+def relaxation_figure(stages):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for index, name, t, rate in stages:
+        ax.loglog(t, rate, ".-", ms=3, label=f"{index} {name}: slope {creep_slope(t, rate):.3f}")
+    ax.set_xlabel("physical time since the stage began, s")
+    ax.set_ylabel("rate of fall of the deviator stress q, Pa/s")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return fig
+
+
 def creep_figure(stages):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for index, name, t, rate in stages:
@@ -176,6 +214,12 @@ def report(folder):
         parts.append("<h2>Creep</h2><p>Axial strain rate over windows evenly spaced in log time "
                      "(creep_rates.csv); m is the least-squares slope of log rate on log time.</p>")
         parts.append(png(creep_figure(creeping)))
+    relaxing = relaxation_stages(run, config.get("stage", []))
+    if relaxing:
+        parts.append("<h2>Relaxation</h2><p>The rate of fall of the deviator stress with the platens held, over "
+                     "windows evenly spaced in log time (from timeseries.csv, linear between rows); the slope is "
+                     "that of log rate on log time.</p>")
+        parts.append(png(relaxation_figure(relaxing)))
     snapshots = run.snapshots()
     if snapshots:
         time, files = snapshots[-1]
