@@ -26,6 +26,13 @@ slope m over the decade before, against q/qmax at the start of creep (qmax: --qm
 run's stage.peak_deviator_stress); prints each run's values
 (examples/kwok2010/creep_series/fig10_10min_sweep.toml).
 
+  /usr/bin/python3 python/plot_kwok2010.py relaxation RUN [RUN ...] --stage relaxation --out relaxation.png
+
+relaxation: (a) q over its value at the start of the stage --stage and (b) the rate at which
+q falls (Run.relaxation_rates, windows from 1 ms, five a decade) against physical time, one
+line per run labelled with its friction law; prints the fall of q and the log-log slopes of
+the rate before and after 10 ms.
+
   /usr/bin/python3 python/plot_kwok2010.py peak RUN [RUN ...]
 
 peak: prints qmax (the peak deviator stress of the triaxial stage, for a scenario's
@@ -252,7 +259,34 @@ def fig10(runs, args):
     return fig
 
 
-FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig10": fig10, "fig11": fig11}
+def relaxation(runs, args):
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    for run in runs:
+        law = tomllib.loads((run.folder / "config.toml").read_text())["contact"]["friction_law"]
+        stage = run.stage_index(args.stage)
+        rows = run.series["stage"] == stage
+        t = run.physical_time()[rows]
+        t = t - t[0]
+        q = run.series["q_Pa"][rows]
+        times, rates = run.relaxation_rates(stage, first_window=1e-3, per_decade=5)
+        keep = rates > 0
+        early, late = keep & (times <= 1e-2), keep & (times >= 1e-2)
+        slopes = [creep_slope(times[k], rates[k]) if np.count_nonzero(k) >= 2 else float("nan") for k in (early, late)]
+        print(f"{run.name}: {law}: q {q[0]:.4g} to {q[-1]:.4g} Pa ({1 - q[-1] / q[0]:.3%} fallen) over {t[-1]:.4g} s; "
+              f"slope of the rate {slopes[0]:.3f} before 10 ms, {slopes[1]:.3f} after")
+        line, = top.semilogx(t[1:], q[1:] / q[0], label=f"{run.name}: {law}")
+        bottom.loglog(times[keep], rates[keep], "o-", ms=3, color=line.get_color())
+    top.set_ylabel("q / q at the start")
+    top.grid(alpha=0.3, which="both")
+    top.legend(fontsize=8)
+    bottom.set_xlabel("physical time since the stage began, s")
+    bottom.set_ylabel("rate of fall of q, Pa/s")
+    bottom.grid(alpha=0.3, which="both")
+    return fig
+
+
+FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig10": fig10, "fig11": fig11,
+           "relaxation": relaxation}
 
 
 def peak(runs):
@@ -368,7 +402,9 @@ def main(argv=None):
     parser.add_argument("runs", nargs="+", help="run folders written by creepdem run --out")
     parser.add_argument("--out", help="PNG file to write (figures)")
     parser.add_argument("--qmax", type=float, default=None, help="fig6, fig10: peak deviator stress qmax, Pa")
-    parser.add_argument("--stage", default="creep", help="creep, fig11: name of the creep stage (default: creep)")
+    parser.add_argument("--stage", default="creep",
+                        help="creep, fig10, fig11: name of the creep stage (default: creep); relaxation: of the "
+                             "relaxation stage")
     parser.add_argument("--time", type=float, default=600.0,
                         help="fig10, fig11: physical time after the creep stage began, s (default 600: 10 minutes)")
     args = parser.parse_args(argv)
