@@ -175,35 +175,42 @@ PAPER_FIG11 = ((105e3, 3e-3), (140e3, 0.6e-3))  # J/mol, %/min at 10 minutes
 
 
 def fig11(runs, args):
-    points = []
+    """One line per packing (sample.seed), each with its own time-rescaling line and ratio."""
+    by_seed = {}
     for run in runs:
         contact = tomllib.loads((run.folder / "config.toml").read_text())["contact"]
         rate, m = rate_at(run, args.time, args.stage)
-        points.append((contact["activation_energy"], rate, m, contact["temperature"], run.name))
-        print(f"{run.name}: dF = {contact['activation_energy'] / 1e3:.4g} kJ/mol: rate {rate:.4g} /s "
+        seed = sample_seed(run)
+        by_seed.setdefault(seed, []).append((contact["activation_energy"], rate, m, contact["temperature"], run.name))
+        print(f"{run.name}: seed {seed}, dF = {contact['activation_energy'] / 1e3:.4g} kJ/mol: rate {rate:.4g} /s "
               f"({rate * PER_S_TO_PERCENT_PER_MIN:.4g} %/min) at {args.time:g} s, m = {m:.3f}")
-    points.sort()
-    energy = np.array([p[0] for p in points])
-    rate = np.array([p[1] for p in points])
+    several = len(by_seed) > 1
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.semilogy(energy / 1e3, rate * PER_S_TO_PERCENT_PER_MIN, "o-", label="creepdem")
+    for seed, points in sorted(by_seed.items(), key=lambda item: (item[0] is None, item[0])):
+        points.sort()
+        energy = np.array([p[0] for p in points])
+        rate = np.array([p[1] for p in points])
+        name = f"seed {seed}" if several else ""
+        line, = ax.semilogy(energy / 1e3, rate * PER_S_TO_PERCENT_PER_MIN, "o-",
+                            label=f"creepdem, {name}" if several else "creepdem")
+        finite = np.isfinite(rate)
+        if np.count_nonzero(finite) >= 2:
+            m = np.nanmean([p[2] for p in points])
+            temperature = points[0][3]
+            predicted = rate[finite][0] * np.exp(-(1 + m) * (energy - energy[finite][0]) / (GAS_CONSTANT * temperature))
+            ax.semilogy(energy / 1e3, predicted * PER_S_TO_PERCENT_PER_MIN, "--", color=line.get_color(),
+                        label=f"time rescaling{', ' + name if several else ''}, -(1+m)/RT with m = {m:.2f}")
+            print(f"{name + ': ' if several else ''}measured over predicted, highest dF: {rate[-1] / predicted[-1]:.3g}")
+        if len(points) >= 2:
+            print(f"{name + ': ' if several else ''}rate ratio, lowest over highest dF: {rate[0] / rate[-1]:.3g} "
+                  "(the paper: 5 from 105 to 140 kJ/mol)")
     paper_energy = np.array([PAPER_FIG11[0][0], PAPER_FIG11[1][0]])
     ax.semilogy(paper_energy / 1e3, [PAPER_FIG11[0][1], PAPER_FIG11[1][1]], "s:", color="k",
                 label="Kwok & Bolton (2010), q/qmax = 0.29")
-    finite = np.isfinite(rate)
-    if np.count_nonzero(finite) >= 2:
-        m = np.nanmean([p[2] for p in points])
-        temperature = points[0][3]
-        predicted = rate[finite][0] * np.exp(-(1 + m) * (energy - energy[finite][0]) / (GAS_CONSTANT * temperature))
-        ax.semilogy(energy / 1e3, predicted * PER_S_TO_PERCENT_PER_MIN, "--",
-                    label=f"time rescaling, -(1+m)/RT with m = {m:.2f}")
-        print(f"measured over predicted, highest dF: {rate[-1] / predicted[-1]:.3g}")
-    if len(points) >= 2:
-        print(f"rate ratio, lowest over highest dF: {rate[0] / rate[-1]:.3g} (the paper: 5 from 105 to 140 kJ/mol)")
     ax.set_xlabel("activation energy dF, kJ/mol")
     ax.set_ylabel(f"axial strain rate at {args.time:g} s of creep, %/min")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     return fig
 
 

@@ -84,6 +84,7 @@ def test_fig11_rate_at_a_time_against_activation_energy(two_energies, tmp_path, 
     assert len(rates) == 2 and all(np.isfinite(rates))
     assert rates[1] < rates[0]  # the higher activation energy creeps more slowly (Fig. 12)
     assert all(m < 0 for m in slopes)  # primary creep at both: the rate falls with time
+    assert all("seed 7, dF" in line for line in printed.splitlines() if " /s (" in line)  # one packing: one line
     # The rate read at 10 ms is the fitted line's: within the spread of the windows around it.
     run = Run(two_energies[0])
     t, rate = run.physical_rates()
