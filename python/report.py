@@ -132,23 +132,13 @@ def relaxation_stages(run, stage_settings):
     return out
 
 
-def relaxation_figure(stages):
+def rate_figure(stages, rate_label, slope_label):
+    """Each stage's (time, rate) on log axes, labelled with its log-log slope."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for index, name, t, rate in stages:
-        ax.loglog(t, rate, ".-", ms=3, label=f"{index} {name}: slope {creep_slope(t, rate):.3f}")
+        ax.loglog(t, rate, ".-", ms=3, label=f"{index} {name}: {slope_label} {creep_slope(t, rate):.3f}")
     ax.set_xlabel("physical time since the stage began, s")
-    ax.set_ylabel("rate of fall of the deviator stress q, Pa/s")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
-    return fig
-
-
-def creep_figure(stages):
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for index, name, t, rate in stages:
-        ax.loglog(t, rate, ".-", ms=3, label=f"{index} {name}: m = {creep_slope(t, rate):.3f}")
-    ax.set_xlabel("physical time since the stage began, s")
-    ax.set_ylabel("axial strain rate, 1/s")
+    ax.set_ylabel(rate_label)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     return fig
@@ -213,13 +203,13 @@ def report(folder):
     if creeping:
         parts.append("<h2>Creep</h2><p>Axial strain rate over windows evenly spaced in log time "
                      "(creep_rates.csv); m is the least-squares slope of log rate on log time.</p>")
-        parts.append(png(creep_figure(creeping)))
+        parts.append(png(rate_figure(creeping, "axial strain rate, 1/s", "m =")))
     relaxing = relaxation_stages(run, config.get("stage", []))
     if relaxing:
         parts.append("<h2>Relaxation</h2><p>The rate of fall of the deviator stress with the platens held, over "
                      "windows evenly spaced in log time (from timeseries.csv, linear between rows); the slope is "
                      "that of log rate on log time.</p>")
-        parts.append(png(relaxation_figure(relaxing)))
+        parts.append(png(rate_figure(relaxing, "rate of fall of the deviator stress q, Pa/s", "slope")))
     snapshots = run.snapshots()
     if snapshots:
         time, files = snapshots[-1]

@@ -136,22 +136,13 @@ def test_tertiary_onset_is_where_the_rate_is_lowest():
     assert dilatancy == pytest.approx(0.5, rel=1e-9)
 
 
-def test_relaxation_figure_reads_the_fall_of_q(tmp_path, capsys):
-    scenario = tmp_path / "relax.toml"
-    scenario.write_text(
-        '[sample]\nsource = "file"\nfile = "' + str(ROOT / "examples" / "small_packing.csv") + '"\n'
-        '[contact]\nfriction_law = "rate_process"\n[output]\nevery_steps = 100\nprogress = "never"\n'
-        '[[stage]]\nname = "shear"\naxial_control = "velocity"\naxial_velocity = 1e-3\nlateral_stress = 2e5\n'
-        'max_duration = 0.03\n'
-        '[[stage]]\nname = "relaxation"\naxial_control = "fixed"\nlateral_control = "fixed"\n'
-        'rate_time_scale = 100\nmax_duration = 0.03\n')
-    subprocess.run([CLI, "run", str(scenario), "--out", str(tmp_path / "run")], check=True, capture_output=True)
+def test_relaxation_figure_reads_the_fall_of_q(relaxation_run, tmp_path, capsys):
     out = tmp_path / "relaxation.png"
-    plot_kwok2010.main(["relaxation", str(tmp_path / "run"), "--stage", "relaxation", "--out", str(out)])
+    plot_kwok2010.main(["relaxation", str(relaxation_run), "--stage", "relaxation", "--out", str(out)])
     assert out.stat().st_size > 10_000
     line = [l for l in capsys.readouterr().out.splitlines() if "fallen" in l][0]
     assert "rate_process" in line
-    run = Run(tmp_path / "run")
+    run = Run(relaxation_run)
     q = run.series["q_Pa"][run.series["stage"] == run.stage_index("relaxation")]
     assert f"({1 - q[-1] / q[0]:.3%} fallen)" in line  # the fall of q over the stage, from timeseries.csv
     assert 0 < 1 - q[-1] / q[0] < 1

@@ -122,22 +122,13 @@ def test_sweep_report_tables_every_run_and_overlays_their_creep(tmp_path):
     assert len(page.images) == 1
 
 
-def test_a_relaxation_stage_gets_its_rates_of_fall(tmp_path):
-    scenario = tmp_path / "relax.toml"
-    scenario.write_text(
-        '[sample]\nsource = "file"\nfile = "' + str(ROOT / "examples" / "small_packing.csv") + '"\n'
-        '[contact]\nfriction_law = "rate_process"\n[output]\nevery_steps = 100\nprogress = "never"\n'
-        '[[stage]]\nname = "shear"\naxial_control = "velocity"\naxial_velocity = 1e-3\nlateral_stress = 2e5\n'
-        'max_duration = 0.03\n'
-        '[[stage]]\nname = "relaxation"\naxial_control = "fixed"\nlateral_control = "fixed"\n'
-        'rate_time_scale = 100\nmax_duration = 0.03\n')
-    subprocess.run([CLI, "run", str(scenario), "--out", str(tmp_path / "run")], check=True, capture_output=True)
-    run = Run(tmp_path / "run")
-    stages = report.relaxation_stages(run, report.tomllib.loads((tmp_path / "run" / "config.toml").read_text())["stage"])
+def test_a_relaxation_stage_gets_its_rates_of_fall(relaxation_run, tmp_path):
+    run = Run(relaxation_run)
+    stages = report.relaxation_stages(run, report.tomllib.loads((relaxation_run / "config.toml").read_text())["stage"])
     assert [s[0] for s in stages] == [run.stage_index("relaxation")]  # the shearing stage is not one
     _, _, t, rate = stages[0]
     assert (rate > 0).all() and len(t) >= 5
     assert rate[-1] < rate[0]  # relaxation slows
-    page, _ = page_of(tmp_path / "run", tmp_path)
+    page, _ = page_of(relaxation_run, tmp_path)
     assert "Relaxation" in page.headings
 

@@ -42,17 +42,8 @@ def test_relaxation_rates_of_logarithmic_relaxation(tmp_path):
     assert (np.diff(rates) < 0).all()
 
 
-def test_relaxation_of_a_small_sample_between_fixed_walls_slows(tmp_path):
-    scenario = tmp_path / "relax.toml"
-    scenario.write_text(
-        '[sample]\nsource = "file"\nfile = "' + str(ROOT / "examples" / "small_packing.csv") + '"\n'
-        '[contact]\nfriction_law = "rate_process"\n[output]\nevery_steps = 100\nprogress = "never"\n'
-        '[[stage]]\nname = "shear"\naxial_control = "velocity"\naxial_velocity = 1e-3\nlateral_stress = 2e5\n'
-        'max_duration = 0.03\n'
-        '[[stage]]\nname = "relaxation"\naxial_control = "fixed"\nlateral_control = "fixed"\n'
-        'rate_time_scale = 100\nmax_duration = 0.03\n')
-    subprocess.run([CLI, "run", str(scenario), "--out", str(tmp_path / "run")], check=True, capture_output=True)
-    run = Run(tmp_path / "run")
+def test_relaxation_of_a_small_sample_between_fixed_walls_slows(relaxation_run):
+    run = Run(relaxation_run)
     centres, rates = run.relaxation_rates(run.stage_index("relaxation"), first_window=0.05, per_decade=2)
     # From 50 ms of physical time (past the platens' stop) to 3 s: q falls in every window, and
     # a decade and a half later at less than a third of the first window's rate.
