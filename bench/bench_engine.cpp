@@ -46,14 +46,17 @@ GenerationSettings paper_generation() {
 // timed. Table 1's linear springs, or Hertz-Mindlin's at their defaults (quartz).
 enum class Springs { linear, hertz_mindlin };
 
-System packed_at_1_mpa(Springs springs) {
+System packed_at_1_mpa(Springs springs, bool periodic = false) {
   System s;
+  s.periodic = periodic;
+  s.walls.enabled = !periodic;
   s.model.friction_values.set("contact.friction_coefficient", 0.5);
   if (springs == Springs::hertz_mindlin) {
     s.model.normal = laws::NormalLaws::index_of<laws::HertzNormal>();
     s.model.tangential = laws::TangentialLaws::index_of<laws::MindlinTangential>();
   }
-  const GenerationSettings g = paper_generation();
+  GenerationSettings g = paper_generation();
+  g.periodic = periodic;
   const auto radii = place_spheres(s, g);
   s.time_step = 0.2 * critical_time_step(s.particles, laws::largest_stiffness(s.model, 0.5 * g.diameter_max));
   s.neighbours.set_skin(0.1 * g.diameter_min);
@@ -66,6 +69,12 @@ System packed_at_1_mpa(Springs springs) {
   io::Progress quiet("never");
   run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet);
   return s;
+}
+
+// The same spheres in a periodic cell of the Table 1 box (BM_PeriodicCell).
+const System& periodic_packing() {
+  static const System periodic = packed_at_1_mpa(Springs::linear, true);
+  return periodic;
 }
 
 const System& dense_packing(Springs springs = Springs::linear) {
@@ -115,8 +124,8 @@ void compress_by_platens(System& s, long steps) {
 
 // Runs the timed compression with the given friction law on a copy of the packing.
 void platen_compression(benchmark::State& state, int friction, Springs springs = Springs::linear,
-                        int rolling = laws::RollingLaws::index_of<laws::NoRolling>()) {
-  System s = dense_packing(springs);
+                        int rolling = laws::RollingLaws::index_of<laws::NoRolling>(), bool periodic = false) {
+  System s = periodic ? periodic_packing() : dense_packing(springs);
   s.model.friction = friction;
   s.model.rolling = rolling;
   const long steps = state.range(0);
@@ -447,6 +456,12 @@ void BM_TwistingResistance(benchmark::State& state) {
   platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear,
                      laws::RollingLaws::index_of<laws::ElasticPlasticTwisting>());
 }
+// BM_Coulomb's problem in a periodic cell: the same number of spheres and law, the cell's
+// faces driven as the walls are (the branches to images, the affine drift, the cell's stress).
+void BM_PeriodicCell(benchmark::State& state) {
+  platen_compression(state, laws::friction_law_index<laws::Coulomb>, Springs::linear,
+                     laws::RollingLaws::index_of<laws::NoRolling>(), true);
+}
 BENCHMARK(BM_Coulomb)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessSlider)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RateProcessPaper)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -454,6 +469,7 @@ BENCHMARK(BM_RateAndState)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetition
 BENCHMARK(BM_HertzMindlin)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RollingResistance)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_TwistingResistance)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PeriodicCell)->Arg(2000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -27,14 +27,18 @@ inline System free_system(double friction_coefficient = 0.0) {
 }
 
 // About 200 spheres generated in 8 x 8 x 16 mm (seed 3), Coulomb friction `friction`, before
-// any stage: a sample small enough for tests of stages and stresses.
-inline System small_sample(double friction) {
+// any stage: a sample small enough for tests of stages and stresses; between walls, or in a
+// periodic cell of that box.
+inline System small_sample(double friction, bool periodic = false) {
   System s;
+  s.periodic = periodic;
+  s.walls.enabled = !periodic;
   GenerationSettings g;
   g.box = {{0, 0, 0}, {0.008, 0.008, 0.016}};
   g.seed = 3;
   g.growth_steps = 5000;
   g.settle_steps = 2000;
+  g.periodic = periodic;
   s.model.friction_values.set("contact.friction_coefficient", friction);
   const auto radii = place_spheres(s, g);
   s.time_step = 0.2 * critical_time_step(s.particles, s.max_stiffness());

@@ -92,7 +92,8 @@ TEST(PairTest, ByEightNotesThePairsOfTheOnePairTest) {
     std::uint32_t k = 0, own_pairs = 0;
     while (k + 8 <= pairs) {
       const std::uint32_t next = note_pairs_by_eight_avx512(position.data(), radius.data(), first.data(),
-                                                            partner.data(), k, pairs, partner_end, full, notes, nullptr);
+                                                            partner.data(), k, pairs, partner_end, full, notes, nullptr,
+                                                            PeriodicCell{});
       ASSERT_GT(next, k);
       ASSERT_EQ((next - k) % 8, 0u);
       for (; k < next; ++k) {

@@ -13,36 +13,14 @@
 #include "creepdem/protocol/sample_generation.hpp"
 #include "creepdem/protocol/stage.hpp"
 #include "helpers.hpp"
+#include "stage_runs.hpp"
 
 namespace creepdem {
 namespace {
 
-// The tests' small sample, Coulomb mu = 0.5, isotropic at 200 kPa.
-System isotropic_sample() {
-  System s = testing::small_sample(0.5);
-  StageSettings iso;
-  for (auto& c : iso.controls) c = {WallControl::stress, 2e5, 0.0, 0.0};
-  iso.max_duration = 0.2;
-  iso.stop_at_target_stress = true;
-  StrainReference reference = StrainReference::of(s.walls.box);
-  io::Progress quiet("never");
-  EXPECT_EQ(run_stage(s, iso, ServoSettings{}, reference, Recorder{}, quiet).end, StageEnd::target_reached);
-  return s;
-}
-
-struct Recorded {
-  StageOutcome outcome;
-  std::vector<Measurement> rows;
-};
-
-Recorded run(System& s, const StageSettings& stage) {
-  Recorded r;
-  StrainReference reference = StrainReference::of(s.walls.box);
-  io::Progress quiet("never");
-  const Recorder every{200, {}, [&](const Measurement& m, const StageClock&) { r.rows.push_back(m); }};
-  r.outcome = run_stage(s, stage, ServoSettings{}, reference, every, quiet);
-  return r;
-}
+using testing::isotropic_sample;
+using testing::Recorded;
+using testing::run;
 
 // Platens at a constant speed (12.5 %/s), lateral walls under `lateral`, for `duration` s.
 StageSettings compression(const AxisControl& lateral, double duration) {

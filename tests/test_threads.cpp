@@ -21,8 +21,10 @@ namespace creepdem {
 namespace {
 
 template <typename Normal = laws::LinearNormal, typename Tangential = laws::LinearTangential>
-System dense_sample(int friction) {
+System dense_sample(int friction, bool periodic = false) {
   System s;
+  s.periodic = periodic;
+  s.walls.enabled = !periodic;
   s.model.normal = laws::NormalLaws::index_of<Normal>();
   s.model.tangential = laws::TangentialLaws::index_of<Tangential>();
   GenerationSettings g;
@@ -30,6 +32,7 @@ System dense_sample(int friction) {
   g.seed = 9;
   g.growth_steps = 3000;
   g.settle_steps = 500;
+  g.periodic = periodic;
   const auto radii = place_spheres(s, g);
   s.time_step = 0.2 * critical_time_step(s.particles, laws::largest_stiffness(s.model, 0.5 * g.diameter_max));
   s.neighbours.set_skin(1.5e-4);
@@ -87,6 +90,33 @@ TEST(ThreadCount, HertzMindlinAgreesOnOneAndTwoThreads) {
   EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
   for (int w = 0; w < wall_count; ++w) EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
   EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
+}
+
+// In a periodic cell: the branches to the nearest images, the affine drift of a deforming cell
+// and its stress sums (per sphere, the cross pairs' from their slots, then per group in order),
+// which the servo reads at every step, agree too.
+TEST(ThreadCount, PeriodicCellAgreesOnOneAndTwoThreads) {
+  const System start = dense_sample(laws::friction_law_index<laws::EyringSlider>, true);
+  const System one = compress(start, 1, 1000);
+  const System two = compress(start, 2, 1000);
+  ASSERT_FALSE(two.pair_scratch.cross_pair.empty());
+  if (avx512_available()) {  // the contact test by eight takes the images as the one-pair test does
+    allow_avx512(false);
+    const System portable = compress(start, 1, 1000);
+    allow_avx512(true);
+    EXPECT_TRUE(same_bits(one.particles.position, portable.particles.position));
+    EXPECT_TRUE(same_bits(one.particles.velocity, portable.particles.velocity));
+  }
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.velocity, two.particles.velocity));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
+  for (int w = 0; w < wall_count; ++w) {
+    EXPECT_EQ(one.walls.loads.normal_force[w], two.walls.loads.normal_force[w]);
+    EXPECT_EQ(one.walls.loads.stiffness[w], two.walls.loads.stiffness[w]);
+  }
+  EXPECT_TRUE(one.walls.box.lower == two.walls.box.lower && one.walls.box.upper == two.walls.box.upper);
+  EXPECT_NE(one.walls.box.upper.z, start.walls.box.upper.z);
+  EXPECT_NE(one.walls.box.upper.x, start.walls.box.upper.x);  // the servo moved the lateral faces
 }
 
 // The same with rolling resistance (and twisting), whose moments a cross pair leaves in its

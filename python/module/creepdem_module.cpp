@@ -272,7 +272,10 @@ PYBIND11_MODULE(creepdem, m) {
                              [](const PySystem& s) {
                                return py::make_tuple(triple(s.system.walls.box.lower), triple(s.system.walls.box.upper));
                              },
-                             "((x_min, y_min, z_min), (x_max, y_max, z_max)): the walls' positions, m")
+                             "((x_min, y_min, z_min), (x_max, y_max, z_max)): the walls' positions (a periodic "
+                             "cell's faces), m")
+      .def_property_readonly("periodic", [](const PySystem& s) { return s.system.periodic; },
+                             "True for a periodic cell (sample.boundary = \"periodic\"), False between walls")
       .def(
           "set_wall_inward_speed",
           [](PySystem& s, int axis, double speed) {

@@ -92,6 +92,28 @@ def test_system_holds_the_sample_and_steps_on_its_clock(tmp_path):
     assert np.array_equal(again.positions, system.positions)
 
 
+def test_a_periodic_cell_runs_from_python(tmp_path):
+    scenario = creepdem.Scenario.from_file(ROOT / "examples" / "periodic" / "small_periodic.toml")
+    assert scenario["sample.boundary"] == "periodic"
+    system = creepdem.System(scenario)
+    assert system.periodic
+    (lower, upper) = system.box
+    assert np.allclose(np.subtract(upper, lower), [0.008, 0.008, 0.016], rtol=1e-12)
+    # Spheres that touch across the faces: some contact joins spheres further apart in the cell
+    # than their radii reach, which only its images can make.
+    c = system.contacts()
+    x, r = system.positions, system.radii
+    apart = np.linalg.norm(x[c["sphere_j"]] - x[c["sphere_i"]], axis=1) > r[c["sphere_i"]] + r[c["sphere_j"]]
+    assert apart.any()
+    result = creepdem.run(scenario, tmp_path / "run")
+    assert result["finished"] and [s["end"] for s in result["stages"]][-1] == "duration_elapsed"
+    last = result["stages"][-1]
+    # No walls: the cell's stress is the contacts' Love-Weber stress, and no contact is a wall's.
+    assert last["wall_stress_xx_Pa"] == pytest.approx(last["contact_stress_xx_Pa"], rel=1e-9)
+    assert last["wall_stress_zz_Pa"] == pytest.approx(last["contact_stress_zz_Pa"], rel=1e-9)
+    assert last["wall_contacts"] == 0
+
+
 def test_contacts_report_the_rolling_moment_with_a_rolling_law():
     packing = ROOT / "examples" / "small_packing.csv"
     text = (f'[sample]\nsource = "file"\nfile = "{packing}"\nnumbering = "file"\n'

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "creepdem/geometry/vec3.hpp"
+#include "creepdem/walls/periodic_loads.hpp"
 
 namespace creepdem {
 
@@ -77,6 +78,11 @@ struct PairContributions {
   // Per wall and group of spheres (index wall * groups + group): the group's share of the
   // wall's load, summed by the thread whose block holds the group.
   std::vector<WallGroupLoad> wall_group_loads;
+  // In a periodic cell, the contacts' sums for its stress (walls/periodic_loads.hpp): per
+  // sphere, those of the pairs of its row (cross pairs last, from their slots, as the forces),
+  // then per group of wall_group spheres, summed over groups in order: the same bits on any
+  // number of threads. Empty with walls.
+  std::vector<CellContactSums> sphere_cell_sums, cross_cell_sums, group_cell_sums;
   // Per block: where its thread's time went (run.log's stage lines, BM_TwoThreadsOverOne).
   std::vector<BlockPhaseSeconds> phase_seconds;
 };

@@ -9,6 +9,20 @@
 #include "creepdem/platform/wall_clock.hpp"
 
 namespace creepdem {
+namespace {
+
+// The groups of spheres in [first, last) (whole groups: the finishing's ranges are), each
+// group's stress sums over its spheres in order.
+void sum_cell_groups(PairContributions& out, std::uint32_t first, std::uint32_t last) {
+  for (std::uint32_t begin = first; begin < last; begin += wall_group) {
+    const std::uint32_t end = std::min<std::uint32_t>(begin + wall_group, last);
+    CellContactSums group;
+    for (std::uint32_t i = begin; i < end; ++i) group += out.sphere_cell_sums[i];
+    out.group_cell_sums[begin / wall_group] = group;
+  }
+}
+
+}  // namespace
 
 void copy_ghosts(const Particles& particles, PairContributions& out, std::uint32_t first, std::uint32_t last) {
   const std::vector<std::uint32_t>& spheres = out.spheres_with_cross_pairs;
@@ -33,6 +47,15 @@ void begin_contact_forces(const Particles& particles, const NeighbourList& neigh
     copy_ghosts(particles, scratch, 0, static_cast<std::uint32_t>(spheres));
   }
   walls.loads.clear();
+  if (neighbours.cell().periodic()) {
+    scratch.sphere_cell_sums.resize(spheres);
+    scratch.cross_cell_sums.resize(scratch.cross_pair.size());
+    scratch.group_cell_sums.resize((spheres + wall_group - 1) / wall_group);
+  } else {
+    std::vector<CellContactSums>().swap(scratch.sphere_cell_sums);
+    std::vector<CellContactSums>().swap(scratch.cross_cell_sums);
+    std::vector<CellContactSums>().swap(scratch.group_cell_sums);
+  }
   if (walls.enabled) {
     const std::size_t groups = wall_count * ((spheres + wall_group - 1) / wall_group);
     scratch.wall_group_loads.resize(groups);
@@ -54,6 +77,7 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
     const std::uint32_t first = scratch.finish_start[static_cast<std::size_t>(block)];
     const std::uint32_t last = scratch.finish_start[static_cast<std::size_t>(block) + 1];
     add_cross_shares(particles, neighbours, scratch, first, last);
+    if (!scratch.group_cell_sums.empty()) sum_cell_groups(scratch, first, last);
     if (walls.enabled)
       sphere_wall_forces(particles, walls, near_walls, model, rate_time_scale, time_step, first, last, scratch);
     if (closing != nullptr)
@@ -85,6 +109,11 @@ std::vector<BlockPhaseSeconds> phase_seconds_since(const std::vector<BlockPhaseS
 
 void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
   if (walls.enabled) sum_wall_groups(scratch, walls.loads);
+  if (!scratch.group_cell_sums.empty()) {
+    CellContactSums sums;
+    for (const CellContactSums& group : scratch.group_cell_sums) sums += group;
+    set_cell_loads(walls, sums);
+  }
 }
 
 void keep_histories_for(const laws::ContactModel& model, NeighbourList& neighbours, WallNeighbours& near_walls) {

@@ -1,8 +1,11 @@
 #include "creepdem/contact/neighbour_list.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <stdexcept>
 #include <utility>
 
 #include "creepdem/contact/history_carry.hpp"
@@ -22,7 +25,7 @@ std::size_t NeighbourList::memory_bytes() const {
 
 bool NeighbourList::needs_rebuild(const Particles& particles) const {
   const std::size_t n = particles.size();
-  if (!has_reference(n)) return true;
+  if (!has_reference(n) || cell_moved()) return true;
   const ListReference rule = reference();
   int exceeded = 0;  // a logical OR: the same answer in any order
 #pragma omp parallel for schedule(static) reduction(| : exceeded) if (n >= min_parallel_spheres)
@@ -53,24 +56,46 @@ struct Grid {
   Vec3 origin;
   Vec3 cell_size;  // no smaller than the cut-off on every axis
   int cells[3];
+  bool wraps[3];   // periodic along this axis: the cells' rows close on themselves
 
   int cell_coordinate(double value, int axis) const {
     const int c = static_cast<int>(std::floor((value - origin[axis]) / cell_size[axis]));
     return std::clamp(c, 0, cells[axis] - 1);
   }
+
+  // The cells next to c along `axis` (c itself among them), each once: `out` holds up to 3.
+  int neighbours_of(int c, int axis, int* out) const {
+    int count = 0;
+    const int n = cells[axis];
+    for (int d = -1; d <= 1; ++d) {
+      int k = c + d;
+      if (wraps[axis]) k = (k + n) % n;
+      else if (k < 0 || k >= n) continue;
+      bool seen = false;
+      for (int m = 0; m < count; ++m) seen = seen || out[m] == k;
+      if (!seen) out[count++] = k;
+    }
+    return count;
+  }
 };
 
 // Cells no smaller than the cut-off, at most 64 a sphere (or 65,536): spheres scattered by a
-// blow-up then share larger cells instead of exhausting memory.
-Grid make_grid(const Particles& particles, double cut_off) {
+// blow-up then share larger cells instead of exhausting memory. A periodic axis is cut into
+// whole cells of its period, the positions taken in the cell.
+Grid make_grid(const Particles& particles, const PeriodicCell& periodic, double cut_off) {
   Vec3 lo = particles.position[0], hi = particles.position[0];
   for (const Vec3& p : particles.position)
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], p[a]);
       hi[a] = std::max(hi[a], p[a]);
     }
+  for (int a = 0; a < 3; ++a)
+    if (periodic.period[a] > 0.0) {
+      lo[a] = periodic.origin[a];
+      hi[a] = periodic.origin[a] + periodic.period[a];
+    }
   const double budget = std::max(64.0 * static_cast<double>(particles.size()), 65536.0);
-  Grid grid{lo, {cut_off, cut_off, cut_off}, {1, 1, 1}};
+  Grid grid{lo, {cut_off, cut_off, cut_off}, {1, 1, 1}, {false, false, false}};
   double per_axis[3];
   for (int a = 0; a < 3; ++a) {
     const double span = hi[a] - lo[a];  // NaN or infinite after a blow-up: one cell
@@ -80,7 +105,8 @@ Grid make_grid(const Particles& particles, double cut_off) {
   for (int a = 0; a < 3; ++a) {
     const double cells = std::max(std::floor(per_axis[a] / shrink), 1.0);
     grid.cells[a] = static_cast<int>(cells);
-    if (cells < per_axis[a]) grid.cell_size[a] = (hi[a] - lo[a]) / cells;
+    grid.wraps[a] = periodic.period[a] > 0.0;
+    if (cells < per_axis[a] || grid.wraps[a]) grid.cell_size[a] = (hi[a] - lo[a]) / cells;
   }
   return grid;
 }
@@ -94,15 +120,25 @@ void NeighbourList::build(const Particles& particles) {
   if (n > 0) {
     const double max_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
     const double cut_off = 2.0 * max_radius + skin_;
-    const Grid grid = make_grid(particles, cut_off);
+    reach_ = cut_off;
+    for (int a = 0; a < 3; ++a)
+      if (cell_.period[a] > 0.0 && !(cell_.period[a] > 2.0 * cut_off))
+        throw std::runtime_error(fmt::format(
+            "the periodic cell is {:.4g} m long along {}, not more than twice the neighbour reach 2 r_max + skin = "
+            "{:.4g} m: a sphere would touch two images of another; use a larger cell (more spheres) or a smaller "
+            "integration.neighbour_skin",
+            cell_.period[a], "xyz"[a], cut_off));
+    const Grid grid = make_grid(particles, cell_, cut_off);
     const int cell_count = grid.cells[0] * grid.cells[1] * grid.cells[2];
     auto cell_index = [&](int cx, int cy, int cz) { return (cz * grid.cells[1] + cy) * grid.cells[0] + cx; };
 
     // Counting sort of spheres into cells.
     cell_of_.resize(n);
     cell_start_.assign(static_cast<std::size_t>(cell_count) + 1, 0);
+    // In a periodic cell each sphere is binned where its image in the cell lies.
+    const auto binned = [&](std::size_t i) { return cell_.wrapped(particles.position[i]); };
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& p = particles.position[i];
+      const Vec3 p = binned(i);
       cell_of_[i] = static_cast<std::uint32_t>(
           cell_index(grid.cell_coordinate(p.x, 0), grid.cell_coordinate(p.y, 1), grid.cell_coordinate(p.z, 2)));
       ++cell_start_[cell_of_[i] + 1];
@@ -116,18 +152,21 @@ void NeighbourList::build(const Particles& particles) {
 
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3& pi = particles.position[i];
+      const Vec3 binned_i = binned(i);
       const double ri = particles.radius[i];
-      const int cx = grid.cell_coordinate(pi.x, 0), cy = grid.cell_coordinate(pi.y, 1), cz = grid.cell_coordinate(pi.z, 2);
+      int near[3][3], near_count[3];
+      for (int a = 0; a < 3; ++a) near_count[a] = grid.neighbours_of(grid.cell_coordinate(binned_i[a], a), a, near[a]);
       const std::size_t row_begin = new_partner_.size();
-      for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, grid.cells[2] - 1); ++z)
-        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, grid.cells[1] - 1); ++y)
-          for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, grid.cells[0] - 1); ++x) {
-            const int c = cell_index(x, y, z);
+      for (int nz = 0; nz < near_count[2]; ++nz)
+        for (int ny = 0; ny < near_count[1]; ++ny)
+          for (int nx = 0; nx < near_count[0]; ++nx) {
+            const int c = cell_index(near[0][nx], near[1][ny], near[2][nz]);
             for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
               const std::uint32_t j = cell_members_[k];
               if (j <= i) continue;
               const double reach = ri + particles.radius[j] + skin_;
-              if (within_reach(norm_squared(particles.position[j] - pi), reach)) new_partner_.push_back(j);
+              if (within_reach(norm_squared(cell_.nearest(particles.position[j] - pi)), reach))
+                new_partner_.push_back(j);
             }
           }
       // Sorted rows make the list independent of cell order and let history merge in one pass.
@@ -163,6 +202,7 @@ void NeighbourList::build(const Particles& particles) {
   build_first(n);
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;
+  built_period_ = cell_.period;
   ++build_count_;
 }
 

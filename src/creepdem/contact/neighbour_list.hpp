@@ -1,10 +1,12 @@
 #pragma once
 // Verlet neighbour list (half list, i < j) built from a cell grid, with the per-pair
-// contact history stored contiguously beside it. History survives rebuilds.
+// contact history stored contiguously beside it. History survives rebuilds. In a periodic
+// cell a pair is its two spheres' nearest images (the cell at least twice the reach long).
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/laws/contact_state.hpp"
 #include "creepdem/particles/list_reference.hpp"
 #include "creepdem/particles/particles.hpp"
@@ -25,7 +27,23 @@ class NeighbourList {
   // The positions and radii of the last build, for `sphere_count` spheres: false before the
   // first build and after a change of skin or of the number of spheres.
   bool has_reference(std::size_t sphere_count) const { return reference_position_.size() == sphere_count; }
-  ListReference reference() const { return {reference_position_.data(), reference_radius_.data(), 0.5 * skin_}; }
+  // The rule: a pair across the cell's faces also closes by the change of the cell's lengths
+  // since the build, which the spheres' half skins give up.
+  ListReference reference() const {
+    return {reference_position_.data(), reference_radius_.data(), 0.5 * (skin_ - period_change())};
+  }
+
+  // The periodic cell the branches are taken in (PeriodicCell{} for walls): set before each
+  // force evaluation, as the cell deforms.
+  void set_cell(const PeriodicCell& cell) { cell_ = cell; }
+  const PeriodicCell& cell() const { return cell_; }
+  // |L - L_built| (m): how far the cell's lengths have moved since the build.
+  double period_change() const { return norm(cell_.period - built_period_); }
+  // 2 r_max + skin of the last build (m): a periodic cell must stay more than twice as long.
+  double reach() const { return reach_; }
+  // True once the cell has changed by half the skin: the spheres' rule would then leave them
+  // less than a quarter of it.
+  bool cell_moved() const { return period_change() > 0.5 * skin_; }
 
   // Rebuilds the list from a cell grid in O(N) and carries each surviving pair's history over.
   void build(const Particles& particles);
@@ -63,6 +81,9 @@ class NeighbourList {
   bool keep_rolling_ = false;
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
+  PeriodicCell cell_;
+  Vec3 built_period_;
+  double reach_ = 0.0;
   // Scratch reused between builds.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
   std::vector<std::uint32_t> new_row_start_, new_partner_;

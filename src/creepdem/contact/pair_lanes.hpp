@@ -13,6 +13,7 @@
 
 #include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/lane_copy.hpp"
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/geometry/sphere_pair.hpp"
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
@@ -35,6 +36,8 @@ struct PairLanes {
   // Out of the kinematics: unit normal, first to second, and both lever arms (m).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
+  // The normal stiffness (N/m), in a periodic cell only: its stress servo's stiffness.
+  double normal_stiffness[size];
   // Out of the loads: force on the second sphere (N; the first feels the opposite) and n x Fs
   // (N; the moment on a sphere is -lever * this).
   double force_x[size], force_y[size], force_z[size];
@@ -102,14 +105,18 @@ inline void copy_rolling_into_lanes(PairLanes& p, const Vec3* rolling_moment) {
 // the spring laws (laws/spring_kernels.hpp, laws/linear_spring.hpp, laws/hertz_mindlin.hpp)
 // and laws/rolling.hpp, lane by lane. The branch and radii come from the contact test, the spheres' velocities and
 // spins and the shear histories from the lanes (copy_into_lanes); the contact point's last
-// speed is read by index, which the vector clones do with a gather. Always inlined: out of
+// speed is read by index, which the vector clones do with a gather. In a deforming periodic
+// cell the spheres' velocities are relative to its affine field, whose difference across the
+// branch joins the relative velocity (`cell`; none for walls). Always inlined: out of
 // line it is compiled for the baseline only.
 template <typename Normal, typename Tangential, typename Rolling = laws::NoRolling>
 [[gnu::always_inline]] inline void contact_kinematics(PairLanes& p, const ContactState* __restrict state,
                                                       const laws::SpringLaws<Normal, Tangential>& springs,
                                                       double time_step, bool tangential_speed_needed,
-                                                      const Rolling& rolling = {}) {
+                                                      const Rolling& rolling = {},
+                                                      const PeriodicCell& cell = {}) {
   laws::FrictionLanes& f = p.friction;
+  const bool deforming = cell.deforming(), periodic = cell.periodic();
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
   static_assert(offsetof(ContactState, friction_memory) == 5 * sizeof(double));
@@ -120,8 +127,9 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
                                                   radius_second);
     const Vec3& n = pair.unit_normal;
     const ContactLevers levers = contact_levers(radius_first, radius_second, pair.overlap);
-    const Vec3 relative = relative_contact_velocity(p.first_velocity.at(c), p.first_spin.at(c), levers.first,
-                                                    p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
+    Vec3 relative = relative_contact_velocity(p.first_velocity.at(c), p.first_spin.at(c), levers.first,
+                                              p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
+    if (deforming) relative += cell.affine_velocity_across(pair.branch);
     const Vec3 tangential = tangential_part(relative, n);
     f.friction_memory[c] = h[k + 5];
     // The contact test compares squares; the overlap from the root may round to 0 or below.
@@ -136,6 +144,7 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     f.shear_z[c] = shear.z;
     f.tangential_stiffness[c] = stiffness;
     f.normal_force[c] = laws::normal_force(springs.normal, overlap, reduced_radius);
+    if (periodic) p.normal_stiffness[c] = laws::normal_stiffness(springs.normal, overlap, reduced_radius);
     if constexpr (Rolling::active) {
       const Vec3 moment = laws::rolling_moment(
           rolling, p.rolling.at(c), n, p.first_spin.at(c) - p.second_spin.at(c),

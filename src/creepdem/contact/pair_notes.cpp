@@ -20,13 +20,20 @@ CREEPDEM_AVX512 inline void store_kept(double* out, __mmask8 keep, __m512d value
   _mm512_storeu_pd(out, _mm512_maskz_compress_pd(keep, values));
 }
 
+// nearest_image of eight branch components, with the same operations (geometry/periodic_cell.hpp).
+CREEPDEM_AVX512 inline __m512d nearest_images(__m512d d, double period, double inverse_period) {
+  const __m512d shifter = _mm512_set1_pd(6755399441055744.0);
+  const __m512d turns = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(d, _mm512_set1_pd(inverse_period)), shifter), shifter);
+  return _mm512_sub_pd(d, _mm512_mul_pd(_mm512_set1_pd(period), turns));
+}
+
 }  // namespace
 
 CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius,
                                                           const std::uint32_t* first, const std::uint32_t* partner,
                                                           std::uint32_t begin, std::uint32_t end,
                                                           std::uint32_t partner_end, int full, PairNotes& notes,
-                                                          const FetchAhead* ahead) {
+                                                          const FetchAhead* ahead, const PeriodicCell& cell) {
   const double* coordinates = &position[0].x;
   // The counts and the list's address in registers: stores through them could alias the struct.
   PairLanes& lanes = notes.lanes;
@@ -34,6 +41,7 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
   int contacts = notes.contacts, separations = notes.separations;
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i partners_end = _mm256_set1_epi32(static_cast<int>(partner_end));
+  const bool periodic = cell.periodic();
   std::uint32_t k = begin;
   for (; k + 8 <= end && contacts < full && separations < full; k += 8) {
     if (ahead != nullptr) {
@@ -55,8 +63,12 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     const EightRecords at_i = load_eight_records<3, 3>(coordinates, first + k);
     const EightRecords at_j = load_eight_records<3, 3>(coordinates, rows_j);
     // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
-    const __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y),
-                  bz = _mm512_sub_pd(at_j.z, at_i.z);
+    __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y), bz = _mm512_sub_pd(at_j.z, at_i.z);
+    if (periodic) {
+      bx = nearest_images(bx, cell.period.x, cell.inverse_period.x);
+      by = nearest_images(by, cell.period.y, cell.inverse_period.y);
+      bz = nearest_images(bz, cell.period.z, cell.inverse_period.z);
+    }
     const __m512d distance_squared =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(bx, bx), _mm512_mul_pd(by, by)), _mm512_mul_pd(bz, bz));
     const __m512d radius_i = _mm512_i32gather_pd(i, radius, 8), radius_j = _mm512_i32gather_pd(j_read, radius, 8);
@@ -86,7 +98,7 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
 #else
 std::uint32_t note_pairs_by_eight_avx512(const Vec3*, const double*, const std::uint32_t*, const std::uint32_t*,
                                          std::uint32_t begin, std::uint32_t, std::uint32_t, int, PairNotes&,
-                                         const FetchAhead*) {
+                                         const FetchAhead*, const PeriodicCell&) {
   return begin;  // never called: avx512_available() is false
 }
 #endif

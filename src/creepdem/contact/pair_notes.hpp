@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "creepdem/contact/pair_lanes.hpp"
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/geometry/vec3.hpp"
 
 namespace creepdem {
@@ -69,10 +70,11 @@ struct FetchAhead {
 // fewer than `full` (their arrays have room for full + 7, PairLanes::overflow); returns the
 // first pair not tested. `first` and `partner` give each listed pair's spheres; a pair whose
 // partner is `partner_end` or past it is left out of both lists (a cross pair, another
-// block's), and its partner's data are not read; `ahead` (or nullptr) what to fetch meanwhile.
+// block's), and its partner's data are not read; `ahead` (or nullptr) what to fetch meanwhile;
+// the branches are to the nearest images in `cell` (none with walls).
 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* radius, const std::uint32_t* first,
                                          const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
                                          std::uint32_t partner_end, int full, PairNotes& notes,
-                                         const FetchAhead* ahead);
+                                         const FetchAhead* ahead, const PeriodicCell& cell);
 
 }  // namespace creepdem

@@ -19,12 +19,14 @@ namespace {
 template <typename Laws>
 CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* first_velocity, const Vec3* first_spin,
                                                 const Particles& particles, const ContactState* state,
-                                                const Vec3* rolling_moment, const Laws& laws, double time_step) {
+                                                const Vec3* rolling_moment, const Laws& laws, double time_step,
+                                                const PeriodicCell& cell) {
   copy_into_lanes(lanes, first_velocity, first_spin, particles.velocity.data(), particles.angular_velocity.data(),
                   state);
   if constexpr (decltype(laws.rolling)::active) copy_rolling_into_lanes(lanes, rolling_moment);
   // Laws that do not read the tangential speed skip its square root.
-  contact_kinematics(lanes, state, laws, time_step, decltype(laws.friction)::needs_tangential_speed, laws.rolling);
+  contact_kinematics(lanes, state, laws, time_step, decltype(laws.friction)::needs_tangential_speed, laws.rolling,
+                     cell);
   apply_friction_lanes(laws.friction, lanes.friction, time_step);
   contact_loads(lanes);
 }
@@ -52,9 +54,9 @@ struct PairSweep {
   // The lanes and the separated list are left unset (not zeroed at every step): their counts
   // say how much of them holds anything.
   PairSweep(Particles& particles_, ContactState* state_, Vec3* rolling_moment_, const Laws& laws_,
-            double time_step_, PairContributions& out_)
+            double time_step_, const PeriodicCell& cell_, PairContributions& out_)
       : particles(particles_), state(state_), rolling_moment(rolling_moment_), laws(laws_), time_step(time_step_),
-        out(out_) {
+        cell(cell_), periodic(cell_.periodic()), out(out_) {
     clear_overflow(lanes);
   }
 
@@ -65,6 +67,8 @@ struct PairSweep {
   Vec3* rolling_moment;  // per pair, where the rolling law keeps one
   const Laws& laws;  // laws::ContactLaws: the springs, the friction law and the rolling law
   double time_step;
+  PeriodicCell cell;  // the branches' images and the affine field (none with walls)
+  bool periodic;      // then the contacts' sums for the cell's stress are kept
   PairContributions& out;  // its slots: one pair, one thread
   PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size + PairLanes::overflow];
@@ -86,7 +90,7 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& swe
   const Vec3* first_velocity = cross ? out.ghost_velocity.data() : sweep.particles.velocity.data();
   const Vec3* first_spin = cross ? out.ghost_spin.data() : sweep.particles.angular_velocity.data();
   solve_contact_lanes(lanes, first_velocity, first_spin, sweep.particles, sweep.state, sweep.rolling_moment,
-                      sweep.laws, sweep.time_step);
+                      sweep.laws, sweep.time_step, sweep.cell);
   Vec3* force = sweep.particles.force.data();
   Vec3* torque = sweep.particles.torque.data();
   ContactState* state = sweep.state;
@@ -119,6 +123,13 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& swe
     }
     force[j] += on_second;
     torque[j] -= off_second;
+    if (sweep.periodic) {
+      // The row's sphere keeps the pair's share of the cell's stress sums, as it does its force.
+      CellContactSums& sums = cross ? out.cross_cell_sums[out.cross_slot[k]] : out.sphere_cell_sums[i];
+      if constexpr (cross) sums = CellContactSums{};
+      add_contact_share(sums, on_second, {lanes.branch_x[c], lanes.branch_y[c], lanes.branch_z[c]},
+                        {lanes.normal_x[c], lanes.normal_y[c], lanes.normal_z[c]}, lanes.normal_stiffness[c]);
+    }
   }
   lanes.friction.count = 0;
 }
@@ -135,6 +146,7 @@ template <bool cross, typename Laws>
     if constexpr (cross) {
       const std::uint32_t slot = out.cross_slot[k];
       out.cross_force_on_second[slot] = out.cross_lever_moment[slot] = Vec3{};
+      if (sweep.periodic) out.cross_cell_sums[slot] = CellContactSums{};
     }
   }
   sweep.separated_count = 0;
@@ -155,7 +167,8 @@ std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList
   PairNotes notes{lanes, lanes.friction.count, sweep.separated, sweep.separated_count};
   while (k + 8 <= end) {
     k = note_pairs_by_eight_avx512(particles.position.data(), particles.radius.data(), neighbours.first().data(),
-                                   neighbours.partner().data(), k, end, partner_end, full, notes, ahead);
+                                   neighbours.partner().data(), k, end, partner_end, full, notes, ahead,
+                                   sweep.cell);
     sweep.separated_count = notes.separations;
     if (notes.contacts >= full) {
       lanes.friction.count = full;
@@ -175,13 +188,14 @@ std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList
 // Pair k tested as one pair, from the two spheres' positions and radii (first, second): noted in
 // the next lane if in contact, in the separated list if not, each without a branch on the test
 // (the pair is written to both; the count that advances keeps it); in neither if not `counted`.
-// `first_noted` is how the lanes find the first sphere's velocity and spin again.
+// `first_noted` is how the lanes find the first sphere's velocity and spin again. The branch
+// is to the nearest image (itself with walls).
 [[gnu::always_inline]] inline void note_tested_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
                                                     int& separations, std::uint32_t k, std::uint32_t first_noted,
                                                     std::uint32_t j, const Vec3& first_position,
                                                     const Vec3& second_position, double radius_first,
-                                                    double radius_second, bool counted) {
-  const Vec3 branch = second_position - first_position;
+                                                    double radius_second, bool counted, const PeriodicCell& cell) {
+  const Vec3 branch = cell.nearest(second_position - first_position);
   const bool in_contact = spheres_touch(norm_squared(branch), radius_first + radius_second);
   lanes.pair[contacts] = k;
   lanes.first[contacts] = first_noted;
@@ -201,10 +215,11 @@ std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList
 [[gnu::always_inline]] inline void note_one_pair(PairLanes& lanes, std::uint32_t* separated, int& contacts,
                                                  int& separations, std::uint32_t k, std::uint32_t i,
                                                  std::uint32_t j, const Vec3* __restrict position,
-                                                 const double* __restrict radius, bool own) {
+                                                 const double* __restrict radius, bool own,
+                                                 const PeriodicCell& cell) {
   const std::uint32_t read_at = sphere_read_for(own, i, j);
   note_tested_pair(lanes, separated, contacts, separations, k, i, j, position[i], position[read_at], radius[i],
-                   radius[read_at], own);
+                   radius[read_at], own, cell);
 }
 
 // Cross pair k into this block: its row's sphere read from the copies (PairContributions::
@@ -214,9 +229,9 @@ std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList
                                                    std::uint32_t j, const Vec3* __restrict position,
                                                    const double* __restrict radius,
                                                    const Vec3* __restrict ghost_position,
-                                                   const double* __restrict ghost_radius) {
+                                                   const double* __restrict ghost_radius, const PeriodicCell& cell) {
   note_tested_pair(lanes, separated, contacts, separations, k, ghost, j, ghost_position[ghost], position[j],
-                   ghost_radius[ghost], radius[j], true);
+                   ghost_radius[ghost], radius[j], true, cell);
 }
 
 // Full lanes resolved, a full separated list cleared, by the one-pair tests' loops (their
@@ -274,10 +289,12 @@ inline void note_contacts_of_rows(PairSweep<Laws>& sweep, const NeighbourList& n
   if (sweep.by_eight)
     k = note_contacts_by_eight(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
   int contacts = lanes.friction.count, separations = sweep.separated_count;
+  const PeriodicCell cell = sweep.cell;
   for (; k < end_pair; ++k) {
     const std::uint32_t j = partner[k];
     if constexpr (fetch_ahead) fetch_pair_ahead(ahead, partner, k);  // a later pair's data, meanwhile
-    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], j, position, radius, j < end_row);
+    note_one_pair(lanes, sweep.separated, contacts, separations, k, pair_first[k], j, position, radius, j < end_row,
+                  cell);
     empty_full_lists<false>(sweep, contacts, separations);
   }
   lanes.friction.count = contacts;
@@ -299,12 +316,13 @@ void sweep_cross_pairs(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
   const double* __restrict ghost_radius = sweep.out.ghost_radius.data();
   PairLanes& lanes = sweep.lanes;
   int contacts = 0, separations = 0;
+  const PeriodicCell cell = sweep.cell;
   for (std::uint32_t c = 0; c < count; ++c) {
     const std::uint32_t k = cross_pair[c];
     const std::uint32_t ahead = c + cross_prefetch_distance;  // a later cross pair's history
     __builtin_prefetch(sweep.state + cross_pair[ahead < count ? ahead : count - 1], 1);
     note_cross_pair(lanes, sweep.separated, contacts, separations, k, cross_ghost[c], partner[k], position, radius,
-                    ghost_position, ghost_radius);
+                    ghost_position, ghost_radius, cell);
     empty_full_lists<true>(sweep, contacts, separations);
   }
   lanes.friction.count = contacts;
@@ -350,7 +368,7 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
   Vec3* torque = particles.torque.data();
   // Called by each thread of the team: a sweep of its own.
   PairSweep<Laws> sweep(particles, neighbours.state().data(), neighbours.rolling_moment().data(), laws, time_step,
-                        out);
+                        neighbours.cell(), out);
 #pragma omp for schedule(static, 1)
   for (std::int64_t block = 0; block < blocks; ++block) {
     const double block_began = wall_seconds();
@@ -361,6 +379,8 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       std::fill(force + first, force + end, Vec3{});
       std::fill(torque + first, torque + end, Vec3{});
     }
+    if (sweep.periodic)
+      std::fill(out.sphere_cell_sums.begin() + first, out.sphere_cell_sums.begin() + end, CellContactSums{});
     const auto b = static_cast<std::size_t>(block);
     fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
     const double block_seconds = wall_seconds() - block_began;
@@ -378,9 +398,10 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
   });
 }
 
-void add_cross_shares(Particles& particles, const NeighbourList& neighbours, const PairContributions& in,
+void add_cross_shares(Particles& particles, const NeighbourList& neighbours, PairContributions& in,
                       std::uint32_t first, std::uint32_t last) {
   const std::uint32_t* row_start = neighbours.row_start().data();
+  CellContactSums* cell_sums = in.sphere_cell_sums.empty() ? nullptr : in.sphere_cell_sums.data();
   const auto begin = std::lower_bound(in.spheres_with_cross_pairs.begin(), in.spheres_with_cross_pairs.end(), first);
   for (auto it = begin; it != in.spheres_with_cross_pairs.end() && *it < last; ++it) {
     const std::uint32_t i = *it;
@@ -390,6 +411,7 @@ void add_cross_shares(Particles& particles, const NeighbourList& neighbours, con
       if (slot == no_cross_slot) continue;
       force -= in.cross_force_on_second[slot];
       torque -= in.cross_lever_moment[slot];
+      if (cell_sums != nullptr) cell_sums[i] += in.cross_cell_sums[slot];
     }
     particles.force[i] = force;
     particles.torque[i] = torque;

@@ -18,8 +18,9 @@ void all_pair_forces(Particles& particles, NeighbourList& neighbours, const laws
                      double rate_time_scale, double time_step, bool forces_cleared, PairContributions& scratch);
 
 // The cross pairs' shares of the spheres in [first, last) whose rows end in cross pairs, added
-// after their other pairs in ascending index: the end of the one-thread sum.
-void add_cross_shares(Particles& particles, const NeighbourList& neighbours, const PairContributions& in,
+// after their other pairs in ascending index: the end of the one-thread sum (of the forces,
+// and in a periodic cell of the stress sums).
+void add_cross_shares(Particles& particles, const NeighbourList& neighbours, PairContributions& in,
                       std::uint32_t first, std::uint32_t last);
 
 }  // namespace creepdem

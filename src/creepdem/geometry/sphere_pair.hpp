@@ -3,6 +3,7 @@
 // measurements: the branch from the first centre to the second, its length, the unit normal
 // and the overlap, positive where they touch. Always inlined, so that the lanes' vector clones
 // compile it at their own width.
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/geometry/vec3.hpp"
 
 namespace creepdem {
@@ -23,6 +24,13 @@ struct SpherePair {
 [[gnu::always_inline]] inline SpherePair sphere_pair(const Vec3& first, double first_radius, const Vec3& second,
                                                       double second_radius) {
   return sphere_pair_of_branch(second - first, first_radius, second_radius);
+}
+
+// The same between the first sphere and the nearest image of the second in `cell`.
+[[gnu::always_inline]] inline SpherePair sphere_pair_in(const PeriodicCell& cell, const Vec3& first,
+                                                         double first_radius, const Vec3& second,
+                                                         double second_radius) {
+  return sphere_pair_of_branch(cell.nearest(second - first), first_radius, second_radius);
 }
 
 // The pair loop's contact test, on squares (no square root): a NaN branch counts as touching,

@@ -53,6 +53,34 @@ void kick_and_drift(Particles& particles, double half_step, double damping, doub
   }
 }
 
+namespace {
+
+bool drift_spheres_affinely(Particles& particles, std::uint32_t first, std::uint32_t last, const PeriodicCell& cell,
+                            double time_step, const ListReference& reference) {
+  int exceeded = 0;
+  for (std::uint32_t i = first; i < last; ++i) {
+    const Vec3 position = particles.position[i] + time_step * cell.affine_velocity_at(particles.position[i]);
+    particles.position[i] = position;
+    exceeded |= reference.broken_by(i, position, particles.radius[i]) ? 1 : 0;
+  }
+  return exceeded != 0;
+}
+
+}  // namespace
+
+void drift_affinely(Particles& particles, const PeriodicCell& cell, double time_step, const ListReference& reference,
+                    const SphereBlocks& blocks, int& moved_too_far) {
+  bool exceeded = false;
+#pragma omp for schedule(static, 1) nowait
+  for (std::int64_t b = 0; b < blocks.count; ++b)
+    exceeded = drift_spheres_affinely(particles, blocks.start[b], blocks.start[b + 1], cell, time_step, reference) ||
+               exceeded;
+  if (exceeded) {
+#pragma omp atomic write
+    moved_too_far = 1;
+  }
+}
+
 bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, const StepClosing& closing) {
   const double half_step = 0.5 * closing.time_step;
   if (closing.next_reference == nullptr) {

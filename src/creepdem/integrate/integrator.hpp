@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/particles/list_reference.hpp"
 #include "creepdem/particles/particles.hpp"
 
@@ -104,6 +105,14 @@ bool close_step(Particles& particles, std::uint32_t first, std::uint32_t last, c
 // sphere broke the rule, and leaves it alone otherwise; a barrier must follow before it is read.
 void kick_and_drift(Particles& particles, double half_step, double damping, double time_step,
                     const ListReference& reference, const SphereBlocks& blocks, int& moved_too_far);
+
+// The affine part of the drift in a deforming periodic cell: each sphere carried by the cell's
+// field over the step, x += u(x) dt, u as `cell` gives it (the cell before it moves), then the
+// list's rule read again; shared by the team in `blocks`, the drift's blocks. Sets
+// `moved_too_far` as kick_and_drift does. The velocities stay relative to the field (their
+// equation of motion has no term in the field's rate: quasi-static deformation).
+void drift_affinely(Particles& particles, const PeriodicCell& cell, double time_step, const ListReference& reference,
+                    const SphereBlocks& blocks, int& moved_too_far);
 
 // The critical time step estimate sqrt(m_min / k_max) (s); multiply by a safety factor.
 inline double critical_time_step(const Particles& particles, double max_stiffness) {

@@ -84,6 +84,9 @@ std::vector<KeySpec> make_registry() {
                  "generate spheres by radius expansion, or read them from sample.file"),
       text_key("sample.file", "",
                "sphere file (x y z radius per line, m; '# box x0 x1 y0 y1 z0 z1' sets walls), relative to the scenario"),
+      choice_key("sample.boundary", "walls", {"walls", "periodic"},
+                 "six rigid walls (contact.wall_* keys), or a triply periodic cell of the same box whose lengths the "
+                 "stages' wall controls drive (its stress the contacts' Love-Weber stress, no walls)"),
       choice_key("sample.numbering", "spatial", {"spatial", "file"},
                  "spheres of sample.file renumbered along a Morton curve, neighbours near in memory (spatial: "
                  "faster for large samples), or kept in the file's order (file: output rows match input rows)"),

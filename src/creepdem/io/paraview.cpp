@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -137,19 +138,38 @@ struct ContactNetwork {
   std::vector<std::int32_t> contacts_per_sphere;
 };
 
+// Where the spheres are drawn: in a periodic cell, their images in it.
+std::vector<Vec3> drawn_positions(const System& s) {
+  std::vector<Vec3> drawn = s.particles.position;
+  if (s.periodic)
+    for (Vec3& x : drawn) x = s.cell().wrapped(x);
+  return drawn;
+}
+
+// A contact across a periodic cell's faces joins images the drawing does not hold: a line
+// between the centres in the cell would cross the sample.
+bool drawn_across(const PeriodicCell& cell, const Vec3& first, const Vec3& second) {
+  for (int a = 0; a < 3; ++a)
+    if (cell.period[a] > 0.0 && std::abs(second[a] - first[a]) > 0.5 * cell.period[a]) return true;
+  return false;
+}
+
 ContactNetwork contact_network(const System& s) {
   ContactNetwork net;
+  const std::vector<Vec3> drawn = drawn_positions(s);
+  const PeriodicCell cell = s.cell();
   net.contacts_per_sphere.assign(s.particles.size(), 0);
   const bool rolls = laws::rolls(s.model);
   for_each_touching_pair(s, [&](const TouchingPair& c) {
+    ++net.contacts_per_sphere[c.i];
+    ++net.contacts_per_sphere[c.j];
+    if (drawn_across(cell, drawn[c.i], drawn[c.j])) return;
     if (rolls) net.rolling_moment.push_back(c.rolling_moment);
     net.ends.insert(net.ends.end(), {static_cast<std::int64_t>(c.i), static_cast<std::int64_t>(c.j)});
     net.normal_force.push_back(c.normal_force);
     net.shear_force.push_back(c.shear_force);
     net.mobilised_friction.push_back(c.shear_force / c.normal_force);
     net.sliding_speed.push_back(c.state.sliding_speed);
-    ++net.contacts_per_sphere[c.i];
-    ++net.contacts_per_sphere[c.j];
   });
   return net;
 }
@@ -169,7 +189,7 @@ void write_spheres(const std::filesystem::path& file, const System& s, const Con
   std::vector<std::int64_t> ids(n);
   for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::int64_t>(i);
   out.add(Section::point_data, "sphere_id", 1, ids);
-  out.add(Section::points, "", 3, flattened(p.position));
+  out.add(Section::points, "", 3, flattened(drawn_positions(s)));
   add_cells(out, Section::verts, ids, 1);
   out.write(file);
 }
@@ -182,7 +202,7 @@ void write_contacts(const std::filesystem::path& file, const System& s, const Co
   out.add(Section::cell_data, "mobilised_friction", 1, net.mobilised_friction);
   out.add(Section::cell_data, "sliding_speed_m_per_s", 1, net.sliding_speed);
   if (laws::rolls(s.model)) out.add(Section::cell_data, "rolling_moment_N_m", 1, net.rolling_moment);
-  out.add(Section::points, "", 3, flattened(s.particles.position));
+  out.add(Section::points, "", 3, flattened(drawn_positions(s)));
   add_cells(out, Section::lines, net.ends, 2);
   out.write(file);
 }

@@ -31,12 +31,13 @@ void sum_sphere_contacts(const System& s, double sliding_threshold, ContactSums&
   const auto& state = s.neighbours.state();
   const auto& rolling_moment = s.neighbours.rolling_moment();
   const Particles& p = s.particles;
+  const PeriodicCell cell = s.cell();
   laws::with_springs(s.model, [&](const auto& springs) {
     laws::with_rolling(s.model, [&]<typename Rolling>(const laws::RollingResistance<Rolling>& rolling) {
       for (std::size_t i = 0; i < p.size(); ++i) {
         for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
           const std::uint32_t j = partner[k];
-          const SpherePair pair = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]);
+          const SpherePair pair = sphere_pair_in(cell, p.position[i], p.radius[i], p.position[j], p.radius[j]);
           const double normal_overlap = pair.overlap;
           if (normal_overlap <= 0.0) continue;
           const Vec3& branch = pair.branch;
@@ -113,11 +114,12 @@ void sum_wall_contacts(const System& s, ContactSums& sums) {
 
 double largest_overlap_ratio(const System& s) {
   const Particles& p = s.particles;
+  const PeriodicCell cell = s.cell();
   double largest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::uint32_t k = s.neighbours.row_start()[i]; k < s.neighbours.row_start()[i + 1]; ++k) {
       const std::uint32_t j = s.neighbours.partner()[k];
-      const double overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
+      const double overlap = sphere_pair_in(cell, p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
       largest = std::max(largest, overlap / reduced_radius_of(p.radius[i], p.radius[j]));
     }
     if (!s.walls.enabled) continue;

@@ -23,11 +23,13 @@ void for_each_touching_pair(const System& s, Visit&& visit) {
   const Particles& p = s.particles;
   const auto& row_start = s.neighbours.row_start();
   const std::vector<Vec3>& rolling = s.neighbours.rolling_moment();
+  const PeriodicCell cell = s.cell();
   laws::with_springs(s.model, [&](const auto& springs) {
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         const std::uint32_t j = s.neighbours.partner()[k];
-        const double normal_overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
+        const double normal_overlap =
+            sphere_pair_in(cell, p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
         if (normal_overlap <= 0.0) continue;
         const ContactState& state = s.neighbours.state()[k];
         const double normal_force =

@@ -79,12 +79,12 @@ std::optional<std::string> physics_fault(const System& system, const Measurement
                        "radius (at most {} is integrated faithfully); {}",
                        scan.fastest, scan.fastest_travel, scan.fastest_travel / scan.smallest_radius, max_step_travel,
                        time_step_advice(system));
-  if (system.walls.enabled) {
+  if (system.walls.enabled || system.periodic) {
     for (int axis = 0; axis < 3; ++axis)
       if (!(m.box_length[axis] > 0.0))
-        return fmt::format("the walls crossed: the box is {:.6g} m long along {}; lower servo.max_wall_speed or the "
+        return fmt::format("the {} crossed: the box is {:.6g} m long along {}; lower servo.max_wall_speed or the "
                            "stage's wall velocities",
-                           m.box_length[axis], "xyz"[axis]);
+                           system.periodic ? "periodic cell's faces" : "walls", m.box_length[axis], "xyz"[axis]);
     const double porosity = 1.0 - system.particles.solid_volume() / system.walls.box.volume();
     if (!(porosity > 0.0 && porosity < 1.0))
       return fmt::format("the porosity is {:.6g}, outside (0, 1): the box ({:.6g} m^3) is no larger than the "

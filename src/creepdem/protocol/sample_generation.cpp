@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -39,7 +40,28 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
   const double max_reduced = 0.5 * s.diameter_max * s.initial_radius_ratio;
   // A hash grid of placed spheres with cells of the largest reduced diameter.
   const double cell = 2.0 * max_reduced;
-  auto key = [&](int x, int y, int z) { return (static_cast<long long>(x) * 73856093LL) ^ (static_cast<long long>(y) * 19349663LL) ^ (static_cast<long long>(z) * 83492791LL); };
+  // In a periodic cell the grid's rows close on themselves: whole cells along each length,
+  // their coordinates taken modulo the count, and each branch to the nearest image.
+  const PeriodicCell periodic = s.periodic ? PeriodicCell::of(s.box, {}, {}) : PeriodicCell{};
+  int cells[3] = {0, 0, 0};
+  double cell_size[3] = {cell, cell, cell};
+  for (int a = 0; a < 3 && s.periodic; ++a) {
+    cells[a] = std::max(1, static_cast<int>(std::floor(s.box.length(a) / cell)));
+    cell_size[a] = s.box.length(a) / cells[a];
+  }
+  const auto coordinate = [&](double x, int a) {
+    const int c = static_cast<int>(std::floor((s.periodic ? x - s.box.lower[a] : x) / cell_size[a]));
+    return s.periodic ? std::clamp(c, 0, cells[a] - 1) : c;
+  };
+  auto key = [&](int x, int y, int z) {
+    if (s.periodic) {
+      x = (x % cells[0] + cells[0]) % cells[0];
+      y = (y % cells[1] + cells[1]) % cells[1];
+      z = (z % cells[2] + cells[2]) % cells[2];
+    }
+    return (static_cast<long long>(x) * 73856093LL) ^ (static_cast<long long>(y) * 19349663LL) ^
+           (static_cast<long long>(z) * 83492791LL);
+  };
   std::unordered_map<long long, std::vector<std::uint32_t>> grid;
   const long max_attempts = 100000;
   std::vector<double> full_radii;
@@ -49,9 +71,9 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
     bool placed = false;
     for (long attempt = 0; attempt < max_attempts && !placed; ++attempt) {
       Vec3 centre;
-      for (int a = 0; a < 3; ++a) centre[a] = random.uniform(s.box.lower[a] + reduced, s.box.upper[a] - reduced);
-      const int cx = static_cast<int>(std::floor(centre.x / cell)), cy = static_cast<int>(std::floor(centre.y / cell)),
-                cz = static_cast<int>(std::floor(centre.z / cell));
+      const double margin = s.periodic ? 0.0 : reduced;
+      for (int a = 0; a < 3; ++a) centre[a] = random.uniform(s.box.lower[a] + margin, s.box.upper[a] - margin);
+      const int cx = coordinate(centre.x, 0), cy = coordinate(centre.y, 1), cz = coordinate(centre.z, 2);
       bool overlaps = false;
       for (int dz = -1; dz <= 1 && !overlaps; ++dz)
         for (int dy = -1; dy <= 1 && !overlaps; ++dy)
@@ -60,7 +82,10 @@ std::vector<double> place_spheres(System& system, const GenerationSettings& s) {
             if (it == grid.end()) continue;
             for (std::uint32_t j : it->second) {
               const double reach = reduced + particles.radius[j];
-              if (within_reach(norm_squared(particles.position[j] - centre), reach)) { overlaps = true; break; }
+              if (within_reach(norm_squared(periodic.nearest(particles.position[j] - centre)), reach)) {
+                overlaps = true;
+                break;
+              }
             }
           }
       if (overlaps) continue;

@@ -1,6 +1,7 @@
 #pragma once
 // Sample creation by radius expansion (the paper's "Sample creation"): spheres placed at
-// random, without overlap, at reduced radii inside the walls, then grown to full size.
+// random, without overlap, at reduced radii inside the walls (or anywhere in a periodic cell),
+// then grown to full size.
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct GenerationSettings {
   long growth_steps = 20000;
   long settle_steps = 10000;
   double growth_friction_coefficient = 0.0;
+  bool periodic = false;  // the box a periodic cell: spheres anywhere in it, apart from every image
 };
 
 // Number of spheres whose expected solid volume fills the box to the target porosity, as a

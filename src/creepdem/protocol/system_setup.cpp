@@ -48,6 +48,7 @@ GenerationSettings generation_from(const io::ParameterSet& g) {
   s.growth_steps = g.integer("sample.growth_steps");
   s.settle_steps = g.integer("sample.settle_steps");
   s.growth_friction_coefficient = g.real("sample.growth_friction_coefficient");
+  s.periodic = g.text("sample.boundary") == "periodic";
   return s;
 }
 
@@ -71,6 +72,20 @@ void set_time_step_and_skin(System& system, const io::ParameterSet& g, double sm
         "unstable; set it to at most {:.4g} s (0.2 x, the default of integration.time_step_safety) or leave it out",
         system.time_step, system.time_step / critical, critical, 0.2 * critical));
   system.neighbours.set_skin(g.optional_real("integration.neighbour_skin").value_or(0.1 * smallest_diameter));
+}
+
+// A sphere may touch one image of another only: the cell is more than twice the neighbour
+// reach long (the full-size spheres', the skin's) along each axis.
+void check_cell(const System& system, double largest_radius, const char* keys) {
+  if (!system.periodic) return;
+  const double reach = 2.0 * largest_radius + system.neighbours.skin();
+  for (int a = 0; a < 3; ++a)
+    if (!(system.walls.box.length(a) > 2.0 * reach))
+      throw io::ScenarioError(fmt::format(
+          "sample.boundary = \"periodic\": the cell is {:.4g} m long along {}, not more than twice the neighbour "
+          "reach 2 r_max + skin = {:.4g} m, so a sphere could touch two images of another; make the cell longer "
+          "than {:.4g} m ({}) or integration.neighbour_skin smaller",
+          system.walls.box.length(a), "xyz"[a], reach, 2.0 * reach, keys));
 }
 
 // A run holds about 750 bytes a sphere (docs/performance.md); 1 KiB leaves room for the
@@ -97,7 +112,7 @@ constexpr double max_overlap_fraction = 0.05;
 void check_packing(const System& system, const std::filesystem::path& file) {
   const Particles& p = system.particles;
   const Box& box = system.walls.box;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < p.size() && !system.periodic; ++i)
     for (int a = 0; a < 3; ++a)
       if (p.position[i][a] < box.lower[a] || p.position[i][a] > box.upper[a])
         throw io::ScenarioError(fmt::format(
@@ -113,7 +128,7 @@ void check_packing(const System& system, const std::filesystem::path& file) {
   const auto& partner = system.neighbours.partner();
   for (std::size_t k = 0; k < partner.size(); ++k) {
     const std::uint32_t i = first[k], j = partner[k];
-    const double overlap = sphere_pair(p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
+    const double overlap = sphere_pair_in(system.cell(), p.position[i], p.radius[i], p.position[j], p.radius[j]).overlap;
     if (overlap > max_overlap_fraction * std::min(p.radius[i], p.radius[j]))
       throw io::ScenarioError(fmt::format(
           "{}: the spheres at ({:.6g}, {:.6g}, {:.6g}) and ({:.6g}, {:.6g}, {:.6g}) m overlap by {:.3g} m, {:.3g} of "
@@ -130,6 +145,9 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
   const io::ParameterSet& g = scenario.global;
   System system;
   system.model = contact_model_from(g);
+  // A periodic cell has no walls to meet: its box is the cell.
+  system.periodic = g.text("sample.boundary") == "periodic";
+  system.walls.enabled = !system.periodic;
   system.damping = g.real("integration.damping");
   if (g.text("sample.source") == "file") {
     const auto path = scenario.base_directory / g.text("sample.file");
@@ -137,6 +155,15 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     for (std::size_t i = 0; i < packing.centre.size(); ++i)
       system.particles.add_sphere(packing.centre[i], packing.radius[i], g.real("sample.density"));
     system.walls.box = packing.walls();
+    if (system.periodic) {
+      if (!packing.box)
+        throw io::ScenarioError(fmt::format("{}: sample.boundary = \"periodic\" needs the cell: add a '# box x_min x_max "
+                                            "y_min y_max z_min z_max' line to the file",
+                                            path.string()));
+      // Any image of a sphere is the sphere: the one in the cell is kept.
+      const PeriodicCell cell = PeriodicCell::of(system.walls.box, {}, {});
+      for (Vec3& x : system.particles.position) x = cell.wrapped(x);
+    }
     // As generated samples are: a file from another code may list its spheres in any order,
     // which scatters each sphere's partners through memory (engineering notes).
     const bool renumbered = g.text("sample.numbering") == "spatial";
@@ -146,6 +173,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     }
     const double smallest = 2.0 * *std::min_element(packing.radius.begin(), packing.radius.end());
     set_time_step_and_skin(system, g, smallest, *std::max_element(packing.radius.begin(), packing.radius.end()));
+    check_cell(system, *std::max_element(packing.radius.begin(), packing.radius.end()), "the file's '# box' line");
     system.prepare();
     check_packing(system, path);
     fmt::print(log, "sample: {} spheres read from {}{}\n", system.particles.size(), path.string(),
@@ -160,6 +188,7 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
     check_memory_for(expected_sphere_count(settings));
     const auto full_radii = place_spheres(system, settings);
     set_time_step_and_skin(system, g, settings.diameter_min, 0.5 * settings.diameter_max);
+    check_cell(system, 0.5 * settings.diameter_max, "sample.length_x/y/z");
     // Preparation in simulated time, where asked: the steps it takes at this time step.
     const auto steps_in = [&](double time) { return static_cast<long>(std::llround(time / system.time_step)); };
     if (const auto growth = g.optional_real("sample.growth_time")) settings.growth_steps = std::max(steps_in(*growth), 1L);
@@ -171,8 +200,9 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
   const Box& box = system.walls.box;
-  fmt::print(log, "sample: box {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n", box.length(0), box.length(1),
-             box.length(2), 1.0 - system.particles.solid_volume() / box.volume());
+  fmt::print(log, "sample: {} {:.6g} x {:.6g} x {:.6g} m, porosity {:.4f}\n",
+             system.periodic ? "periodic cell" : "box", box.length(0), box.length(1), box.length(2),
+             1.0 - system.particles.solid_volume() / box.volume());
   log << laws::spring_log_line(system.model) << laws::friction_log_line(system.model)
       << laws::wall_friction_log_line(system.model) << laws::rolling_log_line(system.model);
   const double critical = critical_time_step(system.particles, system.max_stiffness());

@@ -1,5 +1,7 @@
 #include "creepdem/simulation/system.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -18,6 +20,13 @@ SphereBlocks force_blocks(const PairContributions& partition) {
 
 }  // namespace
 
+PeriodicCell System::cell() const {
+  if (!periodic) return {};
+  const auto& v = walls.velocity;
+  return PeriodicCell::of(walls.box, {v[wall_index(0, 0)], v[wall_index(1, 0)], v[wall_index(2, 0)]},
+                          {v[wall_index(0, 1)], v[wall_index(1, 1)], v[wall_index(2, 1)]});
+}
+
 void System::prepare() {
   build_lists();
   // The initial forces are evaluated with zero tangential increment (the past is unknown).
@@ -31,13 +40,32 @@ void System::update_neighbours() {
 }
 
 void System::rebuild_lists(bool spheres_moved_too_far) {
-  if (spheres_moved_too_far || near_walls.walls_moved(walls.box)) build_lists();
+  neighbours.set_cell(cell());
+  if (spheres_moved_too_far || boundary_moved()) build_lists();
+}
+
+void System::check_cell_length() const {
+  for (int a = 0; a < 3; ++a)
+    if (!(walls.box.length(a) > 2.0 * neighbours.reach()))
+      throw std::runtime_error(fmt::format(
+          "the periodic cell has shortened to {:.4g} m along {}, no more than twice the neighbour reach 2 r_max + "
+          "skin = {:.4g} m: a sphere would touch two images of another; stop the compression earlier or start from "
+          "a larger cell",
+          walls.box.length(a), "xyz"[a], neighbours.reach()));
+}
+
+bool System::boundary_moved() const {
+  return periodic ? neighbours.cell_moved() : near_walls.walls_moved(walls.box);
 }
 
 void System::build_lists() {
   keep_histories_for(model, neighbours, near_walls);
+  neighbours.set_cell(cell());
   neighbours.build(particles);
-  near_walls.build(particles, walls.box, neighbours.skin());
+  if (periodic)
+    near_walls.clear();
+  else
+    near_walls.build(particles, walls.box, neighbours.skin());
 }
 
 void System::step() { advance(false); }
@@ -59,8 +87,14 @@ void System::advance(bool open_next) {
   const bool no_reference = !neighbours.has_reference(n);  // never built, or the skin changed
   if (no_reference && !opened) update_neighbours();
   const int team = thread_team_size(static_cast<std::int64_t>(n));
+  // A deforming periodic cell carries the spheres with its affine field, over the step, from
+  // where it was.
+  const PeriodicCell moving = cell();
+  const bool affine = moving.deforming() || moving.origin_velocity != Vec3{};
   walls.move(time_step);
-  const bool walls_moved = near_walls.walls_moved(walls.box);
+  neighbours.set_cell(cell());
+  if (periodic) check_cell_length();  // before the team, which cannot pass an exception on
+  const bool walls_moved = boundary_moved();
   begin_contact_forces(particles, neighbours, walls, team, pair_scratch);
   // The force loop's blocks: each thread drifts the spheres whose pairs it then computes.
   const SphereBlocks blocks = force_blocks(pair_scratch);
@@ -71,8 +105,10 @@ void System::advance(bool open_next) {
   int next_moved_too_far = 0;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    if (!opened) {
+    if (!opened)
       kick_and_drift(particles, half_step, damping, time_step, neighbours.reference(), blocks, moved_too_far);
+    if (affine) drift_affinely(particles, moving, time_step, neighbours.reference(), blocks, moved_too_far);
+    if (!opened || affine) {
       // The cross pairs' copies of the spheres just drifted, by their drifting thread (the same
       // schedule over the same blocks).
 #pragma omp for schedule(static, 1) nowait

@@ -1,8 +1,10 @@
 #pragma once
-// The DEM system: spheres, walls, contacts and the clock, advanced one step at a time.
+// The DEM system: spheres, walls or a periodic cell, contacts and the clock, advanced one step
+// at a time.
 #include "creepdem/contact/forces.hpp"
 #include "creepdem/contact/neighbour_list.hpp"
 #include "creepdem/contact/wall_neighbours.hpp"
+#include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/laws/registry.hpp"
 #include "creepdem/particles/particles.hpp"
 #include "creepdem/walls/walls.hpp"
@@ -12,6 +14,11 @@ namespace creepdem {
 struct System {
   Particles particles;
   Walls walls;
+  // The boundary: six walls, or (periodic) a triply periodic cell that is walls.box, its faces
+  // moving as the walls' controls move them, the spheres' velocities relative to its affine
+  // field, its stress the contacts' Love-Weber stress set as the walls' loads
+  // (walls/periodic_loads.hpp); walls.enabled is false then (no sphere meets a wall).
+  bool periodic = false;
   laws::ContactModel model;  // the contact laws and their parameters: the material, never accelerated
   // The running stage's creep acceleration of the rate-process contacts (stage.rate_time_scale,
   // laws/registry.hpp); 1 outside accelerated stages.
@@ -52,6 +59,10 @@ struct System {
   // Builds both lists now (they rest on the same rule, so they are built together).
   void build_lists();
 
+  // The periodic cell as it stands, its faces at the walls' velocities; PeriodicCell{} (no
+  // images, no affine field) with walls.
+  PeriodicCell cell() const;
+
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;
 
@@ -60,6 +71,10 @@ struct System {
 
  private:
   void advance(bool open_next);
+  // The walls have moved past the lists' rule, or the periodic cell has changed past it.
+  bool boundary_moved() const;
+  // Throws std::runtime_error if the periodic cell has become too short for its images.
+  void check_cell_length() const;
 
   bool next_step_opened_ = false;  // the last step kicked and drifted the spheres into this one
   int next_moved_too_far_ = 0;     // ... and some sphere broke the list's rule doing so
