@@ -119,6 +119,17 @@ TEST(Checkpoint, HertzMindlinRunResumedEqualsOneNeverStopped) {
   fs::remove_all(whole);
 }
 
+// A periodic cell: its faces' positions and velocities are the walls', its lists are rebuilt
+// from the resumed state, and its stress (the walls' loads) restored: the same files.
+TEST(Checkpoint, PeriodicCellRunResumedEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole_periodic");
+  std::string text = scenario_text(3);
+  text.replace(text.find("[sample]\n"), 9, "[sample]\nboundary = \"periodic\"\n");
+  EXPECT_GE(expect_resumed_equals_uninterrupted(io::parse_scenario(text, "checkpoint test", "."), whole).first, 40);
+  EXPECT_NE(read_bytes(whole / "run.log").find("periodic cell"), std::string::npos);
+  fs::remove_all(whole);
+}
+
 // Rolling resistance at pairs and walls: the rolling moments are saved and restored with the
 // histories, and final_contacts.csv reports them.
 TEST(Checkpoint, RollingResistanceRunResumedEqualsOneNeverStopped) {

@@ -46,6 +46,7 @@ System resumed_system(const io::Scenario& scenario, const std::string& scenario_
                       const std::filesystem::path& output_directory, RunProgress& saved) {
   System system;
   system.model = contact_model_from(scenario.global);
+  system.periodic = scenario.global.text("sample.boundary") == "periodic";  // the lists need the images
   read_checkpoint(checkpoint_path(output_directory), saved, system);
   if (!io::same_resolved_scenario(saved.scenario_toml, scenario_toml))
     throw std::runtime_error(fmt::format(
