@@ -7,6 +7,8 @@
   /usr/bin/python3 python/plot_kwok2010.py fig8 RUN [RUN ...] --out fig8.png
 
 fig5: q/p0 against axial strain from the start of triaxial compression (stage "triaxial" on).
+triaxial: (a) q/p0 and (b) volumetric strain against axial strain from the start of triaxial
+compression, each run labelled with its boundary (walls or periodic cell) and sphere count.
 fig6: (a) q/qmax and (b) volumetric strain against axial strain, triaxial and creep stages.
 fig7: log axial strain rate (%/min) against log time since the start of triaxial compression.
 fig8: log axial strain against log time since the start of triaxial compression.
@@ -84,6 +86,31 @@ def fig5(runs, args):
     ax.set_ylabel("q / p0")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
+    return fig
+
+
+def boundary_label(run):
+    """A run's legend: its name, boundary and number of spheres."""
+    config = tomllib.loads((run.folder / "config.toml").read_text())
+    boundary = config.get("sample", {}).get("boundary", "walls")
+    spheres = sum(1 for line in (run.folder / "final_state.csv").read_text().splitlines()
+                  if line and line[0] not in "#x")
+    return f"{run.name}: {'periodic cell' if boundary == 'periodic' else 'walls'}, {spheres} spheres"
+
+
+def triaxial(runs, args):
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    for run in runs:
+        mask, _, _ = from_triaxial(run)
+        e1 = 100 * run.series["axial_strain"][mask]
+        top.plot(e1, run.series["q_over_p0"][mask], label=boundary_label(run))
+        bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
+    top.set_ylabel("q / p0")
+    top.legend(fontsize=8)
+    bottom.set_xlabel("axial strain, %")
+    bottom.set_ylabel("volumetric strain, %")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
     return fig
 
 
@@ -293,7 +320,7 @@ def relaxation(runs, args):
 
 
 FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig10": fig10, "fig11": fig11,
-           "relaxation": relaxation}
+           "relaxation": relaxation, "triaxial": triaxial}
 
 
 def peak(runs):

@@ -18,6 +18,7 @@
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/laws/friction_lanes.hpp"
 #include "creepdem/laws/registry.hpp"
+#include "creepdem/walls/periodic_loads.hpp"
 
 namespace creepdem {
 
@@ -36,12 +37,13 @@ struct PairLanes {
   // Out of the kinematics: unit normal, first to second, and both lever arms (m).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
-  // The normal stiffness (N/m), in a periodic cell only: its stress servo's stiffness.
-  double normal_stiffness[size];
   // Out of the loads: force on the second sphere (N; the first feels the opposite) and n x Fs
   // (N; the moment on a sphere is -lever * this).
   double force_x[size], force_y[size], force_z[size];
   double moment_x[size], moment_y[size], moment_z[size];
+  // In a periodic cell, each contact's share of the cell's stress sums (walls/periodic_loads.hpp):
+  // f_a l_a, then k_n (n_a l_a)^2, per axis (N m).
+  double cell_share[6][size];
   // Normal force, shear history and the friction law's results.
   laws::FrictionLanes friction;
   // The rolling law's moment on the first sphere (N m): in, the history (copy_rolling_into_lanes);
@@ -116,7 +118,6 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
                                                       const Rolling& rolling = {},
                                                       const PeriodicCell& cell = {}) {
   laws::FrictionLanes& f = p.friction;
-  const bool deforming = cell.deforming(), periodic = cell.periodic();
   // The history as doubles: pair k's at 6k.
   const double* __restrict h = &state[0].shear_force.x;
   static_assert(offsetof(ContactState, friction_memory) == 5 * sizeof(double));
@@ -129,7 +130,8 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     const ContactLevers levers = contact_levers(radius_first, radius_second, pair.overlap);
     Vec3 relative = relative_contact_velocity(p.first_velocity.at(c), p.first_spin.at(c), levers.first,
                                               p.second_velocity.at(c), p.second_spin.at(c), levers.second, n);
-    if (deforming) relative += cell.affine_velocity_across(pair.branch);
+    // Zero with walls: adding it leaves every velocity as it was (but a -0 that turns +0).
+    relative += cell.affine_velocity_across(pair.branch);
     const Vec3 tangential = tangential_part(relative, n);
     f.friction_memory[c] = h[k + 5];
     // The contact test compares squares; the overlap from the root may round to 0 or below.
@@ -144,7 +146,6 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     f.shear_z[c] = shear.z;
     f.tangential_stiffness[c] = stiffness;
     f.normal_force[c] = laws::normal_force(springs.normal, overlap, reduced_radius);
-    if (periodic) p.normal_stiffness[c] = laws::normal_stiffness(springs.normal, overlap, reduced_radius);
     if constexpr (Rolling::active) {
       const Vec3 moment = laws::rolling_moment(
           rolling, p.rolling.at(c), n, p.first_spin.at(c) - p.second_spin.at(c),
@@ -178,6 +179,25 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     p.moment_x[c] = moment.x;
     p.moment_y[c] = moment.y;
     p.moment_z[c] = moment.z;
+  }
+}
+
+// Each contact's share of the periodic cell's stress sums, after contact_loads: a loop of its
+// own, run only in a periodic cell, so that the walls' lanes never pay for it.
+template <typename Normal, typename Tangential>
+[[gnu::always_inline]] inline void cell_shares(PairLanes& p, const laws::SpringLaws<Normal, Tangential>& springs) {
+  for (int c = 0; c < p.friction.count; ++c) {
+    const double radius_first = p.radius_first[c], radius_second = p.radius_second[c];
+    const Vec3 branch{p.branch_x[c], p.branch_y[c], p.branch_z[c]};
+    const double overlap = std::max(radius_first + radius_second - norm(branch), 0.0);
+    const double stiffness =
+        laws::normal_stiffness(springs.normal, overlap, reduced_radius_of(radius_first, radius_second));
+    const CellContactSums share = contact_share({p.force_x[c], p.force_y[c], p.force_z[c]}, branch,
+                                                {p.normal_x[c], p.normal_y[c], p.normal_z[c]}, stiffness);
+    for (int a = 0; a < 3; ++a) {
+      p.cell_share[a][c] = share.force_moment[a];
+      p.cell_share[3 + a][c] = share.stiffness_moment[a];
+    }
   }
 }
 

@@ -29,6 +29,7 @@ CREEPDEM_VECTOR_CLONES void solve_contact_lanes(PairLanes& lanes, const Vec3* fi
                      cell);
   apply_friction_lanes(laws.friction, lanes.friction, time_step);
   contact_loads(lanes);
+  if (cell.periodic()) cell_shares(lanes, laws);
 }
 
 // A large sample's spheres are out of cache, and a contact needs six of each partner's arrays:
@@ -69,6 +70,9 @@ struct PairSweep {
   double time_step;
   PeriodicCell cell;  // the branches' images and the affine field (none with walls)
   bool periodic;      // then the contacts' sums for the cell's stress are kept
+  // The row whose stress sums add_cell_shares is adding up, and their sum so far.
+  std::uint32_t share_row = ~std::uint32_t{0};
+  CellContactSums share_running;
   PairContributions& out;  // its slots: one pair, one thread
   PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size + PairLanes::overflow];
@@ -76,6 +80,42 @@ struct PairSweep {
   // Pairs tested eight at a time (note_pairs_by_eight_avx512) where the CPU can.
   bool by_eight = avx512_available();
 };
+
+// The lanes' shares of the periodic cell's stress sums, onto their row spheres' sums: each
+// row's running sum kept in registers and stored whole at every contact (the row's last store
+// holds it all), the sum carried from one set of lanes to the next while the row goes on, so
+// that no contact waits on the last one's store. A cross pair's share goes to its slot.
+template <bool cross, typename Laws>
+[[gnu::noinline]] void add_cell_shares(PairSweep<Laws>& sweep) {
+  const PairLanes& lanes = sweep.lanes;
+  PairContributions& out = sweep.out;
+  const int count = lanes.friction.count;
+  if constexpr (cross) {
+    for (int c = 0; c < count; ++c) {
+      CellContactSums& slot = out.cross_cell_sums[out.cross_slot[lanes.pair[c]]];
+      for (int a = 0; a < 3; ++a) {
+        slot.force_moment[a] = lanes.cell_share[a][c];
+        slot.stiffness_moment[a] = lanes.cell_share[3 + a][c];
+      }
+    }
+  } else {
+    CellContactSums* sums = out.sphere_cell_sums.data();
+    std::uint32_t row = sweep.share_row;
+    CellContactSums running = sweep.share_running;
+    for (int c = 0; c < count; ++c) {
+      const std::uint32_t i = lanes.first[c];
+      const bool same = i == row;
+      for (int a = 0; a < 3; ++a) {
+        running.force_moment[a] = (same ? running.force_moment[a] : 0.0) + lanes.cell_share[a][c];
+        running.stiffness_moment[a] = (same ? running.stiffness_moment[a] : 0.0) + lanes.cell_share[3 + a][c];
+      }
+      sums[i] = running;
+      row = i;
+    }
+    sweep.share_row = row;
+    sweep.share_running = running;
+  }
+}
 
 // The noted contacts solved, then scattered in pair order: the history stored, the loads added
 // onto both spheres; for cross pairs (another block's rows, `cross`) onto the second sphere
@@ -123,14 +163,8 @@ CREEPDEM_VECTOR_CLONES [[gnu::noinline]] void resolve_lanes(PairSweep<Laws>& swe
     }
     force[j] += on_second;
     torque[j] -= off_second;
-    if (sweep.periodic) {
-      // The row's sphere keeps the pair's share of the cell's stress sums, as it does its force.
-      CellContactSums& sums = cross ? out.cross_cell_sums[out.cross_slot[k]] : out.sphere_cell_sums[i];
-      if constexpr (cross) sums = CellContactSums{};
-      add_contact_share(sums, on_second, {lanes.branch_x[c], lanes.branch_y[c], lanes.branch_z[c]},
-                        {lanes.normal_x[c], lanes.normal_y[c], lanes.normal_z[c]}, lanes.normal_stiffness[c]);
-    }
   }
+  if (sweep.periodic) add_cell_shares<cross>(sweep);
   lanes.friction.count = 0;
 }
 
@@ -379,8 +413,10 @@ CREEPDEM_VECTOR_CLONES void pair_forces(Particles& particles, NeighbourList& nei
       std::fill(force + first, force + end, Vec3{});
       std::fill(torque + first, torque + end, Vec3{});
     }
-    if (sweep.periodic)
+    if (sweep.periodic) {
       std::fill(out.sphere_cell_sums.begin() + first, out.sphere_cell_sums.begin() + end, CellContactSums{});
+      sweep.share_row = ~std::uint32_t{0};  // a row of an earlier block is never this block's
+    }
     const auto b = static_cast<std::size_t>(block);
     fetch_ahead ? sweep_block<true>(sweep, neighbours, b) : sweep_block<false>(sweep, neighbours, b);
     const double block_seconds = wall_seconds() - block_began;

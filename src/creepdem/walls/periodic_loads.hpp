@@ -3,21 +3,20 @@
 // affine stiffness, from the contacts' sums, written as the loads of six virtual walls, so that
 // every wall control (stress servo, ratio, mean stress, constant volume, strain rate) and every
 // measurement of the walls' stress works on the cell unchanged.
-#include <array>
-
 #include "creepdem/geometry/vec3.hpp"
 #include "creepdem/walls/walls.hpp"
 
 namespace creepdem {
 
-// Sums over contacts of f (x) l (symmetric part, N m: xx, yy, zz, xy, yz, zx) and of
-// k_n (n_a l_a)^2 (N m, per axis), l the branch between the centres, f the force on its far end.
+// Sums over contacts of f_a l_a (N m, per axis: the diagonal of f (x) l) and of k_n (n_a l_a)^2
+// (N m), l the branch between the centres, f the force on its far end. The servo reads the
+// diagonal only; the measurements sum the whole tensor themselves.
 struct CellContactSums {
-  std::array<double, 6> force_moment{};
+  Vec3 force_moment;
   Vec3 stiffness_moment;
 
   CellContactSums& operator+=(const CellContactSums& o) {
-    for (int c = 0; c < 6; ++c) force_moment[c] += o.force_moment[c];
+    force_moment += o.force_moment;
     stiffness_moment += o.stiffness_moment;
     return *this;
   }
@@ -25,18 +24,12 @@ struct CellContactSums {
 
 // One contact's share: force on the far sphere `force`, branch `branch`, unit normal `normal`,
 // normal stiffness `normal_stiffness` (N/m).
-[[gnu::always_inline]] inline void add_contact_share(CellContactSums& sums, const Vec3& force, const Vec3& branch,
-                                                     const Vec3& normal, double normal_stiffness) {
-  sums.force_moment[0] += force.x * branch.x;
-  sums.force_moment[1] += force.y * branch.y;
-  sums.force_moment[2] += force.z * branch.z;
-  sums.force_moment[3] += 0.5 * (force.x * branch.y + force.y * branch.x);
-  sums.force_moment[4] += 0.5 * (force.y * branch.z + force.z * branch.y);
-  sums.force_moment[5] += 0.5 * (force.z * branch.x + force.x * branch.z);
+[[gnu::always_inline]] inline CellContactSums contact_share(const Vec3& force, const Vec3& branch, const Vec3& normal,
+                                                            double normal_stiffness) {
   const Vec3 projected{normal.x * branch.x, normal.y * branch.y, normal.z * branch.z};
-  sums.stiffness_moment.x += normal_stiffness * projected.x * projected.x;
-  sums.stiffness_moment.y += normal_stiffness * projected.y * projected.y;
-  sums.stiffness_moment.z += normal_stiffness * projected.z * projected.z;
+  return {{force.x * branch.x, force.y * branch.y, force.z * branch.z},
+          {normal_stiffness * projected.x * projected.x, normal_stiffness * projected.y * projected.y,
+           normal_stiffness * projected.z * projected.z}};
 }
 
 // The cell's loads as the walls' (compression positive): on each pair of faces normal to axis a,
@@ -49,7 +42,7 @@ inline void set_cell_loads(Walls& walls, const CellContactSums& sums) {
   const double volume = walls.box.volume();
   for (int a = 0; a < 3; ++a) {
     const double area = walls.box.face_area(a);
-    const double stress = sums.force_moment[static_cast<std::size_t>(a)] / volume;
+    const double stress = sums.force_moment[a] / volume;
     const double stiffness = 2.0 * (sums.stiffness_moment[a] / volume) * area / walls.box.length(a);
     for (int side = 0; side < 2; ++side) {
       walls.loads.normal_force[wall_index(a, side)] = stress * area;
