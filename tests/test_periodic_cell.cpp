@@ -168,6 +168,42 @@ TEST(PeriodicCell, TranslatedPackingGivesTheSameForcesAndStress) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(moved.walls.stress(a), still.walls.stress(a), 1e-9 * 2e5);
 }
 
+// Spheres carried by the cell's deformation alone (no velocity of their own, held by infinite
+// mass): each contact's tangential displacement over a step, from the affine field's velocity
+// across its branch, is the change of its branch that the affine drift made (in the cell before
+// the step), to second order in the step's strain (3e-6 here: 1e-6 of it bounds the difference).
+TEST(PeriodicCell, AffineDeformationShearsEachContactByItsBranchesChange) {
+  System s = isotropic_periodic_sample();
+  s.model.friction_values.set("contact.friction_coefficient", 1e9);  // nothing slips
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    s.particles.velocity[i] = s.particles.angular_velocity[i] = Vec3{};
+    s.particles.inverse_mass[i] = s.particles.inverse_inertia[i] = 0.0;
+  }
+  for (ContactState& state : s.neighbours.state()) state.shear_force = Vec3{};
+  const std::vector<Vec3> before = s.particles.position;
+  s.walls.set_inward_speed(2, 0.05);   // z shortening, x lengthening, y fixed: strains of about
+  s.walls.set_inward_speed(0, -0.03);  // 3e-6 a step, far above round-off
+  const PeriodicCell old_cell = s.cell();
+  s.step();
+  const double ks = s.model.spring_values.real("contact.tangential_stiffness");
+  const PeriodicCell cell = s.cell();
+  long contacts = 0;
+  for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k) {
+    const std::uint32_t i = s.neighbours.first()[k], j = s.neighbours.partner()[k];
+    const Vec3 branch = cell.nearest(s.particles.position[j] - s.particles.position[i]);
+    if (norm(branch) >= s.particles.radius[i] + s.particles.radius[j]) continue;
+    const Vec3 old_branch = old_cell.nearest(before[j] - before[i]);
+    const Vec3 n = branch * (1.0 / norm(branch));
+    const Vec3 change = branch - old_branch;
+    const Vec3 sheared = change - n * dot(change, n);  // the branch's tangential change
+    const Vec3 slip = s.neighbours.state()[k].shear_force * (-1.0 / ks);
+    ASSERT_GT(norm(sheared), 0.0);
+    EXPECT_LT(norm(slip - sheared), 1e-6 * norm(change)) << k;
+    ++contacts;
+  }
+  EXPECT_GT(contacts, 300);
+}
+
 // Two spheres touching across the x faces, carried along x at the same speed (held by infinite
 // mass) through the face and beyond: their pair stays listed through every rebuild, with its
 // shear history, and its normal force stays the overlap's.
