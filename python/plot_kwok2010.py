@@ -54,6 +54,7 @@ log-log slope m of rate against time since the stage start (over all windows and
 last decade of time).
 """
 import argparse
+import re
 import sys
 import tomllib
 from pathlib import Path
@@ -93,9 +94,9 @@ def boundary_label(run):
     """A run's legend: its name, boundary and number of spheres."""
     config = tomllib.loads((run.folder / "config.toml").read_text())
     boundary = config.get("sample", {}).get("boundary", "walls")
-    spheres = sum(1 for line in (run.folder / "final_state.csv").read_text().splitlines()
-                  if line and line[0] not in "#x")
-    return f"{run.name}: {'periodic cell' if boundary == 'periodic' else 'walls'}, {spheres} spheres"
+    found = re.search(r"^sample: (\d+) spheres", (run.folder / "run.log").read_text(), re.MULTILINE)
+    spheres = f", {found.group(1)} spheres" if found else ""
+    return f"{run.name}: {'periodic cell' if boundary == 'periodic' else 'walls'}{spheres}"
 
 
 def triaxial(runs, args):

@@ -34,13 +34,18 @@ def test_run_reader_finds_stages_and_columns(small_run):
     assert rates[-1] < 0.1 * rates[0]
 
 
-@pytest.mark.parametrize("figure", ["fig5", "fig6", "fig7", "fig8"])
+@pytest.mark.parametrize("figure", ["fig5", "fig6", "fig7", "fig8", "triaxial"])
 def test_figures_are_written(small_run, tmp_path, figure):
     out = tmp_path / f"{figure}.png"
     extra = ["--qmax", "1.6e6"] if figure == "fig6" else []
     plot_kwok2010.main([figure, str(small_run), "--out", str(out)] + extra)
     assert out.stat().st_size > 10_000  # a real picture, not an empty canvas
     assert not out.with_suffix(".part.png").exists()
+
+
+def test_triaxial_figure_names_each_runs_boundary(small_run):
+    label = plot_kwok2010.boundary_label(Run(small_run))
+    assert "walls" in label and "spheres" in label
 
 
 def test_peak_reports_qmax(small_run, capsys):
