@@ -204,7 +204,8 @@ System make_system(const io::Scenario& scenario, std::ostream& log) {
              system.periodic ? "periodic cell" : "box", box.length(0), box.length(1), box.length(2),
              1.0 - system.particles.solid_volume() / box.volume());
   log << laws::spring_log_line(system.model) << laws::friction_log_line(system.model)
-      << laws::wall_friction_log_line(system.model) << laws::rolling_log_line(system.model);
+      << (system.periodic ? std::string("walls: none (a periodic cell)\n") : laws::wall_friction_log_line(system.model))
+      << laws::rolling_log_line(system.model);
   const double critical = critical_time_step(system.particles, system.max_stiffness());
   fmt::print(log, "time step {:.4g} s (sqrt(m_min/k_max) = {:.4g} s), neighbour skin {:.4g} m, damping {}\n",
              system.time_step, critical, system.neighbours.skin(), system.damping);
