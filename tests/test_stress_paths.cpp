@@ -1,4 +1,5 @@
-// The stress paths of soil testing on a small sample between servo walls: anisotropic
+// The stress paths of soil testing on a small sample between servo walls (and some in a
+// periodic cell, whose faces the same controls drive): anisotropic
 // consolidation at K = sigma3/sigma1 (lateral walls at K times the axial stress), K0
 // consolidation (lateral walls fixed), shearing at constant mean stress p, and creep held at
 // the anisotropic state a K stage ends in. Each holds its path within 0.5 % at every
@@ -93,14 +94,17 @@ TEST(StressPaths, K0ConsolidationKeepsTheLateralStrainZero) {
   EXPECT_LT(m.wall_stress.x - 2e5, m.wall_stress.z - 2e5);
 }
 
-TEST(StressPaths, ShearingAtConstantMeanStressHoldsP) {
-  System s = isotropic_sample();
+void expect_constant_mean_stress_holds(bool periodic) {
+  System s = isotropic_sample(periodic);
   const double p = 2e5;
   const Recorded r = run(s, compression({WallControl::mean_stress, p, 0, 0}, 0.04));
   ASSERT_GT(r.rows.size(), 20u);
   for (std::size_t n = 5; n < r.rows.size(); ++n) EXPECT_NEAR(r.rows[n].mean_stress, p, 0.005 * p) << n;
   EXPECT_GT(r.rows.back().deviator_stress, 0.3 * p);  // sheared: q grew while p stayed
 }
+
+TEST(StressPaths, ShearingAtConstantMeanStressHoldsP) { expect_constant_mean_stress_holds(false); }
+TEST(StressPaths, ShearingAtConstantMeanStressHoldsPInAPeriodicCell) { expect_constant_mean_stress_holds(true); }
 
 // Undrained-like shearing of the dry sample: the lateral walls move out as the platens move in,
 // so that the volume stays (to 1e-6: the walls' discrete steps leave 3 (v dt/L)^2 a step),
@@ -119,8 +123,8 @@ TEST(StressPaths, ConstantVolumeShearingKeepsTheVolume) {
 // Stress relaxation, the twin of creep: sheared, then every wall fixed, the Eyring slider's
 // contacts go on slipping and the deviator stress falls, ever more slowly. The stage is
 // accelerated 100 times (the walls are fixed: the sample is at rest but for creep).
-TEST(StressPaths, RelaxationWithFixedWallsDecelerates) {
-  System s = isotropic_sample();
+void expect_relaxation_decelerates(bool periodic) {
+  System s = isotropic_sample(periodic);
   s.model.friction = laws::friction_law_index<laws::EyringSlider>;
   run(s, compression({WallControl::stress, 2e5, 0, 0}, 0.03));
   StageSettings relax;
@@ -149,6 +153,11 @@ TEST(StressPaths, RelaxationWithFixedWallsDecelerates) {
   EXPECT_LT(late, 0.5 * early);
   EXPECT_LT(r.rows.back().deviator_stress, 0.9 * r.rows.front().deviator_stress);  // it relaxed
 }
+
+TEST(StressPaths, RelaxationWithFixedWallsDecelerates) { expect_relaxation_decelerates(false); }
+
+// The same sample in a periodic cell whose faces stop: the cell's stress relaxes as the walls' does.
+TEST(StressPaths, RelaxationInAFixedPeriodicCellDecelerates) { expect_relaxation_decelerates(true); }
 
 // A cyclic axial stress target (200 kPa +- 100 kPa, period 40 ms) with the lateral stress held:
 // the platens' servo drives the stress through the whole cycle, to within 2 % of both
