@@ -5,6 +5,7 @@
   /usr/bin/python3 python/plot_kwok2010.py fig6 RUN [RUN ...] --qmax 2.1e6 --out fig6.png
   /usr/bin/python3 python/plot_kwok2010.py fig7 RUN [RUN ...] --out fig7.png
   /usr/bin/python3 python/plot_kwok2010.py fig8 RUN [RUN ...] --out fig8.png
+  /usr/bin/python3 python/plot_kwok2010.py triaxial RUN [RUN ...] --out triaxial.png
 
 fig5: q/p0 against axial strain from the start of triaxial compression (stage "triaxial" on).
 triaxial: (a) q/p0 and (b) volumetric strain against axial strain from the start of triaxial
