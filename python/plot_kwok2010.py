@@ -100,20 +100,26 @@ def boundary_label(run):
     return f"{run.name}: {'periodic cell' if boundary == 'periodic' else 'walls'}{spheres}"
 
 
-def triaxial(runs, args):
+def stress_and_volume(runs, stress, stress_label, label):
+    """(a) stress(run, mask) and (b) volumetric strain against axial strain from the start of
+    triaxial compression, each run's line labelled label(run)."""
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
     for run in runs:
         mask, _, _ = from_triaxial(run)
         e1 = 100 * run.series["axial_strain"][mask]
-        top.plot(e1, run.series["q_over_p0"][mask], label=boundary_label(run))
+        top.plot(e1, stress(run, mask), label=label(run))
         bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
-    top.set_ylabel("q / p0")
+    top.set_ylabel(stress_label)
     top.legend(fontsize=8)
     bottom.set_xlabel("axial strain, %")
     bottom.set_ylabel("volumetric strain, %")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
     return fig
+
+
+def triaxial(runs, args):
+    return stress_and_volume(runs, lambda run, mask: run.series["q_over_p0"][mask], "q / p0", boundary_label)
 
 
 def label_of(run):
@@ -124,19 +130,7 @@ def label_of(run):
 
 
 def fig6(runs, args):
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
-    for run in runs:
-        mask, _, _ = from_triaxial(run)
-        e1 = 100 * run.series["axial_strain"][mask]
-        top.plot(e1, run.series["q_Pa"][mask] / args.qmax, label=label_of(run))
-        bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
-    top.set_ylabel("q / qmax")
-    top.legend(fontsize=8)
-    bottom.set_xlabel("axial strain, %")
-    bottom.set_ylabel("volumetric strain, %")
-    for ax in (top, bottom):
-        ax.grid(alpha=0.3)
-    return fig
+    return stress_and_volume(runs, lambda run, mask: run.series["q_Pa"][mask] / args.qmax, "q / qmax", label_of)
 
 
 def rate_history(run):
