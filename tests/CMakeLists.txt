@@ -12,6 +12,7 @@ add_executable(creepdem_tests
   test_wall_friction.cpp
   test_stress_paths.cpp
   test_periodic_cell.cpp
+  test_simple_shear.cpp
   test_stress_schedule.cpp
   test_tangential.cpp
   test_conservation.cpp

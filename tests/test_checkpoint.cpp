@@ -130,6 +130,22 @@ TEST(Checkpoint, PeriodicCellRunResumedEqualsOneNeverStopped) {
   fs::remove_all(whole);
 }
 
+// Simple shear of a periodic cell (its tilt at a rate under a held sigma_zz), then creep under
+// the shear stress reached: the tilt is saved and restored, and the files agree bit for bit.
+TEST(Checkpoint, TiltingCellRunResumedEqualsOneNeverStopped) {
+  const fs::path whole = test::scratch("whole_tilting");
+  std::string text = scenario_text(3, "rate_time_scale = 3\nshear_control = \"stress\"\nhold_shear_stress = true\n");
+  text.replace(text.find("[sample]\n"), 9, "[sample]\nboundary = \"periodic\"\n");
+  const std::string triaxial = "axial_control = \"velocity\"\naxial_velocity = 0.004\n";
+  text.replace(text.find(triaxial), triaxial.size(),
+               "axial_control = \"stress\"\nlateral_control = \"fixed\"\nshear_control = \"rate\"\nshear_rate = 2\n");
+  EXPECT_GE(expect_resumed_equals_uninterrupted(io::parse_scenario(text, "checkpoint test", "."), whole).first, 40);
+  const creepdem::testing::CsvTable rows(whole / "timeseries.csv");
+  EXPECT_GT(rows.at(rows.size() - 1, "shear_strain"), 1e-3);
+  EXPECT_GT(rows.at(rows.size() - 1, "shear_stress_Pa"), 0.0);
+  fs::remove_all(whole);
+}
+
 // Rolling resistance at pairs and walls: the rolling moments are saved and restored with the
 // histories, and final_contacts.csv reports them.
 TEST(Checkpoint, RollingResistanceRunResumedEqualsOneNeverStopped) {

@@ -15,6 +15,7 @@
 #include "creepdem/measure/touching_pairs.hpp"
 #include "creepdem/protocol/random.hpp"
 #include "creepdem/protocol/stage.hpp"
+#include "affine_shear.hpp"
 #include "helpers.hpp"
 #include "stage_runs.hpp"
 
@@ -100,11 +101,11 @@ TEST(PeriodicCell, ACellShorterThanTwiceTheReachIsRefused) {
     s.prepare();
     FAIL() << "a cell of 2.5 mm took spheres of 1 mm radius";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("periodic cell is 0.0025 m long along x"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("periodic cell is 0.0025 m wide across its faces normal to x"), std::string::npos) << e.what();
   }
 }
 
-// A cell compressed until it is too short for its images stops the run, with the length and
+// A cell compressed until it is too narrow for its images stops the run, with the length and
 // what to change, before any force is computed on it.
 TEST(PeriodicCell, ACellCompressedTooShortStopsTheRun) {
   System s = empty_cell();
@@ -117,7 +118,7 @@ TEST(PeriodicCell, ACellCompressedTooShortStopsTheRun) {
     for (int step = 0; step < 1000; ++step) s.step();
     FAIL() << "the cell reached " << s.walls.box.length(0) << " m";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("periodic cell has shortened to"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("periodic cell has narrowed to"), std::string::npos) << e.what();
     EXPECT_GT(s.walls.box.length(0), 2.0 * 2.1e-3 - 2.1e-5);  // stopped at the first step past the limit
   }
 }
@@ -174,34 +175,13 @@ TEST(PeriodicCell, TranslatedPackingGivesTheSameForcesAndStress) {
 // the step), to second order in the step's strain (3e-6 here: 1e-6 of it bounds the difference).
 TEST(PeriodicCell, AffineDeformationShearsEachContactByItsBranchesChange) {
   System s = isotropic_periodic_sample();
-  s.model.friction_values.set("contact.friction_coefficient", 1e9);  // nothing slips
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    s.particles.velocity[i] = s.particles.angular_velocity[i] = Vec3{};
-    s.particles.inverse_mass[i] = s.particles.inverse_inertia[i] = 0.0;
-  }
-  for (ContactState& state : s.neighbours.state()) state.shear_force = Vec3{};
+  testing::hold_still(s);
   const std::vector<Vec3> before = s.particles.position;
   s.walls.set_inward_speed(2, 0.05);   // z shortening, x lengthening, y fixed: strains of about
   s.walls.set_inward_speed(0, -0.03);  // 3e-6 a step, far above round-off
   const PeriodicCell old_cell = s.cell();
   s.step();
-  const double ks = s.model.spring_values.real("contact.tangential_stiffness");
-  const PeriodicCell cell = s.cell();
-  long contacts = 0;
-  for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k) {
-    const std::uint32_t i = s.neighbours.first()[k], j = s.neighbours.partner()[k];
-    const Vec3 branch = cell.nearest(s.particles.position[j] - s.particles.position[i]);
-    if (norm(branch) >= s.particles.radius[i] + s.particles.radius[j]) continue;
-    const Vec3 old_branch = old_cell.nearest(before[j] - before[i]);
-    const Vec3 n = branch * (1.0 / norm(branch));
-    const Vec3 change = branch - old_branch;
-    const Vec3 sheared = change - n * dot(change, n);  // the branch's tangential change
-    const Vec3 slip = s.neighbours.state()[k].shear_force * (-1.0 / ks);
-    ASSERT_GT(norm(sheared), 0.0);
-    EXPECT_LT(norm(slip - sheared), 1e-6 * norm(change)) << k;
-    ++contacts;
-  }
-  EXPECT_GT(contacts, 300);
+  EXPECT_GT(testing::expect_slip_is_the_branch_change(s, before, old_cell, 1e-6), 300);
 }
 
 // Two spheres touching across the x faces, carried along x at the same speed (held by infinite

@@ -119,6 +119,28 @@ TEST(ThreadCount, PeriodicCellAgreesOnOneAndTwoThreads) {
   EXPECT_NE(one.walls.box.upper.x, start.walls.box.upper.x);  // the servo moved the lateral faces
 }
 
+// Simple shear of the cell (its tilt at a rate, sigma_zz held): the same bits on one and two
+// threads, tilt and shear stress included.
+TEST(ThreadCount, TiltingCellAgreesOnOneAndTwoThreads) {
+  const System start = dense_sample(laws::friction_law_index<laws::EyringSlider>, true);
+  const std::array<AxisControl, 3> held = {AxisControl{}, AxisControl{}, AxisControl{WallControl::stress, 1e6, 0, 0}};
+  const auto sheared = [&](int threads) {
+    System s = start;
+    omp_set_num_threads(threads);
+    run_controlled_steps(s, held, ServoSettings{}, 1000, 0.0, CellShearControl{ShearControl::rate, 20.0, 0.0, 0.0});
+    omp_set_num_threads(omp_get_num_procs());
+    return s;
+  };
+  const System one = sheared(1), two = sheared(2);
+  ASSERT_NE(one.tilt, 0.0);
+  EXPECT_TRUE(same_bits(one.particles.position, two.particles.position));
+  EXPECT_TRUE(same_bits(one.particles.velocity, two.particles.velocity));
+  EXPECT_TRUE(same_bits(one.particles.angular_velocity, two.particles.angular_velocity));
+  EXPECT_EQ(one.tilt, two.tilt);
+  EXPECT_EQ(one.shear_stress(), two.shear_stress());
+  EXPECT_GT(one.shear_stress(), 0.0);
+}
+
 // The same with rolling resistance (and twisting), whose moments a cross pair leaves in its
 // slot for its row's sphere beside the shear force's.
 void expect_rolling_law_agrees_on_one_and_two_threads(int rolling_law) {

@@ -276,6 +276,11 @@ PYBIND11_MODULE(creepdem, m) {
                              "cell's faces), m")
       .def_property_readonly("periodic", [](const PySystem& s) { return s.system.periodic; },
                              "True for a periodic cell (sample.boundary = \"periodic\"), False between walls")
+      .def_property_readonly("tilt", [](const PySystem& s) { return s.system.tilt; },
+                             "m: a periodic cell's tilt, the x offset of its image across the z faces (simple "
+                             "shear, stage.shear_control); 0 between walls")
+      .def_property_readonly("shear_stress", [](const PySystem& s) { return s.system.shear_stress(); },
+                             "Pa: a periodic cell's shear stress tau = -sigma_xz; 0 between walls")
       .def(
           "set_wall_inward_speed",
           [](PySystem& s, int axis, double speed) {

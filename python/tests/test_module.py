@@ -112,6 +112,8 @@ def test_a_periodic_cell_runs_from_python(tmp_path):
     assert last["wall_stress_xx_Pa"] == pytest.approx(last["contact_stress_xx_Pa"], rel=1e-9)
     assert last["wall_stress_zz_Pa"] == pytest.approx(last["contact_stress_zz_Pa"], rel=1e-9)
     assert last["wall_contacts"] == 0
+    # Never tilted: no simple shear.
+    assert system.tilt == 0.0 and last["shear_strain"] == 0.0
 
 
 def test_contacts_report_the_rolling_moment_with_a_rolling_law():

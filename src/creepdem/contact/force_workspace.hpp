@@ -83,6 +83,7 @@ struct PairContributions {
   // then per group of wall_group spheres, summed over groups in order: the same bits on any
   // number of threads. Empty with walls.
   std::vector<CellContactSums> sphere_cell_sums, cross_cell_sums, group_cell_sums;
+  CellContactSums cell_totals;  // their sum over the groups, after the step
   // Per block: where its thread's time went (run.log's stage lines, BM_TwoThreadsOverOne).
   std::vector<BlockPhaseSeconds> phase_seconds;
 };

@@ -107,12 +107,13 @@ std::vector<BlockPhaseSeconds> phase_seconds_since(const std::vector<BlockPhaseS
   return spent;
 }
 
-void finish_wall_loads(Walls& walls, const PairContributions& scratch) {
+void finish_wall_loads(Walls& walls, PairContributions& scratch) {
   if (walls.enabled) sum_wall_groups(scratch, walls.loads);
   if (!scratch.group_cell_sums.empty()) {
     CellContactSums sums;
     for (const CellContactSums& group : scratch.group_cell_sums) sums += group;
     set_cell_loads(walls, sums);
+    scratch.cell_totals = sums;
   }
 }
 

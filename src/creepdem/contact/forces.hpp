@@ -50,7 +50,8 @@ void contact_forces_in_team(Particles& particles, NeighbourList& neighbours, Wal
 std::vector<BlockPhaseSeconds> phase_seconds_since(const std::vector<BlockPhaseSeconds>& before,
                                                    const std::vector<BlockPhaseSeconds>& now);
 
-// Last, after the team has met: the walls' loads from their groups' sums.
-void finish_wall_loads(Walls& walls, const PairContributions& scratch);
+// Last, after the team has met: the walls' loads from their groups' sums (in a periodic cell,
+// the cell's, and scratch.cell_totals).
+void finish_wall_loads(Walls& walls, PairContributions& scratch);
 
 }  // namespace creepdem

@@ -89,6 +89,9 @@ Grid make_grid(const Particles& particles, const PeriodicCell& periodic, double 
       lo[a] = std::min(lo[a], p[a]);
       hi[a] = std::max(hi[a], p[a]);
     }
+  // A periodic axis spans the cell; binned in its own frame, a tilted cell's x cells are as wide
+  // as the cut-off across its sheared faces.
+  const Vec3 widths = periodic.widths();
   for (int a = 0; a < 3; ++a)
     if (periodic.period[a] > 0.0) {
       lo[a] = periodic.origin[a];
@@ -99,7 +102,8 @@ Grid make_grid(const Particles& particles, const PeriodicCell& periodic, double 
   double per_axis[3];
   for (int a = 0; a < 3; ++a) {
     const double span = hi[a] - lo[a];  // NaN or infinite after a blow-up: one cell
-    per_axis[a] = span >= cut_off && std::isfinite(span) ? std::min(std::floor(span / cut_off), budget) : 1.0;
+    const double width = periodic.period[a] > 0.0 ? widths[a] : span;
+    per_axis[a] = width >= cut_off && std::isfinite(width) ? std::min(std::floor(width / cut_off), budget) : 1.0;
   }
   const double shrink = std::cbrt(std::max(per_axis[0] * per_axis[1] * per_axis[2] / budget, 1.0));
   for (int a = 0; a < 3; ++a) {
@@ -121,13 +125,14 @@ void NeighbourList::build(const Particles& particles) {
     const double max_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
     const double cut_off = 2.0 * max_radius + skin_;
     reach_ = cut_off;
+    const Vec3 widths = cell_.widths();
     for (int a = 0; a < 3; ++a)
-      if (cell_.period[a] > 0.0 && !(cell_.period[a] > 2.0 * cut_off))
+      if (cell_.period[a] > 0.0 && !(widths[a] > 2.0 * cut_off))
         throw std::runtime_error(fmt::format(
-            "the periodic cell is {:.4g} m long along {}, not more than twice the neighbour reach 2 r_max + skin = "
-            "{:.4g} m: a sphere would touch two images of another; use a larger cell (more spheres) or a smaller "
-            "integration.neighbour_skin",
-            cell_.period[a], "xyz"[a], cut_off));
+            "the periodic cell is {:.4g} m wide across its faces normal to {}, not more than twice the neighbour "
+            "reach 2 r_max + skin = {:.4g} m: a sphere would touch two images of another; use a larger cell (more "
+            "spheres) or a smaller integration.neighbour_skin",
+            widths[a], "xyz"[a], cut_off));
     const Grid grid = make_grid(particles, cell_, cut_off);
     const int cell_count = grid.cells[0] * grid.cells[1] * grid.cells[2];
     auto cell_index = [&](int cx, int cy, int cz) { return (cz * grid.cells[1] + cy) * grid.cells[0] + cx; };
@@ -136,7 +141,7 @@ void NeighbourList::build(const Particles& particles) {
     cell_of_.resize(n);
     cell_start_.assign(static_cast<std::size_t>(cell_count) + 1, 0);
     // In a periodic cell each sphere is binned where its image in the cell lies.
-    const auto binned = [&](std::size_t i) { return cell_.wrapped(particles.position[i]); };
+    const auto binned = [&](std::size_t i) { return cell_.unsheared(cell_.wrapped(particles.position[i])); };
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 p = binned(i);
       cell_of_[i] = static_cast<std::uint32_t>(
@@ -203,6 +208,7 @@ void NeighbourList::build(const Particles& particles) {
   reference_position_ = particles.position;
   reference_radius_ = particles.radius;
   built_period_ = cell_.period;
+  built_tilt_ = cell_.tilt;
   ++build_count_;
 }
 

@@ -3,6 +3,7 @@
 // contact history stored contiguously beside it. History survives rebuilds. In a periodic
 // cell a pair is its two spheres' nearest images (the cell at least twice the reach long).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -37,8 +38,11 @@ class NeighbourList {
   // force evaluation, as the cell deforms.
   void set_cell(const PeriodicCell& cell) { cell_ = cell; }
   const PeriodicCell& cell() const { return cell_; }
-  // |L - L_built| (m): how far the cell's lengths have moved since the build.
-  double period_change() const { return norm(cell_.period - built_period_); }
+  // |L - L_built| + |tilt - tilt_built| (m): how far the cell's edges have moved since the build.
+  double period_change() const {
+    return norm(cell_.period - built_period_) +
+           std::abs(nearest_image(cell_.tilt - built_tilt_, cell_.period.x, cell_.inverse_period.x));
+  }
   // 2 r_max + skin of the last build (m): a periodic cell must stay more than twice as long.
   double reach() const { return reach_; }
   // True once the cell has changed by half the skin: the spheres' rule would then leave them
@@ -83,6 +87,7 @@ class NeighbourList {
   std::vector<double> reference_radius_;
   PeriodicCell cell_;
   Vec3 built_period_;
+  double built_tilt_ = 0.0;
   double reach_ = 0.0;
   // Scratch reused between builds.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;

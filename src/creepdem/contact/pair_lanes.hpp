@@ -43,7 +43,7 @@ struct PairLanes {
   double moment_x[size], moment_y[size], moment_z[size];
   // In a periodic cell, each contact's share of the cell's stress sums (walls/periodic_loads.hpp):
   // f_a l_a, then k_n (n_a l_a)^2, per axis (N m).
-  double cell_share[6][size];
+  double cell_share[cell_sum_count][size];
   // Normal force, shear history and the friction law's results.
   laws::FrictionLanes friction;
   // The rolling law's moment on the first sphere (N m): in, the history (copy_rolling_into_lanes);
@@ -198,6 +198,8 @@ template <typename Normal, typename Tangential>
       p.cell_share[a][c] = share.force_moment[a];
       p.cell_share[3 + a][c] = share.stiffness_moment[a];
     }
+    p.cell_share[6][c] = share.shear_force_moment;
+    p.cell_share[7][c] = share.shear_stiffness_moment;
   }
 }
 

@@ -20,11 +20,15 @@ CREEPDEM_AVX512 inline void store_kept(double* out, __mmask8 keep, __m512d value
   _mm512_storeu_pd(out, _mm512_maskz_compress_pd(keep, values));
 }
 
-// nearest_image of eight branch components, with the same operations (geometry/periodic_cell.hpp).
-CREEPDEM_AVX512 inline __m512d nearest_images(__m512d d, double period, double inverse_period) {
+// round_to_integer(d / L) of eight branch components, as d (1/L) (geometry/periodic_cell.hpp).
+CREEPDEM_AVX512 inline __m512d image_turns(__m512d d, double inverse_period) {
   const __m512d shifter = _mm512_set1_pd(6755399441055744.0);
-  const __m512d turns = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(d, _mm512_set1_pd(inverse_period)), shifter), shifter);
-  return _mm512_sub_pd(d, _mm512_mul_pd(_mm512_set1_pd(period), turns));
+  return _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(d, _mm512_set1_pd(inverse_period)), shifter), shifter);
+}
+
+// nearest_image of eight branch components, with the same operations.
+CREEPDEM_AVX512 inline __m512d nearest_images(__m512d d, double period, double inverse_period) {
+  return _mm512_sub_pd(d, _mm512_mul_pd(_mm512_set1_pd(period), image_turns(d, inverse_period)));
 }
 
 }  // namespace
@@ -65,9 +69,12 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
     __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y), bz = _mm512_sub_pd(at_j.z, at_i.z);
     if (periodic) {
-      bx = nearest_images(bx, cell.period.x, cell.inverse_period.x);
+      // PeriodicCell::nearest: the z turns first, which carry the tilt.
+      const __m512d turns_z = image_turns(bz, cell.inverse_period.z);
+      bz = _mm512_sub_pd(bz, _mm512_mul_pd(_mm512_set1_pd(cell.period.z), turns_z));
+      bx = nearest_images(_mm512_sub_pd(bx, _mm512_mul_pd(_mm512_set1_pd(cell.tilt), turns_z)), cell.period.x,
+                          cell.inverse_period.x);
       by = nearest_images(by, cell.period.y, cell.inverse_period.y);
-      bz = nearest_images(bz, cell.period.z, cell.inverse_period.z);
     }
     const __m512d distance_squared =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(bx, bx), _mm512_mul_pd(by, by)), _mm512_mul_pd(bz, bz));

@@ -97,6 +97,8 @@ template <bool cross, typename Laws>
         slot.force_moment[a] = lanes.cell_share[a][c];
         slot.stiffness_moment[a] = lanes.cell_share[3 + a][c];
       }
+      slot.shear_force_moment = lanes.cell_share[6][c];
+      slot.shear_stiffness_moment = lanes.cell_share[7][c];
     }
   } else {
     CellContactSums* sums = out.sphere_cell_sums.data();
@@ -109,6 +111,8 @@ template <bool cross, typename Laws>
         running.force_moment[a] = (same ? running.force_moment[a] : 0.0) + lanes.cell_share[a][c];
         running.stiffness_moment[a] = (same ? running.stiffness_moment[a] : 0.0) + lanes.cell_share[3 + a][c];
       }
+      running.shear_force_moment = (same ? running.shear_force_moment : 0.0) + lanes.cell_share[6][c];
+      running.shear_stiffness_moment = (same ? running.shear_stiffness_moment : 0.0) + lanes.cell_share[7][c];
       sums[i] = running;
       row = i;
     }

@@ -64,6 +64,14 @@ class BinaryReader {
     take(&v, sizeof(T), what);
     return v;
   }
+  // A record an older format wrote shorter: its first `bytes` bytes, the rest as T{} has them.
+  template <BinaryRecord T>
+  T prefix(std::size_t bytes, std::string_view what) {
+    T v{};
+    if (bytes > sizeof(T)) fail(what);
+    take(&v, bytes, what);
+    return v;
+  }
   template <BinaryRecord T>
   std::vector<T> vector(std::string_view what) {
     const auto count = value<std::uint64_t>(what);

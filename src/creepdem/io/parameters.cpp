@@ -252,6 +252,19 @@ std::vector<KeySpec> make_registry() {
       real_key("stage.max_physical_duration", "s", std::nullopt, positive,
                "end once this much physical time (simulated time x rate_time_scale) has passed in the stage",
                "none (max_duration alone)"),
+      choice_key("stage.shear_control", "fixed", {"fixed", "rate", "stress"},
+                 "simple shear of a periodic cell (its tilt: x along z): fixed, at stage.shear_rate, or servo "
+                 "to the shear stress stage.shear_stress; walls take only fixed"),
+      real_key("stage.shear_rate", "1/s", 0.0, {-1e3, 1e3, false},
+               "shear strain rate d gamma / dt of shear_control = \"rate\" (gamma = tilt / Lz), reached over "
+               "stage.velocity_ramp_time"),
+      real_key("stage.shear_stress", "Pa", 0.0, {-1e12, 1e12, false},
+               "target shear stress tau = -sigma_xz of shear_control = \"stress\""),
+      boolean_key("stage.hold_shear_stress", false,
+                  "shear_control = \"stress\": hold the shear stress of the stage's start (simple shear creep)"),
+      real_key("stage.stop_shear_strain", "-", std::nullopt, {-10.0, 10.0, false},
+               "end once the shear strain gamma reaches this (from below if positive, from above if negative)",
+               "none"),
       boolean_key("stage.reset_friction_state", false,
                   "at the stage's start every contact counts as not yet slid: with rate_process_paper, friction "
                   "starts again from contact.initial_friction_coefficient (the paper's mu0 of Fig. 5); the "

@@ -134,6 +134,18 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
                                                                               : stage.boolean("stage.hold_lateral_stress");
       if (held) refuse("and holding the stress the stage starts at exclude each other");
     }
+    const std::string& shear = stage.text("stage.shear_control");
+    const bool periodic = g.text("sample.boundary") == "periodic";
+    if ((shear != "fixed" || stage.has("stage.stop_shear_strain")) && !periodic)
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): simple shear (stage.shear_control = \"{}\", "
+                                      "stage.stop_shear_strain) tilts a periodic cell: it needs sample.boundary = "
+                                      "\"periodic\" (walls cannot tilt)",
+                                      source, k + 1, stage.text("stage.name"), shear));
+    if (stage.boolean("stage.hold_shear_stress") && shear != "stress")
+      throw ScenarioError(fmt::format("{}: stage {} ('{}'): key 'stage.hold_shear_stress' = true needs "
+                                      "stage.shear_control = \"stress\" (it holds the shear stress the stage starts "
+                                      "at), not \"{}\"",
+                                      source, k + 1, stage.text("stage.name"), shear));
     const std::string& name = stage.text("stage.name");
     if (name.empty() || name.find_first_of(",\"\n") != std::string::npos)
       throw ScenarioError(fmt::format("{}: stage {}: key 'stage.name' = \"{}\" is not allowed: expected a non-empty "

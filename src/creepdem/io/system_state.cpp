@@ -199,12 +199,15 @@ void write_system_state(io::BinaryWriter& out, const System& system) {
   out.value(laws::rate_inputs_of(system.model.friction_values));
   write_particles(out, system.particles);
   out.value(system.walls);
+  out.value(system.tilt);
+  out.value(system.tilt_velocity);
+  out.value(system.pair_scratch.cell_totals);  // the shear servo's input, as walls.loads is the walls'
   write_pair_histories(out, system.neighbours);
   write_wall_histories(out, system.near_walls);
   write_rolling_moments(out, system);
 }
 
-void read_system_state(io::BinaryReader& in, System& system, bool with_rolling) {
+void read_system_state(io::BinaryReader& in, System& system, SavedParts holds) {
   system.time = in.value<double>("time");
   system.step_count = in.value<long>("step count");
   system.time_step = in.value<double>("time step");
@@ -213,11 +216,14 @@ void read_system_state(io::BinaryReader& in, System& system, bool with_rolling) 
   laws::set_rate_inputs(system.model.friction_values, in.value<laws::RateProcessInputs>("rate-process inputs"));
   system.particles = read_particles(in);
   system.walls = in.value<Walls>("walls");
+  system.tilt = holds.tilt ? in.value<double>("cell tilt") : 0.0;
+  system.tilt_velocity = holds.tilt ? in.value<double>("cell tilt velocity") : 0.0;
+  system.pair_scratch.cell_totals = holds.tilt ? in.value<CellContactSums>("cell contact sums") : CellContactSums{};
   system.near_walls.clear();
   system.build_lists();
   read_pair_histories(in, system.neighbours);
   read_wall_histories(in, system.near_walls);
-  if (with_rolling) read_rolling_moments(in, system);
+  if (holds.rolling) read_rolling_moments(in, system);
 }
 
 }  // namespace creepdem

@@ -15,8 +15,12 @@ void write_system_state(io::BinaryWriter& out, const System& system);
 // rate-process inputs, which a stage may have set) comes from its scenario. The lists are
 // built afresh and the histories set by their keys; the forces and wall loads are the saved
 // ones, not recomputed (a force evaluation would move the histories on). Results do not depend
-// on when the lists were built (NeighbourSkin tests). `with_rolling`: the file holds the
-// rolling moments (files written before they existed do not).
-void read_system_state(io::BinaryReader& in, System& system, bool with_rolling = true);
+// on when the lists were built (NeighbourSkin tests). `holds`: what the file has beside the
+// rest (files written before the rolling moments or the tilt existed have neither).
+struct SavedParts {
+  bool rolling = true;  // the rolling moments
+  bool tilt = true;     // a periodic cell's tilt and its velocity
+};
+void read_system_state(io::BinaryReader& in, System& system, SavedParts holds = {});
 
 }  // namespace creepdem

@@ -69,18 +69,30 @@ const std::vector<Column>& columns() {
   return list;
 }
 
+// A periodic cell's, after the rest: a walled run's file keeps the columns it always had.
+const std::vector<Column>& cell_columns() {
+  static const std::vector<Column> list = {
+      column("shear_strain", [](const Measurement& m) { return m.shear_strain; }),
+      column("shear_stress_Pa", [](const Measurement& m) { return m.shear_stress; }),
+  };
+  return list;
+}
+
 }  // namespace
 
-std::string timeseries_header() {
+std::string timeseries_header(bool periodic) {
   std::string header = "stage";
   for (const Column& c : columns()) header += fmt::format(",{}", c.name);
+  if (periodic)
+    for (const Column& c : cell_columns()) header += fmt::format(",{}", c.name);
   return header + "\n";
 }
 
 std::vector<std::pair<std::string, double>> measurement_values(const Measurement& m) {
   std::vector<std::pair<std::string, double>> values;
-  for (const Column& c : columns())
-    if (c.of_measurement) values.emplace_back(c.name, c.value(m, RowContext{}));
+  for (const auto* list : {&columns(), &cell_columns()})
+    for (const Column& c : *list)
+      if (c.of_measurement) values.emplace_back(c.name, c.value(m, RowContext{}));
   return values;
 }
 
@@ -88,6 +100,8 @@ std::string timeseries_row(const Measurement& m, const RowContext& context) {
   // fmt's default prints the shortest text that reads back to the same double: exact and reproducible.
   std::string row = fmt::format("{}", context.stage_index);
   for (const Column& c : columns()) row += fmt::format(",{}", c.value(m, context));
+  if (context.periodic)
+    for (const Column& c : cell_columns()) row += fmt::format(",{}", c.value(m, context));
   return row + "\n";
 }
 

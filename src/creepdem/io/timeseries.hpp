@@ -18,13 +18,15 @@ struct RowContext {
   double physical_stage_start_time = 0.0;  // s, physical time when the stage began
   double physical_time_in_stage = 0.0;     // s
   double inertial_number = 0.0;            // the acceleration's guard (protocol/acceleration.hpp)
+  bool periodic = false;                   // a periodic cell: its shear columns follow, last
 };
 
-std::string timeseries_header();
+// `periodic`: with the periodic cell's columns (shear strain and stress), last.
+std::string timeseries_header(bool periodic = false);
 std::string timeseries_row(const Measurement& m, const RowContext& context);
 
-// The time series' columns that read the measurement alone, by name, in the same order (the
-// Python module's measurement).
+// The time series' columns that read the measurement alone, by name, in the same order, the
+// periodic cell's among them (the Python module's measurement).
 std::vector<std::pair<std::string, double>> measurement_values(const Measurement& m);
 
 }  // namespace creepdem::io

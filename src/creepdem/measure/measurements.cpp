@@ -158,6 +158,10 @@ Measurement measure_walls(const System& s, const StrainReference& reference) {
   const double sigma1 = m.wall_stress.z, sigma3 = 0.5 * (m.wall_stress.x + m.wall_stress.y);
   m.mean_stress = (sigma1 + 2.0 * sigma3) / 3.0;
   m.deviator_stress = sigma1 - sigma3;
+  if (s.periodic) {
+    m.shear_strain = (s.tilt - reference.tilt) / reference.length.z;
+    m.shear_stress = s.shear_stress();
+  }
   return m;
 }
 

@@ -11,8 +11,11 @@ namespace creepdem {
 struct StrainReference {
   Vec3 length;    // m
   double volume;  // m^3
+  double tilt = 0.0;  // m, a periodic cell's (System::tilt); appended last: older checkpoints hold the rest
 
-  static StrainReference of(const Box& box) { return {{box.length(0), box.length(1), box.length(2)}, box.volume()}; }
+  static StrainReference of(const Box& box, double tilt = 0.0) {
+    return {{box.length(0), box.length(1), box.length(2)}, box.volume(), tilt};
+  }
 };
 
 struct Measurement {
@@ -40,6 +43,9 @@ struct Measurement {
   double kinetic_energy = 0;         // J, translation + rotation
   double elastic_energy = 0;         // J, stored in normal and tangential springs
   double unbalanced_force_ratio = 0; // mean |net force on a sphere| / mean |contact force|
+  // A periodic cell's simple shear (0 with walls); appended last: older checkpoints hold the rest.
+  double shear_strain = 0;           // gamma = (tilt - tilt_0) / Lz_0
+  double shear_stress = 0;           // tau = -sigma_xz, Pa, from the cell's sums (System::shear_stress)
 };
 
 struct MeasureSettings {

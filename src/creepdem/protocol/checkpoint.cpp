@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <bit>
+#include <cstddef>
 #include <fstream>
 #include <stdexcept>
 
@@ -15,11 +16,16 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-// Format 6 added the rolling moments, format 5 the checksums; formats 5 and 4 (without them) are
-// still read.
-constexpr std::uint32_t format_version = 6;
+// Format 7 added a periodic cell's tilt (and the shear fields appended to the measurements and
+// the strain reference), format 6 the rolling moments, format 5 the checksums; formats 6, 5 and
+// 4 are still read.
+constexpr std::uint32_t format_version = 7;
 constexpr std::uint32_t unchecked_format_version = 4;
 constexpr std::uint32_t first_checked_format_version = 5;
+constexpr std::uint32_t first_tilted_format_version = 7;
+// Before format 7 the two records ended where their shear fields begin.
+constexpr std::size_t untilted_measurement_bytes = offsetof(Measurement, shear_strain);
+constexpr std::size_t untilted_reference_bytes = offsetof(StrainReference, tilt);
 
 // The layout the raw records assume: a file from a machine or build that differs here is refused.
 struct Layout {
@@ -31,7 +37,26 @@ struct Layout {
   bool readable() const {
     Layout same_machine = *this;
     same_machine.version = format_version;
-    return same_machine == Layout{} && version >= unchecked_format_version && version <= format_version;
+    if (version < first_tilted_format_version) same_machine.sizes[4] = sizeof(Measurement);
+    const bool measurements_fit =
+        version >= first_tilted_format_version || sizes[4] == untilted_measurement_bytes;
+    return same_machine == Layout{} && measurements_fit && version >= unchecked_format_version &&
+           version <= format_version;
+  }
+};
+
+// The records whose size the format decides, read as that format wrote them.
+struct FormatReader {
+  io::BinaryReader& in;
+  std::uint32_t version;
+
+  Measurement measurement(std::string_view what) const {
+    return version >= first_tilted_format_version ? in.value<Measurement>(what)
+                                                  : in.prefix<Measurement>(untilted_measurement_bytes, what);
+  }
+  StrainReference reference(std::string_view what) const {
+    return version >= first_tilted_format_version ? in.value<StrainReference>(what)
+                                                  : in.prefix<StrainReference>(untilted_reference_bytes, what);
   }
 };
 
@@ -50,12 +75,12 @@ void write_outcome(io::BinaryWriter& out, const StageReport& report) {
   out.vector(report.outcome.rates);
 }
 
-StageReport read_outcome(io::BinaryReader& in) {
+StageReport read_outcome(io::BinaryReader& in, FormatReader records) {
   StageReport r;
   r.name = in.text("stage name");
   r.outcome.end = in.value<StageEnd>("stage end");
-  r.outcome.first = in.value<Measurement>("stage's first measurement");
-  r.outcome.last = in.value<Measurement>("stage's last measurement");
+  r.outcome.first = records.measurement("stage's first measurement");
+  r.outcome.last = records.measurement("stage's last measurement");
   r.outcome.steps = in.value<long>("stage steps");
   r.outcome.duration = in.value<double>("stage duration");
   r.outcome.physical_duration = in.value<double>("stage physical duration");
@@ -80,12 +105,12 @@ void write_stage_progress(io::BinaryWriter& out, const StageProgress& p) {
   out.value(p.acceleration);
 }
 
-StageProgress read_stage_progress(io::BinaryReader& in) {
+StageProgress read_stage_progress(io::BinaryReader& in, FormatReader records) {
   StageProgress p;
   p.step = in.value<long>("stage step");
   p.start_time = in.value<double>("stage start time");
   p.target_stress = in.value<std::array<double, 3>>("stage targets");
-  p.first = in.value<Measurement>("stage's first measurement");
+  p.first = records.measurement("stage's first measurement");
   p.rate.next_end = in.value<double>("creep rate window end");
   p.rate.window_start_time = in.value<double>("creep rate window start");
   p.rate.window_start_strain = in.value<double>("creep rate window strain");
@@ -144,19 +169,25 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
     throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
                                          "kind of machine (format {}, this build reads {})",
                                          file.string(), found.version, format_version));
+  if (system.periodic && found.version < first_tilted_format_version)
+    throw std::runtime_error(fmt::format("checkpoint '{}' of a periodic cell was written in format {}, before the "
+                                         "cell's shear columns of timeseries.csv: start the run afresh (without "
+                                         "--resume)",
+                                         file.string(), found.version));
   run.scenario_toml = in.text("scenario");
   run.stage = static_cast<std::size_t>(in.value<std::uint64_t>("stage"));
-  run.within_stage = read_stage_progress(in);
-  run.reference = in.value<StrainReference>("strain reference");
+  const FormatReader records{in, found.version};
+  run.within_stage = read_stage_progress(in, records);
+  run.reference = records.reference("strain reference");
   const bool has_previous = in.value<bool>("previous row flag");
-  const auto previous = in.value<Measurement>("previous row");
+  const auto previous = records.measurement("previous row");
   run.previous_row = has_previous ? std::optional<Measurement>(previous) : std::nullopt;
   const auto finished = in.value<std::uint64_t>("finished stages");
   if (finished != run.stage)
     throw std::runtime_error(
         fmt::format("checkpoint '{}': {} stages finished before stage {}", file.string(), finished, run.stage));
   run.finished.clear();
-  for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in));
+  for (std::uint64_t k = 0; k < finished; ++k) run.finished.push_back(read_outcome(in, records));
   run.timeseries_bytes = in.value<std::uint64_t>("timeseries length");
   run.creep_rates_bytes = in.value<std::uint64_t>("creep rates length");
   const bool checked = found.version >= first_checked_format_version;
@@ -167,7 +198,7 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
   }
   run.log = in.text("run log");
   run.snapshot_times = in.vector<double>("snapshot times");
-  read_system_state(in, system, found.version == format_version);
+  read_system_state(in, system, {.rolling = found.version >= 6, .tilt = found.version >= first_tilted_format_version});
   if (checked) {
     const std::uint32_t content = in.checksum();
     if (in.value<std::uint32_t>("checksum") != content)

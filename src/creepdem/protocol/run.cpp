@@ -165,7 +165,7 @@ void ScenarioRun::open() {
   if (!stale_lock.empty()) log_.write(stale_lock);
   servo_ = {g_.real("servo.gain_factor"), g_.real("servo.max_wall_speed"),
             g_.optional_real("servo.time_constant").value_or(0.0)};
-  reference_ = options_.resume ? saved_.reference : StrainReference::of(system_.walls.box);
+  reference_ = options_.resume ? saved_.reference : StrainReference::of(system_.walls.box, system_.tilt);
   progress_.emplace(g_.text("output.progress"));
   // A resumed run goes on with the partial files the stopped one left, cut back to its checkpoint.
   if (options_.resume) {
@@ -176,7 +176,7 @@ void ScenarioRun::open() {
   } else {
     timeseries_.emplace(folder_ / "timeseries.csv");
     rates_.emplace(folder_ / "creep_rates.csv");
-    timeseries_->write(io::timeseries_header());
+    timeseries_->write(io::timeseries_header(system_.periodic));
     rates_->write(creep_rates_header());
   }
   started_ = last_checkpoint_ = Clock::now();
@@ -293,6 +293,7 @@ bool ScenarioRun::run_stage_at(std::size_t k) {
   io::RowContext row{static_cast<int>(k), resume_from ? resume_from->start_time : system_.time,
                      g_.real("output.reference_pressure"), 0.0, stage.rate_time_scale,
                      physical_time_before(reports_, reports_.size())};
+  row.periodic = system_.periodic;
   std::optional<Measurement> previous = resume_from ? saved_.previous_row : std::nullopt;
   const Recorder recorder = recorder_for(row, previous);
   const CheckpointHook checkpoints = checkpoints_for(k, previous);

@@ -32,6 +32,9 @@ std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& s
   if (stage.stop_axial_strain && (stage.stop_axial_strain_below ? m.axial_strain <= *stage.stop_axial_strain
                                                                    : m.axial_strain >= *stage.stop_axial_strain))
     return StageEnd::strain_reached;
+  if (stage.stop_shear_strain && (*stage.stop_shear_strain < 0.0 ? m.shear_strain <= *stage.stop_shear_strain
+                                                                 : m.shear_strain >= *stage.stop_shear_strain))
+    return StageEnd::strain_reached;
   if (stage.stop_deviator_stress && m.deviator_stress >= *stage.stop_deviator_stress) return StageEnd::deviator_reached;
   if (stage.stop_deviator_stress_below && m.deviator_stress <= *stage.stop_deviator_stress_below)
     return StageEnd::deviator_reached;
@@ -69,6 +72,11 @@ StageSettings StageSettings::from(const io::ParameterSet& p, const std::filesyst
   axial.schedule = schedule_of(p, "stage.axial_stress_schedule", base_directory);
   lateral.schedule = schedule_of(p, "stage.lateral_stress_schedule", base_directory);
   s.controls = {lateral, lateral, axial};
+  const std::string& shear = p.text("stage.shear_control");
+  s.shear = {shear == "rate" ? ShearControl::rate : shear == "stress" ? ShearControl::stress : ShearControl::fixed,
+             p.real("stage.shear_rate"), p.real("stage.velocity_ramp_time"), p.real("stage.shear_stress")};
+  s.hold_shear_stress = p.boolean("stage.hold_shear_stress");
+  s.stop_shear_strain = p.optional_real("stage.stop_shear_strain");
   s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
   s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");
   s.max_duration = p.real("stage.max_duration");
@@ -120,9 +128,13 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage, dou
 }
 
 void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
-                          long steps, double start_time) {
+                          long steps, double start_time, const CellShearControl& shear) {
   for (long k = 0; k < steps; ++k) {
     apply_wall_controls(system.walls, controls, servo, system.time_step, system.time - start_time);
+    if (system.periodic)
+      system.tilt_velocity = tilt_velocity_of(shear, system.shear_stress(), system.shear_stiffness(),
+                                              system.walls.box.length(2), servo, system.time_step,
+                                              system.time - start_time);
     // The servo reads the walls only: between these steps nothing looks at the spheres.
     k + 1 < steps ? system.step_opening_next() : system.step();
   }
@@ -185,11 +197,12 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     start_time = resume->start_time;
     physical_time = resume->physical_time;
     for (int axis = 0; axis < 3; ++axis) stage.controls[axis].target_stress = resume->target_stress[axis];
+    if (stage.hold_shear_stress) stage.shear.target_stress = resume->first.shear_stress;
     rate.restore(resume->rate);
     acceleration.restore(resume->acceleration);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   } else {
-    if (requested.zero_strain) reference = StrainReference::of(system.walls.box);
+    if (requested.zero_strain) reference = StrainReference::of(system.walls.box, system.tilt);
     if (requested.temperature) system.model.friction_values.set(laws::temperature_key, *requested.temperature);
     if (requested.activation_energy)
       system.model.friction_values.set(laws::activation_energy_key, *requested.activation_energy);
@@ -199,6 +212,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     if (stage.hold_lateral_stress) stage.controls[0].target_stress = outcome.first.wall_stress.x;
     if (stage.hold_lateral_stress) stage.controls[1].target_stress = outcome.first.wall_stress.y;
     if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
+    if (stage.hold_shear_stress) stage.shear.target_stress = outcome.first.shear_stress;
     rate.add(0.0, outcome.first.axial_strain, 0.0);
     acceleration.check(0.0, outcome.first.axial_strain, outcome.first.mean_stress);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
@@ -246,7 +260,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
                              static_cast<double>(next_check - step) * system.time_step);
       contacts_accelerated.set(acceleration.scale());
     }
-    run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time);
+    run_controlled_steps(system, stage.controls, servo, next_looked_at - step, start_time, stage.shear);
     step = next_looked_at;
     outcome.steps = step;
     physical_time += acceleration.scale() * span;

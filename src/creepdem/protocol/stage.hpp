@@ -30,6 +30,9 @@ struct StageSettings {
   std::array<AxisControl, 3> controls{};  // x, y, z
   bool hold_axial_stress = false;         // stress targets from the state at the start
   bool hold_lateral_stress = false;
+  CellShearControl shear;                 // a periodic cell's tilt (simple shear)
+  bool hold_shear_stress = false;         // its target from the shear stress at the start
+  std::optional<double> stop_shear_strain;
   double max_duration = 1.0;              // s
   bool stop_at_target_stress = false;
   double stress_tolerance = 0.005;
@@ -97,7 +100,7 @@ bool stress_target_reached(const Measurement& m, const StageSettings& stage, dou
 // or recorded (`start_time`: the time the controls' ramps count from). All but the last open
 // the next step (System::step_opening_next); the last ends as a plain step, ready to be read.
 void run_controlled_steps(System& system, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
-                          long steps, double start_time);
+                          long steps, double start_time, const CellShearControl& shear = {});
 
 // Where a stage stands at one of its checks: with the system's state, enough to go on from
 // there as if it had never stopped (checkpoints).

@@ -24,7 +24,15 @@ PeriodicCell System::cell() const {
   if (!periodic) return {};
   const auto& v = walls.velocity;
   return PeriodicCell::of(walls.box, {v[wall_index(0, 0)], v[wall_index(1, 0)], v[wall_index(2, 0)]},
-                          {v[wall_index(0, 1)], v[wall_index(1, 1)], v[wall_index(2, 1)]});
+                          {v[wall_index(0, 1)], v[wall_index(1, 1)], v[wall_index(2, 1)]}, tilt, tilt_velocity);
+}
+
+double System::shear_stress() const {
+  return periodic ? -pair_scratch.cell_totals.shear_force_moment / walls.box.volume() : 0.0;
+}
+
+double System::shear_stiffness() const {
+  return periodic ? pair_scratch.cell_totals.shear_stiffness_moment / walls.box.volume() : 0.0;
 }
 
 void System::prepare() {
@@ -45,13 +53,14 @@ void System::rebuild_lists(bool spheres_moved_too_far) {
 }
 
 void System::check_cell_length() const {
+  const Vec3 widths = cell().widths();
   for (int a = 0; a < 3; ++a)
-    if (!(walls.box.length(a) > 2.0 * neighbours.reach()))
+    if (!(widths[a] > 2.0 * neighbours.reach()))
       throw std::runtime_error(fmt::format(
-          "the periodic cell has shortened to {:.4g} m along {}, no more than twice the neighbour reach 2 r_max + "
-          "skin = {:.4g} m: a sphere would touch two images of another; stop the compression earlier or start from "
-          "a larger cell",
-          walls.box.length(a), "xyz"[a], neighbours.reach()));
+          "the periodic cell has narrowed to {:.4g} m across its faces normal to {}, no more than twice the "
+          "neighbour reach 2 r_max + skin = {:.4g} m: a sphere would touch two images of another; stop the "
+          "compression earlier or start from a larger cell",
+          widths[a], "xyz"[a], neighbours.reach()));
 }
 
 bool System::boundary_moved() const {
@@ -92,6 +101,7 @@ void System::advance(bool open_next) {
   const PeriodicCell moving = cell();
   const bool affine = moving.deforming() || moving.origin_velocity != Vec3{};
   walls.move(time_step);
+  if (periodic) tilt += tilt_velocity * time_step;
   neighbours.set_cell(cell());
   if (periodic) check_cell_length();  // before the team, which cannot pass an exception on
   const bool walls_moved = boundary_moved();

@@ -19,6 +19,11 @@ struct System {
   // field, its stress the contacts' Love-Weber stress set as the walls' loads
   // (walls/periodic_loads.hpp); walls.enabled is false then (no sphere meets a wall).
   bool periodic = false;
+  // Simple shear of a periodic cell: the x offset of its image across the z faces (m, the
+  // edge (tilt, 0, Lz), counted from the untilted cell, unreduced) and its rate, set per step
+  // by the stage's shear control as the walls' velocities are.
+  double tilt = 0.0;
+  double tilt_velocity = 0.0;  // m/s
   laws::ContactModel model;  // the contact laws and their parameters: the material, never accelerated
   // The running stage's creep acceleration of the rate-process contacts (stage.rate_time_scale,
   // laws/registry.hpp); 1 outside accelerated stages.
@@ -59,9 +64,15 @@ struct System {
   // Builds both lists now (they rest on the same rule, so they are built together).
   void build_lists();
 
-  // The periodic cell as it stands, its faces at the walls' velocities; PeriodicCell{} (no
-  // images, no affine field) with walls.
+  // The periodic cell as it stands, its faces at the walls' velocities, its tilt changing at
+  // tilt_velocity; PeriodicCell{} (no images, no affine field) with walls.
   PeriodicCell cell() const;
+
+  // The periodic cell's shear stress tau = -sigma_xz (Pa; sigma compression positive: tau
+  // resists a growing tilt) and the affine estimate of d tau / d gamma (Pa), from the contacts'
+  // sums of the last force evaluation; 0 with walls.
+  double shear_stress() const;
+  double shear_stiffness() const;
 
   // The largest stiffness any contact can have (N/m), which limits the time step.
   double max_stiffness() const;

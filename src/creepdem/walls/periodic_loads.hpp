@@ -9,27 +9,37 @@
 namespace creepdem {
 
 // Sums over contacts of f_a l_a (N m, per axis: the diagonal of f (x) l) and of k_n (n_a l_a)^2
-// (N m), l the branch between the centres, f the force on its far end. The servo reads the
-// diagonal only; the measurements sum the whole tensor themselves.
+// (N m), l the branch between the centres, f the force on its far end; and for the tilt, of
+// (f_x l_z + f_z l_x) / 2 and k_n (n_x l_z)^2 (the affine d(f_x l_z) / d gamma). The servos read
+// these; the measurements sum the whole tensor themselves.
 struct CellContactSums {
   Vec3 force_moment;
   Vec3 stiffness_moment;
+  double shear_force_moment = 0.0;
+  double shear_stiffness_moment = 0.0;
 
   CellContactSums& operator+=(const CellContactSums& o) {
     force_moment += o.force_moment;
     stiffness_moment += o.stiffness_moment;
+    shear_force_moment += o.shear_force_moment;
+    shear_stiffness_moment += o.shear_stiffness_moment;
     return *this;
   }
 };
+
+inline constexpr int cell_sum_count = 8;  // the numbers a contact adds to them (the pair loop's lanes)
 
 // One contact's share: force on the far sphere `force`, branch `branch`, unit normal `normal`,
 // normal stiffness `normal_stiffness` (N/m).
 [[gnu::always_inline]] inline CellContactSums contact_share(const Vec3& force, const Vec3& branch, const Vec3& normal,
                                                             double normal_stiffness) {
   const Vec3 projected{normal.x * branch.x, normal.y * branch.y, normal.z * branch.z};
+  const double sheared = normal.x * branch.z;
   return {{force.x * branch.x, force.y * branch.y, force.z * branch.z},
           {normal_stiffness * projected.x * projected.x, normal_stiffness * projected.y * projected.y,
-           normal_stiffness * projected.z * projected.z}};
+           normal_stiffness * projected.z * projected.z},
+          0.5 * (force.x * branch.z + force.z * branch.x),
+          normal_stiffness * sheared * sheared};
 }
 
 // The cell's loads as the walls' (compression positive): on each pair of faces normal to axis a,

@@ -20,6 +20,27 @@ double servo_inward_speed(const Walls& walls, int axis, double target_stress, co
   return std::clamp(speed, -servo.max_speed, servo.max_speed);
 }
 
+double tilt_velocity_of(const CellShearControl& control, double shear_stress, double shear_stiffness, double height,
+                        const ServoSettings& servo, double time_step, double time_in_stage) {
+  switch (control.mode) {
+    case ShearControl::fixed: return 0.0;
+    case ShearControl::rate: {
+      const double ramp = control.ramp_time > 0.0 ? std::min(1.0, time_in_stage / control.ramp_time) : 1.0;
+      return control.rate * ramp * height;
+    }
+    case ShearControl::stress: break;
+  }
+  const double error = control.target_stress - shear_stress;
+  double speed;
+  if (shear_stiffness > 0.0) {
+    const double gain = servo.time_constant > 0.0 ? std::min(time_step / servo.time_constant, 1.0) : servo.gain_factor;
+    speed = gain * error / shear_stiffness * height / time_step;
+  } else {
+    speed = error > 0.0 ? servo.max_speed : (error < 0.0 ? -servo.max_speed : 0.0);
+  }
+  return std::clamp(speed, -servo.max_speed, servo.max_speed);
+}
+
 void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
                          double time_step, double time_in_stage) {
   // The platens first: a constant-volume lateral pair follows their speed of this step.

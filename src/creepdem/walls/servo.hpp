@@ -55,6 +55,17 @@ inline double target_stress_of(const AxisControl& control, double axial_stress, 
   return target;
 }
 
+// Simple shear of a periodic cell (its tilt), per stage: held, at a shear strain rate, or servo
+// to a shear stress.
+enum class ShearControl { fixed, rate, stress };
+
+struct CellShearControl {
+  ShearControl mode = ShearControl::fixed;
+  double rate = 0.0;           // 1/s, d gamma / dt, gamma = tilt / Lz
+  double ramp_time = 0.0;      // s, the rate rises linearly from 0 over this time
+  double target_stress = 0.0;  // Pa, tau = -sigma_xz (compression positive)
+};
+
 struct ServoSettings {
   double gain_factor = 0.5;   // alpha_servo: fraction of the stress error removed per step
   double max_speed = 0.2;     // m/s, cap on a servo wall's speed
@@ -65,6 +76,12 @@ struct ServoSettings {
 // contact stiffness, so a wall removes the fraction alpha of its stress error each step.
 double servo_inward_speed(const Walls& walls, int axis, double target_stress, const ServoSettings& servo,
                           double time_step);
+
+// The tilt's velocity (m/s) for this step: the servo moves the tilt by the fraction of the
+// stress error the walls' servo removes, gamma changing by gain (tau* - tau) / G per step, G the
+// cell's affine shear stiffness (Pa), `height` its Lz; capped at servo.max_speed.
+double tilt_velocity_of(const CellShearControl& control, double shear_stress, double shear_stiffness, double height,
+                        const ServoSettings& servo, double time_step, double time_in_stage);
 
 // Sets every wall's velocity for this step from its axis control.
 void apply_wall_controls(Walls& walls, const std::array<AxisControl, 3>& controls, const ServoSettings& servo,
