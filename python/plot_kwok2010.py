@@ -6,11 +6,14 @@
   /usr/bin/python3 python/plot_kwok2010.py fig7 RUN [RUN ...] --out fig7.png
   /usr/bin/python3 python/plot_kwok2010.py fig8 RUN [RUN ...] --out fig8.png
   /usr/bin/python3 python/plot_kwok2010.py triaxial RUN [RUN ...] --out triaxial.png
+  /usr/bin/python3 python/plot_kwok2010.py simple-shear RUN [RUN ...] --out simple_shear.png
 
 fig5: q/p0 against axial strain from the start of triaxial compression (stage "triaxial" on).
 triaxial: (a) q/p0 and (b) volumetric strain against axial strain from the start of triaxial
 compression, each run labelled with its boundary (walls or periodic cell) and sphere count.
 fig6: (a) q/qmax and (b) volumetric strain against axial strain, triaxial and creep stages.
+simple-shear: (a) tau/sigma_zz and (b) volumetric strain against the shear strain of a periodic
+cell's simple shear (stage.shear_control), from the first stage that tilts it.
 fig7: log axial strain rate (%/min) against log time since the start of triaxial compression.
 fig8: log axial strain against log time since the start of triaxial compression.
 
@@ -100,18 +103,19 @@ def boundary_label(run):
     return f"{run.name}: {'periodic cell' if boundary == 'periodic' else 'walls'}{spheres}"
 
 
-def stress_and_volume(runs, stress, stress_label, label):
-    """(a) stress(run, mask) and (b) volumetric strain against axial strain from the start of
-    triaxial compression, each run's line labelled label(run)."""
+def stress_and_volume(runs, stress, stress_label, label, strain=None, strain_label="axial strain, %"):
+    """(a) stress(run, mask) and (b) volumetric strain against strain(run) (default: axial
+    strain from the start of triaxial compression), over the rows mask(run); each run's line
+    labelled label(run)."""
+    strain = strain or (lambda run: (run.series["axial_strain"], from_triaxial(run)[0]))
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
     for run in runs:
-        mask, _, _ = from_triaxial(run)
-        e1 = 100 * run.series["axial_strain"][mask]
-        top.plot(e1, stress(run, mask), label=label(run))
-        bottom.plot(e1, 100 * run.series["volumetric_strain"][mask])
+        x, mask = strain(run)
+        top.plot(100 * x[mask], stress(run, mask), label=label(run))
+        bottom.plot(100 * x[mask], 100 * run.series["volumetric_strain"][mask])
     top.set_ylabel(stress_label)
     top.legend(fontsize=8)
-    bottom.set_xlabel("axial strain, %")
+    bottom.set_xlabel(strain_label)
     bottom.set_ylabel("volumetric strain, %")
     for ax in (top, bottom):
         ax.grid(alpha=0.3)
@@ -120,6 +124,25 @@ def stress_and_volume(runs, stress, stress_label, label):
 
 def triaxial(runs, args):
     return stress_and_volume(runs, lambda run, mask: run.series["q_over_p0"][mask], "q / p0", boundary_label)
+
+
+def from_tilting(run):
+    """The shear strain, and the rows from the first stage that tilts the cell on."""
+    if "shear_strain" not in run.series:
+        raise SystemExit(f"{run.folder}: no shear_strain column (a periodic cell's run sheared by "
+                         "stage.shear_control)")
+    gamma = run.series["shear_strain"]
+    tilted = run.series["stage"][np.flatnonzero(gamma != 0.0)]
+    if tilted.size == 0:
+        raise SystemExit(f"{run.folder}: the cell never tilted")
+    return gamma, run.series["stage"] >= tilted[0]
+
+
+def simple_shear(runs, args):
+    """(a) tau / sigma_zz and (b) volumetric strain against the shear strain gamma, from the
+    first stage that tilts the cell on, each run labelled with its sphere count."""
+    tau = lambda run, mask: run.series["shear_stress_Pa"][mask] / run.series["wall_stress_zz_Pa"][mask]  # noqa: E731
+    return stress_and_volume(runs, tau, "tau / sigma_zz", boundary_label, from_tilting, "shear strain gamma, %")
 
 
 def label_of(run):
@@ -316,7 +339,7 @@ def relaxation(runs, args):
 
 
 FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8, "fig10": fig10, "fig11": fig11,
-           "relaxation": relaxation, "triaxial": triaxial}
+           "relaxation": relaxation, "triaxial": triaxial, "simple-shear": simple_shear}
 
 
 def peak(runs):

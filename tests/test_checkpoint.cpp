@@ -131,10 +131,12 @@ TEST(Checkpoint, PeriodicCellRunResumedEqualsOneNeverStopped) {
 }
 
 // Simple shear of a periodic cell (its tilt at a rate under a held sigma_zz), then creep under
-// the shear stress reached: the tilt is saved and restored, and the files agree bit for bit.
+// the shear stress reached, read from the shear strain: the tilt, the servo's sums and the
+// shear strain's rate windows are saved and restored, and the files agree bit for bit.
 TEST(Checkpoint, TiltingCellRunResumedEqualsOneNeverStopped) {
   const fs::path whole = test::scratch("whole_tilting");
-  std::string text = scenario_text(3, "rate_time_scale = 3\nshear_control = \"stress\"\nhold_shear_stress = true\n");
+  std::string text = scenario_text(
+      3, "rate_time_scale = 3\nshear_control = \"stress\"\nhold_shear_stress = true\ncreep_strain = \"shear\"\n");
   text.replace(text.find("[sample]\n"), 9, "[sample]\nboundary = \"periodic\"\n");
   const std::string triaxial = "axial_control = \"velocity\"\naxial_velocity = 0.004\n";
   text.replace(text.find(triaxial), triaxial.size(),
@@ -143,6 +145,9 @@ TEST(Checkpoint, TiltingCellRunResumedEqualsOneNeverStopped) {
   const creepdem::testing::CsvTable rows(whole / "timeseries.csv");
   EXPECT_GT(rows.at(rows.size() - 1, "shear_strain"), 1e-3);
   EXPECT_GT(rows.at(rows.size() - 1, "shear_stress_Pa"), 0.0);
+  const creepdem::testing::CsvTable rates(whole / "creep_rates.csv");
+  ASSERT_GT(rates.size(), 3u);
+  EXPECT_GT(rates.at(rates.size() - 1, "shear_strain"), 1e-3);
   fs::remove_all(whole);
 }
 

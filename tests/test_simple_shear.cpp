@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "creepdem/analysis/creep_rate.hpp"
 #include "creepdem/geometry/periodic_cell.hpp"
 #include "creepdem/io/scenario.hpp"
 #include "creepdem/measure/measurements.hpp"
@@ -219,6 +220,43 @@ TEST(SimpleShear, ServoHoldsTheShearStressInCreep) {
   }
 }
 
+// Creep under a held shear stress read from the shear strain (stage.creep_strain = "shear"):
+// the shear strain's windows are the axial strain's (the same times), their rates add up to
+// windows that follow each other up to the stage's end, and the stage's creep rates are those.
+TEST(SimpleShear, CreepRatesFollowTheShearStrain) {
+  System s = isotropic_periodic_sample();
+  shear_at_rate(s, 0.5, 0.02);
+  StageSettings creep;
+  creep.name = "creep";
+  creep.controls = {AxisControl{}, AxisControl{}, AxisControl{WallControl::stress, 2e5, 0, 0}};
+  creep.shear.mode = ShearControl::stress;
+  creep.hold_shear_stress = true;
+  creep.creep_in_shear = true;
+  creep.rate_first_window = 2e-4;
+  creep.max_duration = 0.01;
+  const testing::Recorded r = testing::run(s, creep);
+  const StageOutcome& o = r.outcome;
+  ASSERT_GT(o.rates.size(), 5u);
+  ASSERT_EQ(o.shear_rates.size(), o.rates.size());
+  EXPECT_EQ(&o.creep_rates(), &o.shear_rates);
+  double gamma = o.first.shear_strain, start = 0.0;
+  for (std::size_t w = 0; w < o.rates.size(); ++w) {
+    const analysis::RateSample& a = o.rates[w];
+    const analysis::RateSample& g = o.shear_rates[w];
+    EXPECT_EQ(g.time, a.time);
+    EXPECT_EQ(g.simulated_time, a.simulated_time);
+    // The window's end: where its rate times its length, added to the last end, lands.
+    const double end = start + (g.strain - gamma) / g.rate;
+    EXPECT_GT(end, start);
+    gamma = g.strain;
+    start = end;
+  }
+  EXPECT_GT(o.last.shear_strain, o.first.shear_strain);  // it crept
+  // The windows close in log time up to the stage's end (the last, unfinished one is not a row).
+  EXPECT_LE(start, o.duration * (1.0 + 1e-9));
+  EXPECT_GT(start, 0.5 * o.duration);
+}
+
 std::string error_of(const std::string& text) {
   try {
     io::parse_scenario(text, "test", ".");
@@ -233,6 +271,8 @@ TEST(SimpleShear, WallsCannotTilt) {
             std::string::npos);
   EXPECT_NE(error_of("[sample]\nboundary = \"periodic\"\n[[stage]]\nhold_shear_stress = true\n")
                 .find("'stage.hold_shear_stress' = true needs stage.shear_control = \"stress\""),
+            std::string::npos);
+  EXPECT_NE(error_of("[[stage]]\ncreep_strain = \"shear\"\n").find("needs sample.boundary = \"periodic\""),
             std::string::npos);
   EXPECT_EQ(error_of("[sample]\nboundary = \"periodic\"\n[[stage]]\nshear_control = \"stress\"\nshear_stress = 1e5\n"), "");
 }

@@ -43,6 +43,25 @@ def test_figures_are_written(small_run, tmp_path, figure):
     assert not out.with_suffix(".part.png").exists()
 
 
+def test_simple_shear_figure(small_run, tmp_path):
+    # A periodic cell sheared by its tilt for a few milliseconds: the figure is drawn from it...
+    text = (ROOT / "examples" / "periodic" / "small_periodic.toml").read_text()
+    text = text[:text.index("[[stage]]\nname = \"triaxial\"")] + (
+        '[[stage]]\nname = "simple shear"\naxial_control = "stress"\naxial_stress = 2e5\n'
+        'lateral_control = "fixed"\nshear_control = "rate"\nshear_rate = 1.0\nmax_duration = 0.005\n')
+    scenario = tmp_path / "shear.toml"
+    scenario.write_text(text)
+    run = tmp_path / "shear"
+    subprocess.run([CLI, "run", str(scenario), "--out", str(run)], check=True, capture_output=True)
+    out = tmp_path / "simple_shear.png"
+    plot_kwok2010.main(["simple-shear", str(run), "--out", str(out)])
+    assert out.stat().st_size > 10_000
+    assert Run(run).series["shear_strain"][-1] == pytest.approx(0.005, rel=1e-2)
+    # ... and a walled run, which has no shear strain, is refused with the reason.
+    with pytest.raises(SystemExit, match="no shear_strain column"):
+        plot_kwok2010.main(["simple-shear", str(small_run), "--out", str(tmp_path / "none.png")])
+
+
 def test_triaxial_figure_names_each_runs_boundary(small_run):
     label = plot_kwok2010.boundary_label(Run(small_run))
     assert "walls" in label and "spheres" in label

@@ -73,6 +73,8 @@ void write_outcome(io::BinaryWriter& out, const StageReport& report) {
   out.value(report.outcome.physical_duration);
   out.value(report.outcome.final_rate_time_scale);
   out.vector(report.outcome.rates);
+  out.vector(report.outcome.shear_rates);
+  out.value(report.outcome.creep_in_shear);
 }
 
 StageReport read_outcome(io::BinaryReader& in, FormatReader records) {
@@ -86,7 +88,33 @@ StageReport read_outcome(io::BinaryReader& in, FormatReader records) {
   r.outcome.physical_duration = in.value<double>("stage physical duration");
   r.outcome.final_rate_time_scale = in.value<double>("stage final rate time scale");
   r.outcome.rates = in.vector<analysis::RateSample>("stage creep rates");
+  if (records.version >= first_tilted_format_version) {
+    r.outcome.shear_rates = in.vector<analysis::RateSample>("stage shear creep rates");
+    r.outcome.creep_in_shear = in.value<bool>("stage creep strain");
+  }
   return r;
+}
+
+void write_rate_state(io::BinaryWriter& out, const analysis::LogTimeRate::State& rate) {
+  out.value(rate.next_end);
+  out.value(rate.window_start_time);
+  out.value(rate.window_start_strain);
+  out.value(rate.window_start_simulated_time);
+  out.value(rate.started);
+  out.value(rate.minimum_rate);
+  out.vector(rate.samples);
+}
+
+analysis::LogTimeRate::State read_rate_state(io::BinaryReader& in) {
+  analysis::LogTimeRate::State rate;
+  rate.next_end = in.value<double>("creep rate window end");
+  rate.window_start_time = in.value<double>("creep rate window start");
+  rate.window_start_strain = in.value<double>("creep rate window strain");
+  rate.window_start_simulated_time = in.value<double>("creep rate window simulated start");
+  rate.started = in.value<bool>("creep rate started");
+  rate.minimum_rate = in.value<double>("creep rate minimum");
+  rate.samples = in.vector<analysis::RateSample>("creep rate samples");
+  return rate;
 }
 
 void write_stage_progress(io::BinaryWriter& out, const StageProgress& p) {
@@ -94,15 +122,10 @@ void write_stage_progress(io::BinaryWriter& out, const StageProgress& p) {
   out.value(p.start_time);
   out.value(p.target_stress);
   out.value(p.first);
-  out.value(p.rate.next_end);
-  out.value(p.rate.window_start_time);
-  out.value(p.rate.window_start_strain);
-  out.value(p.rate.window_start_simulated_time);
-  out.value(p.rate.started);
-  out.value(p.rate.minimum_rate);
-  out.vector(p.rate.samples);
+  write_rate_state(out, p.rate);
   out.value(p.physical_time);
   out.value(p.acceleration);
+  write_rate_state(out, p.shear_rate);
 }
 
 StageProgress read_stage_progress(io::BinaryReader& in, FormatReader records) {
@@ -111,15 +134,10 @@ StageProgress read_stage_progress(io::BinaryReader& in, FormatReader records) {
   p.start_time = in.value<double>("stage start time");
   p.target_stress = in.value<std::array<double, 3>>("stage targets");
   p.first = records.measurement("stage's first measurement");
-  p.rate.next_end = in.value<double>("creep rate window end");
-  p.rate.window_start_time = in.value<double>("creep rate window start");
-  p.rate.window_start_strain = in.value<double>("creep rate window strain");
-  p.rate.window_start_simulated_time = in.value<double>("creep rate window simulated start");
-  p.rate.started = in.value<bool>("creep rate started");
-  p.rate.minimum_rate = in.value<double>("creep rate minimum");
-  p.rate.samples = in.vector<analysis::RateSample>("creep rate samples");
+  p.rate = read_rate_state(in);
   p.physical_time = in.value<double>("stage physical time");
   p.acceleration = in.value<AutoAcceleration::State>("stage acceleration");
+  if (records.version >= first_tilted_format_version) p.shear_rate = read_rate_state(in);
   return p;
 }
 

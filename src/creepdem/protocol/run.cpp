@@ -177,7 +177,7 @@ void ScenarioRun::open() {
     timeseries_.emplace(folder_ / "timeseries.csv");
     rates_.emplace(folder_ / "creep_rates.csv");
     timeseries_->write(io::timeseries_header(system_.periodic));
-    rates_->write(creep_rates_header());
+    rates_->write(creep_rates_header(system_.periodic));
   }
   started_ = last_checkpoint_ = Clock::now();
 }
@@ -313,9 +313,15 @@ bool ScenarioRun::run_stage_at(std::size_t k) {
   }
   const StageOutcome& outcome = *ran;
   timeseries_->flush();
-  for (const analysis::RateSample& r : outcome.rates)
-    rates_->write(creep_rates_row(k, row.stage_start_time,
-                                  RateWindow::of(r, stage.acceleration.automatic, stage.rate_time_scale)));
+  // A periodic cell also has the shear strain's rates, over the same windows.
+  const bool sheared = system_.periodic && outcome.shear_rates.size() == outcome.rates.size();
+  for (std::size_t w = 0; w < outcome.rates.size(); ++w) {
+    const auto window_of = [&](const analysis::RateSample& r) {
+      return RateWindow::of(r, stage.acceleration.automatic, stage.rate_time_scale);
+    };
+    const RateWindow shear = sheared ? window_of(outcome.shear_rates[w]) : RateWindow{};
+    rates_->write(creep_rates_row(k, row.stage_start_time, window_of(outcome.rates[w]), sheared ? &shear : nullptr));
+  }
   log_stage_end(k, stage, outcome, resume_from, rate_before, phases_before, started);
   reports_.push_back({stage.name, outcome});
   return true;

@@ -77,6 +77,7 @@ StageSettings StageSettings::from(const io::ParameterSet& p, const std::filesyst
              p.real("stage.shear_rate"), p.real("stage.velocity_ramp_time"), p.real("stage.shear_stress")};
   s.hold_shear_stress = p.boolean("stage.hold_shear_stress");
   s.stop_shear_strain = p.optional_real("stage.stop_shear_strain");
+  s.creep_in_shear = p.text("stage.creep_strain") == "shear";
   s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
   s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");
   s.max_duration = p.real("stage.max_duration");
@@ -187,6 +188,10 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   const bool automatic = stage.acceleration.automatic;
   // An automatic stage counts its rate windows in physical time.
   analysis::LogTimeRate rate(stage.rate_first_window, stage.rate_windows_per_decade, stage.rate_max_window);
+  analysis::LogTimeRate shear_rate = rate;  // the same windows, fed the shear strain (a periodic cell)
+  const bool sheared = system.periodic;
+  const analysis::LogTimeRate& creep_rate = stage.creep_in_shear ? shear_rate : rate;
+  const auto creep_strain = [&](const Measurement& m) { return stage.creep_in_shear ? m.shear_strain : m.axial_strain; };
   AutoAcceleration acceleration(stage.acceleration, inertial_length(system.particles), stage.rate_time_scale);
   double start_time = system.time;
   double physical_time = 0.0;  // in the stage, where automatic (constant scales: S x simulated)
@@ -199,6 +204,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     for (int axis = 0; axis < 3; ++axis) stage.controls[axis].target_stress = resume->target_stress[axis];
     if (stage.hold_shear_stress) stage.shear.target_stress = resume->first.shear_stress;
     rate.restore(resume->rate);
+    shear_rate.restore(resume->shear_rate);
     acceleration.restore(resume->acceleration);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   } else {
@@ -214,7 +220,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     if (stage.hold_axial_stress) stage.controls[2].target_stress = outcome.first.wall_stress.z;
     if (stage.hold_shear_stress) stage.shear.target_stress = outcome.first.shear_stress;
     rate.add(0.0, outcome.first.axial_strain, 0.0);
-    acceleration.check(0.0, outcome.first.axial_strain, outcome.first.mean_stress);
+    if (sheared) shear_rate.add(0.0, outcome.first.shear_strain, 0.0);
+    acceleration.check(0.0, creep_strain(outcome.first), outcome.first.mean_stress);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   }
   // A negative strain limit is one of extension, reached from above.
@@ -235,6 +242,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
                          {stage.controls[0].target_stress, stage.controls[1].target_stress, stage.controls[2].target_stress},
                          outcome.first,
                          rate.state(),
+                         shear_rate.state(),
                          physical_time,
                          acceleration.state()};
   };
@@ -281,14 +289,13 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
                                      "holds an earlier state",
                                      stage.name, step, system.time, *fault, check_every_steps));
     if (check_due) {
-      if (automatic)
-        rate.add(physical_time, m.axial_strain, system.time - start_time);
-      else
-        rate.add(system.time - start_time, m.axial_strain);
-      acceleration.check(simulated_since_check, m.axial_strain, m.mean_stress);
+      const double stage_time = automatic ? physical_time : system.time - start_time;
+      rate.add(stage_time, m.axial_strain, system.time - start_time);
+      if (sheared) shear_rate.add(stage_time, m.shear_strain, system.time - start_time);
+      acceleration.check(simulated_since_check, creep_strain(m), m.mean_stress);
       simulated_since_check = 0.0;
       progress.update(system.time - start_time, step, physical_now(), acceleration.scale());
-      if (const auto reason = stop_reason(m, stage, rate, system.time - start_time)) {
+      if (const auto reason = stop_reason(m, stage, creep_rate, system.time - start_time)) {
         outcome.end = *reason;
         stopped = true;
       } else if (physical_now() >= physical_limit * (1.0 - 1e-12)) {
@@ -324,6 +331,8 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
   outcome.physical_duration = physical_now();
   outcome.final_rate_time_scale = acceleration.scale();
   outcome.rates = rate.samples();
+  outcome.shear_rates = shear_rate.samples();
+  outcome.creep_in_shear = stage.creep_in_shear;
   progress.finish_stage();
   return outcome;
 }

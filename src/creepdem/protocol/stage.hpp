@@ -33,6 +33,7 @@ struct StageSettings {
   CellShearControl shear;                 // a periodic cell's tilt (simple shear)
   bool hold_shear_stress = false;         // its target from the shear stress at the start
   std::optional<double> stop_shear_strain;
+  bool creep_in_shear = false;            // creep read from gamma: the stop, the acceleration, m
   double max_duration = 1.0;              // s
   bool stop_at_target_stress = false;
   double stress_tolerance = 0.005;
@@ -90,6 +91,12 @@ struct StageOutcome {
   double physical_duration = 0.0;              // s: duration x the scale, summed over the stage
   double final_rate_time_scale = 1.0;          // S at the end
   std::vector<analysis::RateSample> rates;     // log-time axial strain rate over the stage
+  // In a periodic cell, the shear strain's over the same windows (empty with walls).
+  std::vector<analysis::RateSample> shear_rates;
+  bool creep_in_shear = false;                 // the stage read its creep from the shear strain
+
+  // The rates the stage's creep was read from (stage.creep_strain).
+  const std::vector<analysis::RateSample>& creep_rates() const { return creep_in_shear ? shear_rates : rates; }
 };
 
 // True when every stress-controlled axis is within tolerance of its target at `time_in_stage`
@@ -110,6 +117,7 @@ struct StageProgress {
   std::array<double, 3> target_stress{};  // Pa, per axis, as the stage began (held stresses fixed then)
   Measurement first;                      // the stage's first measurement
   analysis::LogTimeRate::State rate;      // its windowed axial strain rate so far
+  analysis::LogTimeRate::State shear_rate;  // and shear strain rate (a periodic cell)
   double physical_time = 0.0;             // s since the stage began
   AutoAcceleration::State acceleration;   // the scale and its guard
 };

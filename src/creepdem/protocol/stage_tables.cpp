@@ -133,14 +133,34 @@ RateWindow RateWindow::of(const analysis::RateSample& r, bool automatic, double 
   return {r.time, r.rate, rate_time_scale * r.time, r.rate / rate_time_scale, r.strain};
 }
 
-std::string creep_rates_header() { return header_of(rate_columns()); }
+// A periodic cell's, after the rest, read from the shear strain's window.
+const std::vector<RateColumn>& shear_rate_columns() {
+  static const std::vector<RateColumn> list = {
+      of_window("shear_strain", [](const RateRow& r) { return r.window.strain; }),
+      of_window("shear_strain_rate_per_s", [](const RateRow& r) { return r.window.simulated_rate; }),
+      of_window("physical_shear_strain_rate_per_s", [](const RateRow& r) { return r.window.physical_rate; }),
+  };
+  return list;
+}
 
-std::string creep_rates_row(std::size_t stage, double stage_start_time, const RateWindow& window) {
+std::string creep_rates_header(bool periodic) {
+  std::string header = header_of(rate_columns());
+  if (!periodic) return header;
+  header.pop_back();  // the line's end
+  return header + "," + header_of(shear_rate_columns());
+}
+
+std::string creep_rates_row(std::size_t stage, double stage_start_time, const RateWindow& window,
+                            const RateWindow* shear) {
   const RateRow row{stage, stage_start_time, window};
   std::string line;
   for (std::size_t c = 0; c < rate_columns().size(); ++c) {
     if (c > 0) line += ',';
     line += rate_columns()[c].value(row);
+  }
+  if (shear != nullptr) {
+    const RateRow sheared{stage, stage_start_time, *shear};
+    for (const RateColumn& c : shear_rate_columns()) line += ',' + c.value(sheared);
   }
   return line + "\n";
 }

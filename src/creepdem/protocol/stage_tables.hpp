@@ -31,8 +31,11 @@ struct RateWindow {
   static RateWindow of(const analysis::RateSample& r, bool automatic, double rate_time_scale);
 };
 
-std::string creep_rates_header();
-// `stage_start_time`: the run's simulated time at the stage's start (s).
-std::string creep_rates_row(std::size_t stage, double stage_start_time, const RateWindow& window);
+// `periodic`: with a periodic cell's columns (the shear strain's rate in the same windows), last.
+std::string creep_rates_header(bool periodic = false);
+// `stage_start_time`: the run's simulated time at the stage's start (s); `shear`: the shear
+// strain's window, in a periodic cell.
+std::string creep_rates_row(std::size_t stage, double stage_start_time, const RateWindow& window,
+                            const RateWindow* shear = nullptr);
 
 }  // namespace creepdem

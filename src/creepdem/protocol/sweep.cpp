@@ -48,7 +48,7 @@ std::string finished_row(const io::SweepRun& run, const RunResult& result) {
   }
   return fmt::format("{},finished,{},{},{},{},{},{},{},{},{},{},{}\n", row_start(run), result.stages.size(), last.name,
                      to_string(last.outcome.end), time, m.mean_stress, m.deviator_stress, m.axial_strain,
-                     m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.rates), physical_time);
+                     m.volumetric_strain, m.porosity, analysis::log_log_slope(last.outcome.creep_rates()), physical_time);
 }
 
 // A run without an outcome: failed, stopped at a checkpoint, or not begun.
