@@ -199,6 +199,22 @@ TEST(SimpleShear, ShearingAtARateUnderAHeldNormalStress) {
   EXPECT_NEAR(full.shear_stress, -full.contact_stress[5], 1e-12 * 2e5);
 }
 
+// stop_shear_stress ends the shearing at the first check (100 steps) where tau reaches it.
+TEST(SimpleShear, ShearingStopsAtAShearStress) {
+  System s = isotropic_periodic_sample();
+  StageSettings stage;
+  stage.name = "simple shear";
+  stage.controls = {AxisControl{}, AxisControl{}, AxisControl{WallControl::stress, 2e5, 0, 0}};
+  stage.shear = {ShearControl::rate, 0.5, 0.0, 0.0};
+  stage.stop_shear_stress = 5e4;
+  stage.max_duration = 0.05;
+  const testing::Recorded r = testing::run(s, stage);
+  EXPECT_EQ(r.outcome.end, StageEnd::target_reached);
+  EXPECT_GE(r.outcome.last.shear_stress, 5e4);
+  EXPECT_LT(r.outcome.last.shear_stress, 6e4);  // 100 steps at 50 %/s add gamma 2e-5: a few kPa
+  EXPECT_LT(r.outcome.duration, 0.05);
+}
+
 // Creep under the shear stress reached (hold_shear_stress): the servo holds tau within 0.5 %
 // at every row past the first, and sigma_zz with it.
 TEST(SimpleShear, ServoHoldsTheShearStressInCreep) {

@@ -265,6 +265,8 @@ std::vector<KeySpec> make_registry() {
       real_key("stage.stop_shear_strain", "-", std::nullopt, {-10.0, 10.0, false},
                "end once the shear strain gamma reaches this (from below if positive, from above if negative)",
                "none"),
+      real_key("stage.stop_shear_stress", "Pa", std::nullopt, {-1e12, 1e12, false},
+               "end once the shear stress tau reaches this (from below if positive, from above if negative)", "none"),
       choice_key("stage.creep_strain", "axial", {"axial", "shear"},
                  "the strain whose windowed rate stop_at_creep_failure, automatic acceleration and the sweep's m "
                  "follow: axial, or (a periodic cell) the shear strain gamma, for creep under a held shear stress"),

@@ -136,10 +136,11 @@ void check_consistency_of(const Scenario& s, std::string_view source) {
     }
     const std::string& shear = stage.text("stage.shear_control");
     const bool periodic = g.text("sample.boundary") == "periodic";
-    if ((shear != "fixed" || stage.has("stage.stop_shear_strain") || stage.text("stage.creep_strain") == "shear") &&
-        !periodic)
+    const bool tilting = shear != "fixed" || stage.has("stage.stop_shear_strain") ||
+                         stage.has("stage.stop_shear_stress") || stage.text("stage.creep_strain") == "shear";
+    if (tilting && !periodic)
       throw ScenarioError(fmt::format("{}: stage {} ('{}'): simple shear (stage.shear_control = \"{}\", "
-                                      "stage.stop_shear_strain, stage.creep_strain = \"shear\") tilts a periodic cell: it needs sample.boundary = "
+                                      "stage.stop_shear_strain or _stress, stage.creep_strain = \"shear\") tilts a periodic cell: it needs sample.boundary = "
                                       "\"periodic\" (walls cannot tilt)",
                                       source, k + 1, stage.text("stage.name"), shear));
     if (stage.boolean("stage.hold_shear_stress") && shear != "stress")

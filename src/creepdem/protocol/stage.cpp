@@ -35,6 +35,9 @@ std::optional<StageEnd> stop_reason(const Measurement& m, const StageSettings& s
   if (stage.stop_shear_strain && (*stage.stop_shear_strain < 0.0 ? m.shear_strain <= *stage.stop_shear_strain
                                                                  : m.shear_strain >= *stage.stop_shear_strain))
     return StageEnd::strain_reached;
+  if (stage.stop_shear_stress && (*stage.stop_shear_stress < 0.0 ? m.shear_stress <= *stage.stop_shear_stress
+                                                                 : m.shear_stress >= *stage.stop_shear_stress))
+    return StageEnd::target_reached;
   if (stage.stop_deviator_stress && m.deviator_stress >= *stage.stop_deviator_stress) return StageEnd::deviator_reached;
   if (stage.stop_deviator_stress_below && m.deviator_stress <= *stage.stop_deviator_stress_below)
     return StageEnd::deviator_reached;
@@ -77,6 +80,7 @@ StageSettings StageSettings::from(const io::ParameterSet& p, const std::filesyst
              p.real("stage.shear_rate"), p.real("stage.velocity_ramp_time"), p.real("stage.shear_stress")};
   s.hold_shear_stress = p.boolean("stage.hold_shear_stress");
   s.stop_shear_strain = p.optional_real("stage.stop_shear_strain");
+  s.stop_shear_stress = p.optional_real("stage.stop_shear_stress");
   s.creep_in_shear = p.text("stage.creep_strain") == "shear";
   s.hold_axial_stress = p.boolean("stage.hold_axial_stress");
   s.hold_lateral_stress = p.boolean("stage.hold_lateral_stress");

@@ -33,6 +33,7 @@ struct StageSettings {
   CellShearControl shear;                 // a periodic cell's tilt (simple shear)
   bool hold_shear_stress = false;         // its target from the shear stress at the start
   std::optional<double> stop_shear_strain;
+  std::optional<double> stop_shear_stress;  // Pa
   bool creep_in_shear = false;            // creep read from gamma: the stop, the acceleration, m
   double max_duration = 1.0;              // s
   bool stop_at_target_stress = false;
