@@ -20,6 +20,7 @@
 #include "creepdem/io/sphere_file.hpp"
 #include "creepdem/protocol/run.hpp"
 #include "files.hpp"
+#include "helpers.hpp"
 
 namespace fs = std::filesystem;
 using namespace creepdem;
@@ -162,6 +163,32 @@ TEST(ParaView, SnapshotHoldsTheSystemBitForBit) {
   for (int axis = 0; axis < 3; ++axis)
     EXPECT_NEAR(0.5 * (stress[wall_index(axis, 0)] + stress[wall_index(axis, 1)]), s.walls.stress(axis),
                 1e-12 * s.walls.stress(axis));
+  fs::remove_all(dir);
+}
+
+// A tilted periodic cell is drawn tilted: its upper z face shifted in x by the (reduced) tilt,
+// every sphere at its image inside it.
+TEST(ParaView, TiltedCellIsDrawnTilted) {
+  System s = creepdem::testing::small_sample(0.5, true);
+  s.tilt = 0.3 * s.walls.box.length(0);
+  s.prepare();
+  const fs::path dir = test::scratch("paraview_tilted");
+  io::write_snapshot(dir, 1, s);
+  const auto corners = VtpFile(dir / "walls_000001.vtp").get<double>("Points/");
+  ASSERT_EQ(corners.size(), 24u);
+  const Box& box = s.walls.box;
+  for (int c = 0; c < 8; ++c)
+    EXPECT_DOUBLE_EQ(corners[3 * c], (c & 1 ? box.upper.x : box.lower.x) + (c & 4 ? s.tilt : 0.0)) << c;
+  const auto points = VtpFile(dir / "spheres_000001.vtp").get<double>("Points/");
+  const PeriodicCell cell = s.cell();
+  ASSERT_EQ(points.size(), 3 * s.particles.size());
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const Vec3 own = cell.unsheared({points[3 * i], points[3 * i + 1], points[3 * i + 2]});
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(own[a], box.lower[a]) << i;
+      EXPECT_LT(own[a], box.upper[a]) << i;
+    }
+  }
   fs::remove_all(dir);
 }
 

@@ -209,9 +209,13 @@ void write_contacts(const std::filesystem::path& file, const System& s, const Co
 
 void write_walls(const std::filesystem::path& file, const System& s) {
   const Box& box = s.walls.box;
-  std::vector<double> corners;  // corner c has x from bit 0, y from bit 1, z from bit 2
+  // Corner c has x from bit 0, y from bit 1, z from bit 2; a tilted cell's upper z corners are
+  // shifted by its tilt, as its spheres are drawn.
+  const double tilt = s.cell().tilt;
+  std::vector<double> corners;
   for (int c = 0; c < 8; ++c)
-    for (int axis = 0; axis < 3; ++axis) corners.push_back((c >> axis) & 1 ? box.upper[axis] : box.lower[axis]);
+    for (int axis = 0; axis < 3; ++axis)
+      corners.push_back(((c >> axis) & 1 ? box.upper[axis] : box.lower[axis]) + (axis == 0 && (c & 4) ? tilt : 0.0));
   std::vector<std::int64_t> faces;
   std::vector<double> stress;
   std::vector<std::int32_t> axis_of_wall;
