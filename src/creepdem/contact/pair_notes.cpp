@@ -69,11 +69,15 @@ CREEPDEM_AVX512 std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, c
     // branch = x_j - x_i; |branch|^2 summed x, y, z in order, as dot() does
     __m512d bx = _mm512_sub_pd(at_j.x, at_i.x), by = _mm512_sub_pd(at_j.y, at_i.y), bz = _mm512_sub_pd(at_j.z, at_i.z);
     if (periodic) {
-      // PeriodicCell::nearest: the z turns first, which carry the tilt.
-      const __m512d turns_z = image_turns(bz, cell.inverse_period.z);
-      bz = _mm512_sub_pd(bz, _mm512_mul_pd(_mm512_set1_pd(cell.period.z), turns_z));
-      bx = nearest_images(_mm512_sub_pd(bx, _mm512_mul_pd(_mm512_set1_pd(cell.tilt), turns_z)), cell.period.x,
-                          cell.inverse_period.x);
+      if (cell.tilt == 0.0) {  // as the tilted form at zero tilt (to the sign of a zero), sooner
+        bx = nearest_images(bx, cell.period.x, cell.inverse_period.x);
+        bz = nearest_images(bz, cell.period.z, cell.inverse_period.z);
+      } else {  // PeriodicCell::nearest: the z turns first, which carry the tilt
+        const __m512d turns_z = image_turns(bz, cell.inverse_period.z);
+        bz = _mm512_sub_pd(bz, _mm512_mul_pd(_mm512_set1_pd(cell.period.z), turns_z));
+        bx = nearest_images(_mm512_sub_pd(bx, _mm512_mul_pd(_mm512_set1_pd(cell.tilt), turns_z)), cell.period.x,
+                            cell.inverse_period.x);
+      }
       by = nearest_images(by, cell.period.y, cell.inverse_period.y);
     }
     const __m512d distance_squared =
