@@ -84,24 +84,29 @@ def stresses_in_time_figure(run):
 
 
 def is_creep_stage(stage_row, settings):
-    """A creep stage holds the axial stress it began with, or is named creep."""
-    return bool(settings.get("hold_axial_stress")) or "creep" in stage_row["name"]
+    """A creep stage holds the axial or shear stress it began with, or is named creep."""
+    held = settings.get("hold_axial_stress") or settings.get("hold_shear_stress")
+    return bool(held) or "creep" in stage_row["name"]
 
 
 def creep_stages(run, stage_settings):
-    """(index, name, time in stage, rate) of the creep stages (holding the axial stress they
-    began with, or named creep) with at least two rising-strain log-time rate windows."""
+    """(index, name, time in stage, rate) of the creep stages (holding the axial or shear
+    stress they began with, or named creep) with at least two rising-strain log-time rate
+    windows: of the axial strain, or of the shear strain where the stage reads its creep from it
+    (stage.creep_strain = "shear"; its name then says so)."""
     out = []
     for s, settings in zip(run.stages, stage_settings):
         if not is_creep_stage(s, settings):
             continue
         windows = run.rates["stage"] == int(s["stage"])
+        strain = "shear" if settings.get("creep_strain") == "shear" else "axial"
         # Physical time and rate (the same as simulated outside accelerated stages).
         t = run.rates.get("physical_time_in_stage_s", run.rates["time_in_stage_s"])[windows]
-        rate = run.rates.get("physical_axial_strain_rate_per_s", run.rates["axial_strain_rate_per_s"])[windows]
+        rate = run.rates.get(f"physical_{strain}_strain_rate_per_s", run.rates[f"{strain}_strain_rate_per_s"])[windows]
         keep = (t > 0) & (rate > 0)
         if np.count_nonzero(keep) >= 2:
-            out.append((int(s["stage"]), s["name"], t[keep], rate[keep]))
+            name = s["name"] if strain == "axial" else f"{s['name']} (shear strain)"
+            out.append((int(s["stage"]), name, t[keep], rate[keep]))
     return out
 
 
@@ -201,9 +206,10 @@ def report(folder):
     parts.append("<h2>Stress and strain</h2>" + png(stress_strain_figure(run)) + png(stresses_in_time_figure(run)))
     creeping = creep_stages(run, config.get("stage", []))
     if creeping:
-        parts.append("<h2>Creep</h2><p>Axial strain rate over windows evenly spaced in log time "
-                     "(creep_rates.csv); m is the least-squares slope of log rate on log time.</p>")
-        parts.append(png(rate_figure(creeping, "axial strain rate, 1/s", "m =")))
+        parts.append("<h2>Creep</h2><p>Axial strain rate (shear strain rate where a stage reads its creep "
+                     "from the shear strain) over windows evenly spaced in log time (creep_rates.csv); m is "
+                     "the least-squares slope of log rate on log time.</p>")
+        parts.append(png(rate_figure(creeping, "strain rate, 1/s", "m =")))
     relaxing = relaxation_stages(run, config.get("stage", []))
     if relaxing:
         parts.append("<h2>Relaxation</h2><p>The rate of fall of the deviator stress with the platens held, over "

@@ -132,3 +132,24 @@ def test_a_relaxation_stage_gets_its_rates_of_fall(relaxation_run, tmp_path):
     page, _ = page_of(relaxation_run, tmp_path)
     assert "Relaxation" in page.headings
 
+
+
+def test_creep_in_simple_shear_is_read_from_the_shear_strain(tmp_path):
+    # The small periodic cell sheared a little, then held at its shear stress for 10 ms with its
+    # creep read from the shear strain: the report's creep rates are the shear strain's.
+    text = (ROOT / "examples" / "periodic" / "small_periodic.toml").read_text()
+    text = text[:text.index('[[stage]]\nname = "triaxial"')] + (
+        '[[stage]]\nname = "simple shear"\naxial_control = "stress"\naxial_stress = 2e5\n'
+        'lateral_control = "fixed"\nshear_control = "rate"\nshear_rate = 1.0\nmax_duration = 0.005\n'
+        '[[stage]]\nname = "creep"\naxial_control = "stress"\naxial_stress = 2e5\nlateral_control = "fixed"\n'
+        'shear_control = "stress"\nhold_shear_stress = true\ncreep_strain = "shear"\nmax_duration = 0.01\n')
+    (tmp_path / "shear.toml").write_text(text)
+    out = tmp_path / "out"
+    subprocess.run([CLI, "run", str(tmp_path / "shear.toml"), "--out", str(out)], check=True, capture_output=True)
+    run = Run(out)
+    stages = report.creep_stages(run, report.tomllib.loads((out / "config.toml").read_text())["stage"])
+    assert [(s[0], s[1]) for s in stages] == [(2, "creep (shear strain)")]
+    windows = run.rates["stage"] == 2
+    rate = run.rates["shear_strain_rate_per_s"][windows]
+    assert np.array_equal(stages[0][3], rate[rate > 0])
+    assert not np.array_equal(rate, run.rates["axial_strain_rate_per_s"][windows])
