@@ -199,6 +199,31 @@ TEST(SimpleShear, ShearingAtARateUnderAHeldNormalStress) {
   EXPECT_NEAR(full.shear_stress, -full.contact_stress[5], 1e-12 * 2e5);
 }
 
+// Sheared past gamma = Lx / (2 Lz) (0.25 here), the cell's tilt is held reduced, the other way:
+// the images are the same lattice, so every touching pair, as a search over that lattice finds
+// them, is still among the listed pairs, and the run goes on without a fault.
+TEST(SimpleShear, ShearingPastHalfTheCellKeepsEveryContact) {
+  System s = isotropic_periodic_sample();
+  const testing::Recorded r = shear_at_rate(s, 20.0, 0.02);  // gamma = 0.4
+  ASSERT_GT(s.tilt, 0.5 * s.walls.box.length(0));
+  const PeriodicCell cell = s.cell();
+  EXPECT_LT(cell.tilt, 0.0);  // reduced past the flip
+  EXPECT_GE(cell.tilt, -0.5 * cell.period.x);
+  EXPECT_GT(r.outcome.last.shear_strain, 0.39);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k)
+    listed.insert({s.neighbours.first()[k], s.neighbours.partner()[k]});
+  const Particles& p = s.particles;
+  long touching = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j)
+      if (norm(shortest_by_search(cell, s.tilt, p.position[j] - p.position[i])) < p.radius[i] + p.radius[j]) {
+        ++touching;
+        EXPECT_EQ(listed.count({i, j}), 1u) << i << " " << j;
+      }
+  EXPECT_GT(touching, 300);
+}
+
 // stop_shear_stress ends the shearing at the first check (100 steps) where tau reaches it.
 TEST(SimpleShear, ShearingStopsAtAShearStress) {
   System s = isotropic_periodic_sample();
