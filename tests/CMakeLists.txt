@@ -30,6 +30,7 @@ add_executable(creepdem_tests
   test_spatial_order.cpp
   test_lane_copy.cpp
   test_checkpoint.cpp
+  test_checkpoint_formats.cpp
   test_paraview.cpp
   test_sweep.cpp
   test_acceleration.cpp

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -17,6 +16,7 @@
 #include "creepdem/protocol/stage.hpp"
 #include "affine_shear.hpp"
 #include "helpers.hpp"
+#include "pair_search.hpp"
 #include "stage_runs.hpp"
 
 namespace creepdem {
@@ -75,21 +75,18 @@ TEST(PeriodicCell, NeighbourListEqualsASearchOverImages) {
                            random.uniform(3e-4, 6e-4), testing::density);
   s.neighbours.set_skin(2e-4);
   s.prepare();
-  std::set<std::pair<std::uint32_t, std::uint32_t>> listed, searched;
-  for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k)
-    listed.insert({s.neighbours.first()[k], s.neighbours.partner()[k]});
-  const Particles& p = s.particles;
-  for (std::uint32_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-      double closest = INFINITY;
-      for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b)
-          for (int c = -2; c <= 2; ++c)  // z spans three cells' worth of positions
-            closest = std::min(closest, norm(p.position[j] + Vec3{a * length, b * length, c * length} - p.position[i]));
-      if (closest < p.radius[i] + p.radius[j] + 2e-4) searched.insert({i, j});
-    }
+  const auto searched = testing::pairs_within(s.particles, 2e-4, [](const Vec3& branch) {
+    Vec3 closest = branch;
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -2; c <= 2; ++c) {  // z spans three cells' worth of positions
+          const Vec3 image = branch + Vec3{a * length, b * length, c * length};
+          if (norm(image) < norm(closest)) closest = image;
+        }
+    return closest;
+  });
   EXPECT_GT(searched.size(), 100u);
-  EXPECT_EQ(listed, searched);
+  EXPECT_EQ(testing::listed_pairs(s), searched);
 }
 
 TEST(PeriodicCell, ACellShorterThanTwiceTheReachIsRefused) {

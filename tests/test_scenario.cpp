@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "creepdem/io/scenario.hpp"
+#include "scenario_errors.hpp"
 #include "creepdem/io/sweep_file.hpp"
 #include "creepdem/protocol/stage.hpp"
 
@@ -18,14 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::string& toml) {
-  try {
-    io::parse_scenario(toml, "test.toml", ".");
-  } catch (const io::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::scenario_error;
 
 TEST(Scenario, DefaultsResolveAndMatchTableOne) {
   const io::Scenario s = io::parse_scenario(io::default_scenario_text(), "default", ".");
@@ -48,20 +42,20 @@ TEST(Scenario, DefaultsResolveAndMatchTableOne) {
 }
 
 TEST(Scenario, UnknownKeyIsNamedWithTheKnownOnes) {
-  const std::string e = error_of("[contact]\nnormal_stifness = 1e6\n");
+  const std::string e = scenario_error("[contact]\nnormal_stifness = 1e6\n");
   EXPECT_NE(e.find("contact.normal_stifness"), std::string::npos) << e;
   EXPECT_NE(e.find("normal_stiffness"), std::string::npos) << e;
   EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
 }
 
 TEST(Scenario, WrongTypeIsNamed) {
-  const std::string e = error_of("[sample]\nseed = \"one\"\n");
+  const std::string e = scenario_error("[sample]\nseed = \"one\"\n");
   EXPECT_NE(e.find("sample.seed"), std::string::npos) << e;
   EXPECT_NE(e.find("integer"), std::string::npos) << e;
 }
 
 TEST(Scenario, OutOfRangeNamesValueAndRange) {
-  const std::string e = error_of("[contact]\nnormal_stiffness = -5.0\n");
+  const std::string e = scenario_error("[contact]\nnormal_stiffness = -5.0\n");
   EXPECT_NE(e.find("contact.normal_stiffness"), std::string::npos) << e;
   EXPECT_NE(e.find("-5"), std::string::npos) << e;
   EXPECT_NE(e.find("> 0"), std::string::npos) << e;
@@ -69,20 +63,20 @@ TEST(Scenario, OutOfRangeNamesValueAndRange) {
 }
 
 TEST(Scenario, BadChoiceListsChoices) {
-  const std::string e = error_of("[[stage]]\naxial_control = \"servo\"\n");
+  const std::string e = scenario_error("[[stage]]\naxial_control = \"servo\"\n");
   EXPECT_NE(e.find("stage.axial_control"), std::string::npos) << e;
   EXPECT_NE(e.find("stress, velocity, fixed"), std::string::npos) << e;
 }
 
 TEST(Scenario, InconsistentDiametersAreRefused) {
-  const std::string e = error_of("[sample]\ndiameter_min = 3e-3\ndiameter_max = 2e-3\n");
+  const std::string e = scenario_error("[sample]\ndiameter_min = 3e-3\ndiameter_max = 2e-3\n");
   EXPECT_NE(e.find("sample.diameter_min"), std::string::npos) << e;
 }
 
 TEST(Scenario, UnknownSectionAndSyntaxErrorsAreNamed) {
-  EXPECT_NE(error_of("[contacts]\nx = 1\n").find("contacts"), std::string::npos);
-  EXPECT_NE(error_of("[contact\n").find("syntax"), std::string::npos);
-  EXPECT_NE(error_of("[stage]\nname = \"a\"\n").find("[[stage]]"), std::string::npos);
+  EXPECT_NE(scenario_error("[contacts]\nx = 1\n").find("contacts"), std::string::npos);
+  EXPECT_NE(scenario_error("[contact\n").find("syntax"), std::string::npos);
+  EXPECT_NE(scenario_error("[stage]\nname = \"a\"\n").find("[[stage]]"), std::string::npos);
 }
 
 // The command line on bad files: non-zero exit, the problem on stderr, nothing written.
@@ -162,10 +156,10 @@ TEST(Scenario, LateralStressPathsReadTheirKeys) {
   EXPECT_EQ(target_stress_of(k.controls[0], 2e6, 0.0), 0.45 * 2e6);
   EXPECT_EQ(p.controls[1].mode, WallControl::mean_stress);
   EXPECT_EQ(target_stress_of(p.controls[0], 3e6, 0.0), 0.75e6);  // (3 x 1.5 - 3) / 2 MPa
-  EXPECT_NE(error_of("[[stage]]\nlateral_control = \"stress_ratio\"\nhold_lateral_stress = true\n")
+  EXPECT_NE(scenario_error("[[stage]]\nlateral_control = \"stress_ratio\"\nhold_lateral_stress = true\n")
                 .find("'stage.hold_lateral_stress' = true needs stage.lateral_control = \"stress\""),
             std::string::npos);
-  EXPECT_NE(error_of("[[stage]]\nstress_ratio = 0\n").find("stage.stress_ratio"), std::string::npos);
+  EXPECT_NE(scenario_error("[[stage]]\nstress_ratio = 0\n").find("stage.stress_ratio"), std::string::npos);
   // A target that varies in time: a ramp and a cycle on the axial stress, a ramp on the lateral.
   const io::Scenario varying = io::parse_scenario(
       "[[stage]]\naxial_stress = 1e6\naxial_stress_rate = 2e6\naxial_stress_amplitude = 1e5\n"
@@ -174,7 +168,7 @@ TEST(Scenario, LateralStressPathsReadTheirKeys) {
   const StageSettings v = StageSettings::from(varying.stages[0]);
   EXPECT_DOUBLE_EQ(target_stress_of(v.controls[2], 0.0, 0.01), 1e6 + 2e6 * 0.01 + 1e5);  // a quarter period
   EXPECT_DOUBLE_EQ(target_stress_of(v.controls[0], 0.0, 0.01), 1e6 - 1e6 * 0.01);
-  EXPECT_NE(error_of("[contact]\nfriction_law = \"rate_process\"\n[[stage]]\naxial_stress_rate = 1e6\n"
+  EXPECT_NE(scenario_error("[contact]\nfriction_law = \"rate_process\"\n[[stage]]\naxial_stress_rate = 1e6\n"
                      "rate_time_scale = 10\n")
                 .find("cannot be combined with an accelerated stage"),
             std::string::npos);

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 #include <string>
 #include <utility>
 
@@ -18,6 +17,8 @@
 #include "creepdem/protocol/stage.hpp"
 #include "affine_shear.hpp"
 #include "helpers.hpp"
+#include "pair_search.hpp"
+#include "scenario_errors.hpp"
 #include "stage_runs.hpp"
 
 namespace creepdem {
@@ -105,17 +106,11 @@ TEST(SimpleShear, NeighbourListOfATiltedCellEqualsASearchOverImages) {
                              random.uniform(3e-4, 6e-4), testing::density);
     s.neighbours.set_skin(2e-4);
     s.prepare();
-    std::set<std::pair<std::uint32_t, std::uint32_t>> listed, searched;
-    for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k)
-      listed.insert({s.neighbours.first()[k], s.neighbours.partner()[k]});
-    const Particles& p = s.particles;
     const PeriodicCell cell = s.cell();
-    for (std::uint32_t i = 0; i < p.size(); ++i)
-      for (std::uint32_t j = i + 1; j < p.size(); ++j)
-        if (norm(shortest_by_search(cell, tilt, p.position[j] - p.position[i])) < p.radius[i] + p.radius[j] + 2e-4)
-          searched.insert({i, j});
+    const auto searched = testing::pairs_within(
+        s.particles, 2e-4, [&](const Vec3& branch) { return shortest_by_search(cell, tilt, branch); });
     EXPECT_GT(searched.size(), 100u) << tilt;
-    EXPECT_EQ(listed, searched) << tilt;
+    EXPECT_EQ(testing::listed_pairs(s), searched) << tilt;
   }
 }
 
@@ -210,18 +205,11 @@ TEST(SimpleShear, ShearingPastHalfTheCellKeepsEveryContact) {
   EXPECT_LT(cell.tilt, 0.0);  // reduced past the flip
   EXPECT_GE(cell.tilt, -0.5 * cell.period.x);
   EXPECT_GT(r.outcome.last.shear_strain, 0.39);
-  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-  for (std::size_t k = 0; k < s.neighbours.pair_count(); ++k)
-    listed.insert({s.neighbours.first()[k], s.neighbours.partner()[k]});
-  const Particles& p = s.particles;
-  long touching = 0;
-  for (std::uint32_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t j = i + 1; j < p.size(); ++j)
-      if (norm(shortest_by_search(cell, s.tilt, p.position[j] - p.position[i])) < p.radius[i] + p.radius[j]) {
-        ++touching;
-        EXPECT_EQ(listed.count({i, j}), 1u) << i << " " << j;
-      }
-  EXPECT_GT(touching, 300);
+  const auto listed = testing::listed_pairs(s);
+  const auto touching = testing::pairs_within(
+      s.particles, 0.0, [&](const Vec3& branch) { return shortest_by_search(cell, s.tilt, branch); });
+  for (const auto& [i, j] : touching) EXPECT_EQ(listed.count({i, j}), 1u) << i << " " << j;
+  EXPECT_GT(touching.size(), 300u);
 }
 
 // stop_shear_stress ends the shearing at the first check (100 steps) where tau reaches it.
@@ -298,24 +286,17 @@ TEST(SimpleShear, CreepRatesFollowTheShearStrain) {
   EXPECT_GT(start, 0.5 * o.duration);
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    io::parse_scenario(text, "test", ".");
-  } catch (const io::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::scenario_error;
 
 TEST(SimpleShear, WallsCannotTilt) {
-  EXPECT_NE(error_of("[[stage]]\nshear_control = \"rate\"\nshear_rate = 1\n").find("needs sample.boundary = \"periodic\""),
+  EXPECT_NE(scenario_error("[[stage]]\nshear_control = \"rate\"\nshear_rate = 1\n").find("needs sample.boundary = \"periodic\""),
             std::string::npos);
-  EXPECT_NE(error_of("[sample]\nboundary = \"periodic\"\n[[stage]]\nhold_shear_stress = true\n")
+  EXPECT_NE(scenario_error("[sample]\nboundary = \"periodic\"\n[[stage]]\nhold_shear_stress = true\n")
                 .find("'stage.hold_shear_stress' = true needs stage.shear_control = \"stress\""),
             std::string::npos);
-  EXPECT_NE(error_of("[[stage]]\ncreep_strain = \"shear\"\n").find("needs sample.boundary = \"periodic\""),
+  EXPECT_NE(scenario_error("[[stage]]\ncreep_strain = \"shear\"\n").find("needs sample.boundary = \"periodic\""),
             std::string::npos);
-  EXPECT_EQ(error_of("[sample]\nboundary = \"periodic\"\n[[stage]]\nshear_control = \"stress\"\nshear_stress = 1e5\n"), "");
+  EXPECT_EQ(scenario_error("[sample]\nboundary = \"periodic\"\n[[stage]]\nshear_control = \"stress\"\nshear_stress = 1e5\n"), "");
 }
 
 }  // namespace

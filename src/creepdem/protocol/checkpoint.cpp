@@ -16,13 +16,16 @@ namespace {
 
 constexpr std::string_view magic = "creepdem checkpoint\n";
 // Raise it whenever a saved record or their order changes: an older file is then refused.
-// Format 7 added a periodic cell's tilt (and the shear fields appended to the measurements and
-// the strain reference), format 6 the rolling moments, format 5 the checksums; formats 6, 5 and
-// 4 are still read.
-constexpr std::uint32_t format_version = 7;
+// Format 8 added the shear strain's rate windows (a stage's progress and outcome), format 7 a
+// periodic cell's tilt (and the shear fields appended to the measurements and the strain
+// reference), format 6 the rolling moments, format 5 the checksums; formats 7 to 4 are still
+// read. Files that say format 7 come in two layouts, with and without the shear windows (both
+// were written as 7): the reader tries the one with them first.
+constexpr std::uint32_t format_version = 8;
 constexpr std::uint32_t unchecked_format_version = 4;
 constexpr std::uint32_t first_checked_format_version = 5;
 constexpr std::uint32_t first_tilted_format_version = 7;
+constexpr std::uint32_t first_shear_window_format_version = 8;
 // Before format 7 the two records ended where their shear fields begin.
 constexpr std::size_t untilted_measurement_bytes = offsetof(Measurement, shear_strain);
 constexpr std::size_t untilted_reference_bytes = offsetof(StrainReference, tilt);
@@ -49,6 +52,7 @@ struct Layout {
 struct FormatReader {
   io::BinaryReader& in;
   std::uint32_t version;
+  bool shear_windows = version >= first_shear_window_format_version;
 
   Measurement measurement(std::string_view what) const {
     return version >= first_tilted_format_version ? in.value<Measurement>(what)
@@ -88,7 +92,7 @@ StageReport read_outcome(io::BinaryReader& in, FormatReader records) {
   r.outcome.physical_duration = in.value<double>("stage physical duration");
   r.outcome.final_rate_time_scale = in.value<double>("stage final rate time scale");
   r.outcome.rates = in.vector<analysis::RateSample>("stage creep rates");
-  if (records.version >= first_tilted_format_version) {
+  if (records.shear_windows) {
     r.outcome.shear_rates = in.vector<analysis::RateSample>("stage shear creep rates");
     r.outcome.creep_in_shear = in.value<bool>("stage creep strain");
   }
@@ -137,7 +141,7 @@ StageProgress read_stage_progress(io::BinaryReader& in, FormatReader records) {
   p.rate = read_rate_state(in);
   p.physical_time = in.value<double>("stage physical time");
   p.acceleration = in.value<AutoAcceleration::State>("stage acceleration");
-  if (records.version >= first_tilted_format_version) p.shear_rate = read_rate_state(in);
+  if (records.shear_windows) p.shear_rate = read_rate_state(in);
   return p;
 }
 
@@ -172,29 +176,14 @@ void write_checkpoint(const std::filesystem::path& file, const RunProgress& run,
   written.commit();
 }
 
-void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system) {
-  std::ifstream stream(file, std::ios::binary);
-  std::error_code no_size;
-  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
-  if (!stream || no_size)
-    throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from (a run writes one every "
-                                         "output.checkpoint_every_steps steps, and removes it when it ends)",
-                                         file.string()));
-  io::BinaryReader in(stream, size, file.string());
-  if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
-  const Layout found = in.value<Layout>("its layout");
-  if (!found.readable())
-    throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
-                                         "kind of machine (format {}, this build reads {})",
-                                         file.string(), found.version, format_version));
-  if (system.periodic && found.version < first_tilted_format_version)
-    throw std::runtime_error(fmt::format("checkpoint '{}' of a periodic cell was written in format {}, before the "
-                                         "cell's shear columns of timeseries.csv: start the run afresh (without "
-                                         "--resume)",
-                                         file.string(), found.version));
+namespace {
+
+// The content after the header, in `layout`'s format (with or without the shear windows).
+void read_content(io::BinaryReader& in, const std::filesystem::path& file, const Layout& found, bool shear_windows,
+                  RunProgress& run, System& system) {
   run.scenario_toml = in.text("scenario");
   run.stage = static_cast<std::size_t>(in.value<std::uint64_t>("stage"));
-  const FormatReader records{in, found.version};
+  const FormatReader records{in, found.version, shear_windows};
   run.within_stage = read_stage_progress(in, records);
   run.reference = records.reference("strain reference");
   const bool has_previous = in.value<bool>("previous row flag");
@@ -225,6 +214,62 @@ void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System
                                            file.string()));
   }
   if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));
+}
+
+// The file read from its start in one layout: its format's, or format 7 without the shear windows.
+void read_file(const std::filesystem::path& file, bool shear_windows_if_seven, RunProgress& run, System& system) {
+  std::ifstream stream(file, std::ios::binary);
+  std::error_code no_size;
+  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
+  if (!stream || no_size)
+    throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from (a run writes one every "
+                                         "output.checkpoint_every_steps steps, and removes it when it ends)",
+                                         file.string()));
+  io::BinaryReader in(stream, size, file.string());
+  if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
+  const Layout found = in.value<Layout>("its layout");
+  if (!found.readable())
+    throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
+                                         "kind of machine (format {}, this build reads {})",
+                                         file.string(), found.version, format_version));
+  if (system.periodic && found.version < first_tilted_format_version)
+    throw std::runtime_error(fmt::format("checkpoint '{}' of a periodic cell was written in format {}, before the "
+                                         "cell's shear columns of timeseries.csv: start the run afresh (without "
+                                         "--resume)",
+                                         file.string(), found.version));
+  const bool shear_windows =
+      found.version >= first_shear_window_format_version || (found.version == 7 && shear_windows_if_seven);
+  read_content(in, file, found, shear_windows, run, system);
+}
+
+bool says_format_seven(const std::filesystem::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  std::error_code no_size;
+  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
+  if (!stream || no_size) return false;
+  io::BinaryReader in(stream, size, file.string());
+  try {
+    return in.text("its header") == magic && in.value<Layout>("its layout").version == 7;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+void read_checkpoint(const std::filesystem::path& file, RunProgress& run, System& system) {
+  if (!says_format_seven(file)) return read_file(file, true, run, system);
+  // Into copies, so that a layout that does not fit leaves nothing half-read.
+  RunProgress with_windows = run;
+  System with_windows_system = system;
+  try {
+    read_file(file, true, with_windows, with_windows_system);
+  } catch (const std::runtime_error&) {
+    read_file(file, false, run, system);
+    return;
+  }
+  run = std::move(with_windows);
+  system = std::move(with_windows_system);
 }
 
 }  // namespace creepdem
