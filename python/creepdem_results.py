@@ -1,5 +1,6 @@
 """Reading creepdem run folders: timeseries.csv, stages.csv and creep_rates.csv as numpy arrays,
-and the ParaView snapshots (snapshots.pvd, paraview/*.vtp) without VTK.
+sphere files (final_state.csv) and the porosity of any box within them, and the ParaView
+snapshots (snapshots.pvd, paraview/*.vtp) without VTK.
 
 Use Debian's /usr/bin/python3 with python3-numpy (installed by scripts/install-deps).
 """
@@ -114,9 +115,71 @@ def read_vtp(path):
     return arrays
 
 
+class Spheres:
+    """A sphere file (final_state.csv, a sample file): positions (n, 3) and radii (m), the box or
+    periodic cell it was written in (lower, upper corners, m)."""
+
+    def __init__(self, path):
+        lower = upper = None
+        with open(path) as f:
+            for line in f:
+                if not line.startswith("#"):
+                    break
+                words = line.split()
+                if len(words) == 8 and words[1] == "box":
+                    v = [float(w) for w in words[2:]]
+                    lower, upper = np.array(v[0::2]), np.array(v[1::2])
+        if lower is None:
+            raise ValueError(f"{path}: no '# box' line; is it a creepdem sphere file?")
+        table = _read_numeric(path)
+        self.position = np.column_stack([table["x_m"], table["y_m"], table["z_m"]])
+        self.radius = table["radius_m"]
+        self.lower, self.upper = lower, upper
+
+    def mean_diameter(self):
+        return 2.0 * float(self.radius.mean())
+
+    def porosity(self, lower, upper, periodic=False, cells_per_diameter=16):
+        """Void fraction of the box [lower, upper] (m), summed over a grid of cells
+        (cells_per_diameter across the mean diameter), each cell's solid part from its centre's
+        depth in the nearest sphere surface (overlaps count once, as the deepest sphere's).
+        periodic: the spheres' images across the cell's faces count too (an untilted periodic
+        cell), so a box may reach its faces."""
+        lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+        counts = np.maximum(np.ceil((upper - lower) / self.mean_diameter() * cells_per_diameter).astype(int), 1)
+        size = (upper - lower) / counts
+        width = float(np.cbrt(np.prod(size)))
+        solid = np.zeros(counts)
+        shifts = [np.zeros(3)]
+        if periodic:
+            period = self.upper - self.lower
+            shifts = [period * np.array([a, b, c]) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)]
+        for shift in shifts:
+            for centre, r in zip(self.position + shift, self.radius):
+                first = np.maximum(np.floor((centre - r - lower) / size).astype(int), 0)
+                last = np.minimum(np.ceil((centre + r - lower) / size).astype(int), counts)
+                if np.any(last <= first):
+                    continue
+                axes = [lower[k] + (np.arange(first[k], last[k]) + 0.5) * size[k] - centre[k] for k in range(3)]
+                distance = np.sqrt(axes[0][:, None, None] ** 2 + axes[1][None, :, None] ** 2 + axes[2][None, None, :] ** 2)
+                # The cell's solid part, linear in its centre's depth below the surface across one
+                # cell's width: exact for a flat surface, whatever the offset, where a count of
+                # centres inside would be out by up to half a cell.
+                inside = np.clip(0.5 + (r - distance) / width, 0.0, 1.0)
+                part = solid[first[0]:last[0], first[1]:last[1], first[2]:last[2]]
+                np.maximum(part, inside, out=part)
+        return 1.0 - float(solid.mean())
+
+    def porosity_away_from_faces(self, diameters, periodic=False, cells_per_diameter=16):
+        """Porosity of the box's inner part, `diameters` mean sphere diameters in from every face:
+        between walls, the sample without its wall zones."""
+        margin = diameters * self.mean_diameter()
+        return self.porosity(self.lower + margin, self.upper - margin, periodic, cells_per_diameter)
+
+
 def _read_numeric(path):
     with open(path, newline="") as f:
-        reader = csv.reader(f)
+        reader = csv.reader(line for line in f if not line.startswith("#"))
         header = next(reader)
         data = np.array([[float(v) for v in row] for row in reader if row])
     if data.size == 0:
