@@ -185,3 +185,32 @@ def _read_numeric(path):
     if data.size == 0:
         data = np.zeros((0, len(header)))
     return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def _porosity_by_depth(argv=None):
+    """porosity FILE...: the porosity of each sphere file's box at depths of whole mean diameters
+    from its faces, as CSV (periodic cells read from the file's run folder config.toml)."""
+    import argparse
+    import tomllib
+
+    parser = argparse.ArgumentParser(prog="creepdem_results.py porosity", description=_porosity_by_depth.__doc__)
+    parser.add_argument("files", nargs="+", help="sphere files (a run's final_state.csv)")
+    parser.add_argument("--diameters", type=float, nargs="+", default=[0, 0.5, 1, 2, 3, 4],
+                        help="depths from the faces, in mean sphere diameters")
+    args = parser.parse_args(argv)
+    print("file,boundary,spheres,depth_diameters,porosity")
+    for name in args.files:
+        config = Path(name).parent / "config.toml"
+        periodic = config.exists() and tomllib.loads(config.read_text()).get("sample", {}).get("boundary") == "periodic"
+        spheres = Spheres(name)
+        for depth in args.diameters:
+            value = spheres.porosity_away_from_faces(depth, periodic)
+            print(f"{name},{'periodic' if periodic else 'walls'},{len(spheres.radius)},{depth:g},{value:.4f}")
+
+
+if __name__ == "__main__":
+    import sys
+
+    if len(sys.argv) < 2 or sys.argv[1] != "porosity":
+        sys.exit("usage: creepdem_results.py porosity FILE... [--diameters D...]")
+    _porosity_by_depth(sys.argv[2:])

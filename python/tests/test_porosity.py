@@ -73,3 +73,11 @@ def test_the_whole_box_of_a_sample_has_the_engines_porosity(tmp_path):
     assert abs(spheres.porosity(spheres.lower, spheres.upper) - engine) < 1e-3
     # Between walls the wall zone is looser than the inside.
     assert spheres.porosity_away_from_faces(1.0) < engine
+    # The command line's table: one row per depth, the same numbers.
+    table = subprocess.run([sys.executable, str(ROOT / "python" / "creepdem_results.py"), "porosity",
+                            str(tmp_path / "run" / "final_state.csv"), "--diameters", "0", "1"],
+                           check=True, capture_output=True, text=True).stdout.splitlines()
+    assert table[0] == "file,boundary,spheres,depth_diameters,porosity"
+    rows = [line.split(",") for line in table[1:]]
+    assert [r[1:4] for r in rows] == [["walls", str(len(spheres.radius)), "0"], ["walls", str(len(spheres.radius)), "1"]]
+    assert abs(float(rows[1][4]) - spheres.porosity_away_from_faces(1.0)) < 1e-4  # printed to 4 decimals
