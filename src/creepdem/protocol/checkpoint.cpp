@@ -216,18 +216,29 @@ void read_content(io::BinaryReader& in, const std::filesystem::path& file, const
   if (!in.at_end()) throw std::runtime_error(fmt::format("checkpoint '{}': bytes past its end", file.string()));
 }
 
-// The file read from its start in one layout: its format's, or format 7 without the shear windows.
-void read_file(const std::filesystem::path& file, bool shear_windows_if_seven, RunProgress& run, System& system) {
+// The file opened at its start (its size for the reader), or why there is none.
+std::ifstream opened(const std::filesystem::path& file, std::uintmax_t& size) {
   std::ifstream stream(file, std::ios::binary);
   std::error_code no_size;
-  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
+  size = std::filesystem::file_size(file, no_size);
   if (!stream || no_size)
     throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from (a run writes one every "
                                          "output.checkpoint_every_steps steps, and removes it when it ends)",
                                          file.string()));
-  io::BinaryReader in(stream, size, file.string());
+  return stream;
+}
+
+Layout layout_of(io::BinaryReader& in, const std::filesystem::path& file) {
   if (in.text("its header") != magic) throw std::runtime_error(fmt::format("'{}' is not a creepdem checkpoint", file.string()));
-  const Layout found = in.value<Layout>("its layout");
+  return in.value<Layout>("its layout");
+}
+
+// The file read from its start in one layout: its format's, or format 7 without the shear windows.
+void read_file(const std::filesystem::path& file, bool shear_windows_if_seven, RunProgress& run, System& system) {
+  std::uintmax_t size = 0;
+  std::ifstream stream = opened(file, size);
+  io::BinaryReader in(stream, size, file.string());
+  const Layout found = layout_of(in, file);
   if (!found.readable())
     throw std::runtime_error(fmt::format("checkpoint '{}' was written by another version of creepdem or another "
                                          "kind of machine (format {}, this build reads {})",
@@ -243,15 +254,13 @@ void read_file(const std::filesystem::path& file, bool shear_windows_if_seven, R
 }
 
 bool says_format_seven(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::error_code no_size;
-  const std::uintmax_t size = std::filesystem::file_size(file, no_size);
-  if (!stream || no_size) return false;
-  io::BinaryReader in(stream, size, file.string());
   try {
-    return in.text("its header") == magic && in.value<Layout>("its layout").version == 7;
+    std::uintmax_t size = 0;
+    std::ifstream stream = opened(file, size);
+    io::BinaryReader in(stream, size, file.string());
+    return layout_of(in, file).version == 7;
   } catch (const std::runtime_error&) {
-    return false;
+    return false;  // read_file says what is wrong
   }
 }
 
