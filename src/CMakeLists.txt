@@ -5,6 +5,7 @@ set(creepdem_sources
   creepdem/contact/pair_sweep.cpp
   creepdem/contact/row_partition.cpp
   creepdem/contact/wall_forces.cpp
+  creepdem/platform/avx2_records.cpp
   creepdem/platform/avx512_records.cpp
   creepdem/contact/lane_copy.cpp
   creepdem/contact/pair_notes.cpp

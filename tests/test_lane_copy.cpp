@@ -1,4 +1,4 @@
-// The AVX-512 lane copy and contact test against their portable definitions: the same values
+// The AVX-512 and AVX2 lane copies and the AVX-512 contact test against their portable definitions: the same values
 // in the same lanes, the same pairs noted in the same order, for every count and at the
 // boundaries (a last record at the array's end, spheres exactly touching, a NaN position).
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "creepdem/platform/avx2_records.hpp"
 #include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/contact/lane_copy.hpp"
 #include "creepdem/contact/pair_notes.hpp"
@@ -24,8 +25,10 @@ std::vector<double> random_records(std::size_t doubles, unsigned seed) {
   return records;
 }
 
+using LaneCopy = void (*)(const double*, std::size_t, const std::uint32_t*, int, int, double* const[4]);
+
 // Copies `count` records (stride, fields) picked at random, the array's last record among them.
-void expect_same_copies(std::size_t stride, int fields, int count) {
+void expect_same_copies(LaneCopy copy, std::size_t stride, int fields, int count) {
   const std::size_t records = 50;
   const std::vector<double> data = random_records(records * stride, 3);
   std::mt19937 random(static_cast<unsigned>(count));
@@ -36,7 +39,7 @@ void expect_same_copies(std::size_t stride, int fields, int count) {
   double* const to_portable[4] = {&portable[0], &portable[64], &portable[128], &portable[192]};
   double* const to_vector[4] = {&vector[0], &vector[64], &vector[128], &vector[192]};
   copy_records_into_lanes_portable(data.data(), stride, index.data(), count, fields, to_portable);
-  copy_records_into_lanes_avx512(data.data(), stride, index.data(), count, fields, to_vector);
+  copy(data.data(), stride, index.data(), count, fields, to_vector);
   EXPECT_EQ(portable, vector) << "stride " << stride << ", fields " << fields << ", count " << count;
   for (int c = 0; c < count; ++c)  // the definition itself
     ASSERT_EQ(portable[64 * (fields - 1) + static_cast<std::size_t>(c)],
@@ -46,8 +49,16 @@ void expect_same_copies(std::size_t stride, int fields, int count) {
 TEST(LaneCopy, Avx512CopyGivesThePortableLanes) {
   if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512";
   for (int count = 0; count <= 64; ++count) {
-    expect_same_copies(3, 3, count);  // a Vec3 array
-    expect_same_copies(6, 4, count);  // ContactState: shear force and slip
+    expect_same_copies(copy_records_into_lanes_avx512, 3, 3, count);  // a Vec3 array
+    expect_same_copies(copy_records_into_lanes_avx512, 6, 4, count);  // ContactState: shear force and slip
+  }
+}
+
+TEST(LaneCopy, Avx2CopyGivesThePortableLanes) {
+  if (!avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  for (int count = 0; count <= 64; ++count) {
+    expect_same_copies(copy_records_into_lanes_avx2, 3, 3, count);
+    expect_same_copies(copy_records_into_lanes_avx2, 6, 4, count);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "creepdem/platform/avx2_records.hpp"
 #include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/integrate/integrator.hpp"
 #include "creepdem/measure/measurements.hpp"
@@ -100,10 +101,12 @@ TEST(ThreadCount, PeriodicCellAgreesOnOneAndTwoThreads) {
   const System one = compress(start, 1, 1000);
   const System two = compress(start, 2, 1000);
   ASSERT_FALSE(two.pair_scratch.cross_pair.empty());
-  if (avx512_available()) {  // the contact test by eight takes the images as the one-pair test does
+  if (avx512_available() || avx2_available()) {  // the vector paths take the images as the portable ones do
     allow_avx512(false);
+    allow_avx2(false);
     const System portable = compress(start, 1, 1000);
     allow_avx512(true);
+    allow_avx2(true);
     EXPECT_TRUE(same_bits(one.particles.position, portable.particles.position));
     EXPECT_TRUE(same_bits(one.particles.velocity, portable.particles.velocity));
   }
@@ -185,18 +188,24 @@ TEST(ThreadCount, LargeSampleAgreesOnOneAndTwoThreads) {
   EXPECT_FALSE(same_bits(one.particles.position, start.particles.position));
 }
 
-// The AVX-512 paths (lane copies, contact test by eight) only move data and make the same
-// decisions: with them off, on one thread and on two (where every pair goes through the
-// portable test, cross pairs' stand-in reads too), and on, on two, the same bits.
-TEST_P(ThreadCount, PortableAndAvx512PathsAgreeBitForBit) {
-  if (!avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable paths run";
+// The vector paths (AVX-512 lane copies and contact test by eight, AVX2 lane copies) only move
+// data and make the same decisions: with them off, on one thread and on two (where every pair
+// goes through the portable test, cross pairs' stand-in reads too), with AVX2 alone, and with
+// every path the CPU has, on two threads, the same bits.
+TEST_P(ThreadCount, PortableAndVectorPathsAgreeBitForBit) {
+  if (!avx512_available() && !avx2_available()) GTEST_SKIP() << "this CPU has neither AVX-512 nor AVX2";
   const System start = dense_sample(GetParam());
+  const bool had_avx512 = avx512_available();
   allow_avx512(false);
+  allow_avx2(false);
   const System portable = compress(start, 1, 1000);
   const System portable_two = compress(start, 2, 1000);
+  allow_avx2(true);
+  const System avx2 = compress(start, 1, 1000);
   allow_avx512(true);
   const System vector = compress(start, 2, 1000);
-  for (const System* other : {&portable_two, &vector}) {
+  EXPECT_EQ(avx512_available(), had_avx512);
+  for (const System* other : {&portable_two, &avx2, &vector}) {
     EXPECT_TRUE(same_bits(portable.particles.position, other->particles.position));
     EXPECT_TRUE(same_bits(portable.particles.velocity, other->particles.velocity));
     EXPECT_TRUE(same_bits(portable.particles.angular_velocity, other->particles.angular_velocity));

@@ -5,8 +5,8 @@
 // 25 gather instructions a set of 8 contacts, on which the lanes waited.
 //
 // With AVX-512 the copy loads each record's first 3 or 4 doubles whole and transposes 8 records into
-// lanes in registers (12 shuffles for 32 values); elsewhere it is a plain loop. Both copy
-// values, so the results are the same bits whichever runs.
+// lanes in registers (12 shuffles for 32 values), with AVX2 4 records (8 shuffles for 16);
+// elsewhere it is a plain loop. All copy values, so the results are the same bits whichever runs.
 #include <cstddef>
 #include <cstdint>
 
@@ -23,15 +23,17 @@ struct Vec3Lanes {
 };
 
 // out[f][c] = base[stride * index[c] + f] for c < count and f < fields (3 or 4). Picks the
-// AVX-512 copy where the CPU has it (decided once).
+// AVX-512 copy where the CPU has it, else the AVX2 one (decided once).
 void copy_records_into_lanes(const double* base, std::size_t stride, const std::uint32_t* index, int count, int fields,
                           double* const out[4]);
 
-// The two forms, named for the test that checks that they agree.
+// The three forms, named for the test that checks that they agree.
 void copy_records_into_lanes_portable(const double* base, std::size_t stride, const std::uint32_t* index, int count,
                                    int fields, double* const out[4]);
 void copy_records_into_lanes_avx512(const double* base, std::size_t stride, const std::uint32_t* index, int count,
                                  int fields, double* const out[4]);
+void copy_records_into_lanes_avx2(const double* base, std::size_t stride, const std::uint32_t* index, int count,
+                                  int fields, double* const out[4]);
 
 // lanes[c] = array[index[c]].
 template <int size>
