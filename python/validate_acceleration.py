@@ -43,7 +43,9 @@ def slope(run, stage, first, last):
 def failure_onset(t, e, span=0.05, factor=10.0, after=0.1):
     """The same rule for both runs, whatever their rate windows: the creep rate over `span` s
     of physical time, its minimum after `after` s, and the first time past that minimum where
-    the rate exceeds `factor` times it (NaN if never)."""
+    the rate exceeds `factor` times it (NaN if never). Over stages longer than 10,000 spans the
+    span grows to a 10,000th of the stage, so that a year of creep is not cut into 50 ms."""
+    span = max(span, t[-1] / 10000)
     if t[-1] < after + 2 * span:
         return float("nan")
     grid = np.arange(0.0, t[-1], span / 5)
