@@ -1,5 +1,5 @@
 #pragma once
-// The contact test of listed pairs, eight at a time with AVX-512: a pair is in contact unless
+// The contact test of listed pairs, eight at a time with AVX-512, four with AVX2: a pair is in contact unless
 // |x_j - x_i|^2 >= (r_i + r_j)^2, the one-pair test's operations, so the same decisions. The
 // pairs in contact are noted (pair, spheres, the branch x_j - x_i and the radii, which the
 // kinematics need) after those already noted, the separated ones in a list of their own, both
@@ -76,5 +76,14 @@ std::uint32_t note_pairs_by_eight_avx512(const Vec3* position, const double* rad
                                          const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
                                          std::uint32_t partner_end, int full, PairNotes& notes,
                                          const FetchAhead* ahead, const PeriodicCell& cell);
+// The vector tests' common form.
+using PairTest = std::uint32_t (*)(const Vec3*, const double*, const std::uint32_t*, const std::uint32_t*,
+                                   std::uint32_t, std::uint32_t, std::uint32_t, int, PairNotes&, const FetchAhead*,
+                                   const PeriodicCell&);
+// The same, four pairs at a time (k = begin, begin + 4, ... while four remain), with AVX2.
+std::uint32_t note_pairs_by_four_avx2(const Vec3* position, const double* radius, const std::uint32_t* first,
+                                      const std::uint32_t* partner, std::uint32_t begin, std::uint32_t end,
+                                      std::uint32_t partner_end, int full, PairNotes& notes,
+                                      const FetchAhead* ahead, const PeriodicCell& cell);
 
 }  // namespace creepdem

@@ -6,6 +6,7 @@
 #include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/contact/pair_notes.hpp"
+#include "creepdem/platform/avx2_records.hpp"
 #include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/platform/vector_clones.hpp"
 #include "creepdem/platform/wall_clock.hpp"
@@ -77,8 +78,12 @@ struct PairSweep {
   PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size + PairLanes::overflow];
   int separated_count = 0;
-  // Pairs tested eight at a time (note_pairs_by_eight_avx512) where the CPU can.
-  bool by_eight = avx512_available();
+  // The vector contact test the CPU has (eight pairs at a time with AVX-512, four with AVX2),
+  // or none, and how many pairs it takes at a time.
+  PairTest vector_test = avx512_available() ? note_pairs_by_eight_avx512
+                         : avx2_available() ? note_pairs_by_four_avx2
+                                            : nullptr;
+  std::uint32_t vector_width = avx512_available() ? 8 : 4;
 };
 
 // The lanes' shares of the periodic cell's stress sums, onto their row spheres' sums: each
@@ -190,23 +195,22 @@ template <bool cross, typename Laws>
   sweep.separated_count = 0;
 }
 
-// Listed pairs from `k` tested eight at a time, until fewer than eight remain before `end`; those
+// Listed pairs from `k` tested by the vector test, until fewer than its width remain before `end`; those
 // with partners from `partner_end` on (cross pairs) are left to their partners' block. Each full
 // set of lanes is resolved as it fills, the pairs noted past it carried over to the next (lanes
 // solved in whole sets of 64 keep the vector loops free of remainders); a full separated list is
 // cleared. Returns the first pair not tested.
 template <typename Laws>
-std::uint32_t note_contacts_by_eight(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
+std::uint32_t note_contacts_by_vectors(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
                                      std::uint32_t k, std::uint32_t end, std::uint32_t partner_end,
                                      const FetchAhead* ahead) {
   constexpr int full = PairLanes::size;
   PairLanes& lanes = sweep.lanes;
   const Particles& particles = sweep.particles;
   PairNotes notes{lanes, lanes.friction.count, sweep.separated, sweep.separated_count};
-  while (k + 8 <= end) {
-    k = note_pairs_by_eight_avx512(particles.position.data(), particles.radius.data(), neighbours.first().data(),
-                                   neighbours.partner().data(), k, end, partner_end, full, notes, ahead,
-                                   sweep.cell);
+  while (k + sweep.vector_width <= end) {
+    k = sweep.vector_test(particles.position.data(), particles.radius.data(), neighbours.first().data(),
+                          neighbours.partner().data(), k, end, partner_end, full, notes, ahead, sweep.cell);
     sweep.separated_count = notes.separations;
     if (notes.contacts >= full) {
       lanes.friction.count = full;
@@ -293,8 +297,8 @@ template <bool cross, typename Laws>
 // resolved, a full separated list cleared. Locals only in the loop, so that they stay in
 // registers. One flat loop over the pairs, each pair's row from the list's `first`: a loop over
 // each row's ~4 pairs ended at lengths the branch predictor could not foresee (BM_Coulomb,
-// BM_RateProcessSlider). With AVX-512 the pairs go eight at a time
-// (note_contacts_by_eight), and this loop takes the last few of the block; it writes the same notes.
+// BM_RateProcessSlider). With AVX-512 or AVX2 the pairs go eight or four at a time
+// (note_contacts_by_vectors), and this loop takes the last few of the block; it writes the same notes.
 template <bool fetch_ahead, typename Laws>
 inline void note_contacts_of_rows(PairSweep<Laws>& sweep, const NeighbourList& neighbours,
                                   std::uint32_t first_row, std::uint32_t end_row) {
@@ -324,8 +328,8 @@ inline void note_contacts_of_rows(PairSweep<Laws>& sweep, const NeighbourList& n
                          pair_first,
                          end_row};
   std::uint32_t k = row_start[first_row];
-  if (sweep.by_eight)
-    k = note_contacts_by_eight(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
+  if (sweep.vector_test != nullptr)
+    k = note_contacts_by_vectors(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   const PeriodicCell cell = sweep.cell;
   for (; k < end_pair; ++k) {
