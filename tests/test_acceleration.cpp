@@ -1,7 +1,7 @@
 // Automatic creep acceleration (protocol/acceleration.hpp): the scale follows the guard's bound
 // on a steady rate, rises no faster than its growth time, falls at once on a burst, stays put
-// where the stage is not automatic; on a small sample it follows brute force, and it gives way
-// (S back to 1) as the sample runs into creep failure.
+// where the stage is not automatic, does not rise before its start time; on a small sample it
+// follows brute force, and it gives way (S back to 1) as the sample runs into creep failure.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -27,16 +27,16 @@ constexpr double pressure = 1e6;             // Pa
 double feed(AutoAcceleration& a, double& strain, double physical_rate, int checks) {
   for (int k = 0; k < checks; ++k) {
     strain += physical_rate * a.scale() * check;
-    a.check(check, strain, pressure);
+    a.check(check, strain, pressure, 0.0);
   }
   return a.scale();
 }
 
 TEST(AutoAcceleration, SteadyCreepSettlesOnTheGuardsBound) {
-  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15};
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 0.0};
   AutoAcceleration a(settings, length, 1.0);
   double strain = 0.0;
-  a.check(0.0, strain, pressure);
+  a.check(0.0, strain, pressure, 0.0);
   // I = S rate d sqrt(rho/p): the scale that puts I on its bound.
   const double rate = 1e-5, bound = 2e-7 / (rate * length / std::sqrt(pressure));
   feed(a, strain, rate, 5000);
@@ -46,21 +46,54 @@ TEST(AutoAcceleration, SteadyCreepSettlesOnTheGuardsBound) {
 }
 
 TEST(AutoAcceleration, RisesNoFasterThanItsGrowthTime) {
-  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15};
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 0.0};
   AutoAcceleration a(settings, length, 1.0);
   double strain = 0.0;
-  a.check(0.0, strain, pressure);
+  a.check(0.0, strain, pressure, 0.0);
   // A rate this low allows S ~ 2e5 at once; 23 checks (1 ms) may raise S e-fold, no more.
   const double after = feed(a, strain, 1e-9, 23);
   EXPECT_LE(after, std::exp(23 * check / 1e-3) * (1 + 1e-12));
   EXPECT_GT(after, 0.999 * std::exp(22 * check / 1e-3));
 }
 
+TEST(AutoAcceleration, HoldsItsScaleUntilTheStartTimeThenRises) {
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 5e-3};
+  AutoAcceleration a(settings, length, 1.0);
+  double strain = 0.0, physical_time = 0.0;
+  a.check(0.0, strain, pressure, physical_time);
+  const auto step = [&](double rate) {
+    strain += rate * a.scale() * check;
+    physical_time += a.scale() * check;
+    a.check(check, strain, pressure, physical_time);
+  };
+  // A rate that allows S ~ 2e5: held at 1 while less than 5 ms of physical time has passed.
+  while (physical_time + check < 5e-3) {
+    step(1e-9);
+    ASSERT_EQ(a.scale(), 1.0) << "at " << physical_time << " s";
+  }
+  step(1e-9);  // the check that reaches 5 ms
+  for (int k = 0; k < 23; ++k) step(1e-9);
+  // Past the start time, at the growth time's pace: e-fold per 23 checks.
+  EXPECT_GT(a.scale(), 2.5);
+  EXPECT_LE(a.scale(), std::exp(24 * check / 1e-3) * (1 + 1e-12));
+}
+
+TEST(AutoAcceleration, FallsDuringTheStartTimeOnABurst) {
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 1.0};
+  AutoAcceleration a(settings, length, 50.0);  // a stage started at a scale of its own
+  double strain = 0.0;
+  a.check(0.0, strain, pressure, 0.0);
+  a.check(check, strain, pressure, 50.0 * check);  // the first check with a span: the rate's start
+  strain += 1e-2 * 50.0 * check;
+  a.check(check, strain, pressure, 100.0 * check);
+  EXPECT_EQ(a.scale(), 1.0);
+}
+
 TEST(AutoAcceleration, FallsAtOnceWhenTheSampleSpeedsUp) {
-  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15};
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 0.0};
   AutoAcceleration a(settings, length, 1.0);
   double strain = 0.0;
-  a.check(0.0, strain, pressure);
+  a.check(0.0, strain, pressure, 0.0);
   const double settled = feed(a, strain, 1e-5, 5000);
   ASSERT_GT(settled, 100.0);  // 222: the bound at this rate
   // The rate 1000 times higher in one check: a burst, and the next steps run at S = 1.
@@ -69,16 +102,16 @@ TEST(AutoAcceleration, FallsAtOnceWhenTheSampleSpeedsUp) {
 }
 
 TEST(AutoAcceleration, NotAutomaticKeepsItsScaleAndStillReportsTheGuard) {
-  AccelerationSettings settings{false, 2e-7, 1e-3, 1e15};
+  AccelerationSettings settings{false, 2e-7, 1e-3, 1e15, 0.0};
   AutoAcceleration a(settings, length, 3.0);
   double strain = 0.0;
-  a.check(0.0, strain, pressure);
+  a.check(0.0, strain, pressure, 0.0);
   EXPECT_EQ(feed(a, strain, 1e-5, 3000), 3.0);
   EXPECT_NEAR(a.inertial_number() / (3.0 * 1e-5 * length / std::sqrt(pressure)), 1.0, 1e-9);
 }
 
 TEST(AutoAcceleration, CapLandsOnThePhysicalDurationNeverBelowOne) {
-  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15};
+  AccelerationSettings settings{true, 2e-7, 1e-3, 1e15, 0.0};
   AutoAcceleration a(settings, length, 1000.0);
   a.cap_for(0.5 * check * 1000.0, check);
   EXPECT_DOUBLE_EQ(a.scale(), 500.0);

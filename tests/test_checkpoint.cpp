@@ -43,10 +43,11 @@ std::string scenario_text(long seed, const std::string& creep = "rate_time_scale
 io::Scenario scenario(long seed = 3) { return io::parse_scenario(scenario_text(seed), "checkpoint test", "."); }
 
 // The same with an automatically accelerated creep stage, its guard loose enough for the scale
-// to rise and fall within the stage's few thousand steps.
+// to rise and fall within the stage's few thousand steps, from the first check.
 io::Scenario automatic_scenario() {
   return io::parse_scenario(scenario_text(3, "auto_acceleration = true\nmax_inertial_number = 2e-5\n"
-                                             "scale_growth_time = 1e-4\nmax_physical_duration = 0.02\n"),
+                                             "scale_growth_time = 1e-4\nscale_start_time = 0\n"
+                                             "max_physical_duration = 0.02\n"),
                             "checkpoint test", ".");
 }
 
@@ -239,6 +240,28 @@ TEST(Checkpoint, EarlierVersionsScenarioWithoutNewerKeysResumes) {
   other.stages[2].set("stage.reset_friction_state", true);
   EXPECT_NE(resume_error(changed, other).find("another scenario"), std::string::npos);
   fs::remove_all(changed);
+}
+
+// An automatic stage saved before stage.scale_start_time existed ran without a start time:
+// it resumes where the scenario says 0, and is refused at the key's default, which would
+// change what the rest of the run does.
+TEST(Checkpoint, EarlierAutomaticStageResumesOnlyWithoutAStartTime) {
+  const fs::path dir = stopped_at_first_checkpoint("older_automatic", automatic_scenario());
+  RunProgress saved;
+  System system;
+  read_checkpoint(checkpoint_path(dir), saved, system);
+  std::string older = saved.scenario_toml;  // every stage's line of the key gone, as before it existed
+  for (std::size_t at = older.find("scale_start_time = "); at != std::string::npos;
+       at = older.find("scale_start_time = "))
+    older.erase(at, older.find('\n', at) + 1 - at);
+  ASSERT_NE(older, saved.scenario_toml);
+  saved.scenario_toml = older;
+  write_checkpoint(checkpoint_path(dir), saved, system);
+  io::Scenario at_default = automatic_scenario();
+  at_default.stages[2].set("stage.scale_start_time", 5e-3);
+  EXPECT_NE(resume_error(dir, at_default).find("'scale_start_time = 0.0' against"), std::string::npos);
+  EXPECT_EQ(resume_error(dir, automatic_scenario()), "");  // resumed to the end
+  fs::remove_all(dir);
 }
 
 TEST(Checkpoint, DamagedOrMissingFileIsRefusedSayingWhere) {

@@ -34,9 +34,11 @@ struct PairLanes {
   double radius_first[size + overflow], radius_second[size + overflow];
   // Into the kinematics: both spheres' velocities and spins (copy_into_lanes).
   Vec3Lanes<size> first_velocity, second_velocity, first_spin, second_spin;
-  // Out of the kinematics: unit normal, first to second, and both lever arms (m).
+  // Out of the kinematics: unit normal, first to second, both lever arms (m) and the overlap
+  // (m, at least 0).
   double normal_x[size], normal_y[size], normal_z[size];
   double lever_first[size], lever_second[size];
+  double overlap[size];
   // Out of the loads: force on the second sphere (N; the first feels the opposite) and n x Fs
   // (N; the moment on a sphere is -lever * this).
   double force_x[size], force_y[size], force_z[size];
@@ -161,6 +163,7 @@ template <typename Normal, typename Tangential, typename Rolling = laws::NoRolli
     p.normal_z[c] = n.z;
     p.lever_first[c] = levers.first;
     p.lever_second[c] = levers.second;
+    p.overlap[c] = overlap;
   }
 }
 
@@ -189,9 +192,8 @@ template <typename Normal, typename Tangential>
   for (int c = 0; c < p.friction.count; ++c) {
     const double radius_first = p.radius_first[c], radius_second = p.radius_second[c];
     const Vec3 branch{p.branch_x[c], p.branch_y[c], p.branch_z[c]};
-    const double overlap = std::max(radius_first + radius_second - norm(branch), 0.0);
     const double stiffness =
-        laws::normal_stiffness(springs.normal, overlap, reduced_radius_of(radius_first, radius_second));
+        laws::normal_stiffness(springs.normal, p.overlap[c], reduced_radius_of(radius_first, radius_second));
     const CellContactSums share = contact_share({p.force_x[c], p.force_y[c], p.force_z[c]}, branch,
                                                 {p.normal_x[c], p.normal_y[c], p.normal_z[c]}, stiffness);
     for (int a = 0; a < 3; ++a) {

@@ -247,6 +247,9 @@ std::vector<KeySpec> make_registry() {
       real_key("stage.scale_growth_time", "s", 1e-3, positive,
                "automatic acceleration: the scale grows at most e-fold in this much simulated time, so the sample "
                "keeps pace with each rise (10-fold in 2.3 ms by default)"),
+      real_key("stage.scale_start_time", "s", 5e-3, non_negative,
+               "automatic acceleration: physical time from the start of the stage during which the scale may fall "
+               "but not rise, so that the fastest creep, at the start, runs as it is (0: it rises from the first check)"),
       real_key("stage.max_rate_time_scale", "-", 1e15, {1.0, 1e15, false},
                "automatic acceleration: the largest scale it may choose"),
       real_key("stage.max_physical_duration", "s", std::nullopt, positive,

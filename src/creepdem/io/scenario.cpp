@@ -278,13 +278,35 @@ std::string resolved_scenario_toml(const Scenario& scenario) {
 
 namespace creepdem::io {
 
-bool same_resolved_scenario(const std::string& saved_toml, const std::string& resolved_toml) {
-  if (saved_toml == resolved_toml) return true;
+namespace {
+
+// A key added with a default other than the behaviour before it: the value that behaviour had,
+// for a saved scenario that lacks the key (automatic stages only, where it acts).
+struct EarlierBehaviour {
+  std::string_view key;
+  double value;
+};
+constexpr EarlierBehaviour earlier_behaviours[] = {{"stage.scale_start_time", 0.0}};
+
+}  // namespace
+
+std::string saved_scenario_as_read(const std::string& saved_toml) {
   try {
-    return resolved_scenario_toml(parse_scenario(saved_toml, "saved scenario", ".")) == resolved_toml;
+    Scenario saved = parse_scenario(saved_toml, "saved scenario", ".");
+    for (const EarlierBehaviour& earlier : earlier_behaviours) {
+      const std::string_view name = earlier.key.substr(earlier.key.find('.') + 1);
+      if (saved_toml.find(std::string(name) + " =") != std::string::npos) continue;
+      for (ParameterSet& stage : saved.stages)
+        if (stage.boolean("stage.auto_acceleration")) stage.set(std::string(earlier.key), earlier.value);
+    }
+    return resolved_scenario_toml(saved);
   } catch (const std::exception&) {
-    return false;  // a key this version no longer knows: another scenario
+    return saved_toml;  // a key this version no longer knows: another scenario
   }
+}
+
+bool same_resolved_scenario(const std::string& saved_toml, const std::string& resolved_toml) {
+  return saved_toml == resolved_toml || saved_scenario_as_read(saved_toml) == resolved_toml;
 }
 
 }  // namespace creepdem::io

@@ -32,7 +32,10 @@ std::string resolved_scenario_toml(const Scenario& scenario);
 
 // True where a resolved scenario saved by a run (config.toml, a checkpoint's) is `resolved_toml`:
 // the same text, or, written by a version with fewer keys, the same once read by this one (the
-// keys it lacks at their defaults, which keep the behaviour of the version that wrote it).
+// keys it lacks at their defaults, which keep the behaviour of the version that wrote it, or,
+// for stage.scale_start_time in an automatic stage, at 0, the behaviour before that key).
 bool same_resolved_scenario(const std::string& saved_toml, const std::string& resolved_toml);
+// The saved scenario as this version reads it, resolved (itself if this version cannot read it).
+std::string saved_scenario_as_read(const std::string& saved_toml);
 
 }  // namespace creepdem::io

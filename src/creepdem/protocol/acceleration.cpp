@@ -16,7 +16,7 @@ AutoAcceleration::AutoAcceleration(const AccelerationSettings& settings, double 
   state_.scale = initial_scale;
 }
 
-void AutoAcceleration::check(double simulated_elapsed, double strain, double mean_stress) {
+void AutoAcceleration::check(double simulated_elapsed, double strain, double mean_stress, double physical_time) {
   if (!(simulated_elapsed > 0.0)) return;
   const double per_rate = inertial_length_ / std::sqrt(std::max(mean_stress, 1.0));  // I per (1/s)
   if (!state_.started) {
@@ -38,7 +38,8 @@ void AutoAcceleration::check(double simulated_elapsed, double strain, double mea
   if (!settings_.automatic) return;
   const double allowed = guarded_rate > 0.0 ? settings_.max_inertial_number / (guarded_rate * per_rate)
                                             : settings_.max_scale;
-  const double grown = state_.scale * std::exp(simulated_elapsed / settings_.growth_time);
+  const double grown =
+      physical_time < settings_.start_time ? state_.scale : state_.scale * std::exp(simulated_elapsed / settings_.growth_time);
   state_.scale = std::clamp(std::min(allowed, grown), 1.0, settings_.max_scale);
 }
 

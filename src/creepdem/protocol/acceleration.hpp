@@ -8,7 +8,8 @@
 // strain rate. At each stop check the scale moves to the largest value that keeps I at its
 // bound, growing at most e-fold per `growth_time` of simulated time (the sample needs time to
 // take up each rise) and falling at once, down to 1, when the sample speeds up (tertiary
-// creep), so an accelerating sample is run as it is.
+// creep), so an accelerating sample is run as it is. Before `start_time` of physical time the
+// scale may fall but not rise: the stage's fastest creep, its first milliseconds, runs as it is.
 #include <cmath>
 
 namespace creepdem {
@@ -18,6 +19,7 @@ struct AccelerationSettings {
   double max_inertial_number = 2e-7;  // the guard's bound
   double growth_time = 1e-3;          // s of simulated time per e-fold rise of the scale
   double max_scale = 1e15;
+  double start_time = 5e-3;  // s of physical time in the stage before the scale may rise
 };
 
 class AutoAcceleration {
@@ -35,9 +37,10 @@ class AutoAcceleration {
   AutoAcceleration(const AccelerationSettings& settings, double inertial_length, double initial_scale);
 
   // At a check, `simulated_elapsed` seconds of simulated time (at the present scale) after the
-  // previous one, with axial strain `strain` and mean stress `mean_stress` (Pa) now: updates
-  // the rate and the guard, and, if automatic, the scale for the steps that follow.
-  void check(double simulated_elapsed, double strain, double mean_stress);
+  // previous one, with axial strain `strain` and mean stress `mean_stress` (Pa) now, at
+  // `physical_time` (s) in the stage: updates the rate and the guard, and, if automatic, the
+  // scale for the steps that follow.
+  void check(double simulated_elapsed, double strain, double mean_stress, double physical_time);
 
   double scale() const { return state_.scale; }
   double inertial_number() const { return state_.inertial_number; }

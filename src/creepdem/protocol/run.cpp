@@ -52,7 +52,7 @@ System resumed_system(const io::Scenario& scenario, const std::string& scenario_
     throw std::runtime_error(fmt::format(
         "cannot resume in '{}': its checkpoint is of another scenario (resolved, first difference at {}); "
         "resume with the scenario it was started with",
-        output_directory.string(), first_difference(saved.scenario_toml, scenario_toml)));
+        output_directory.string(), first_difference(io::saved_scenario_as_read(saved.scenario_toml), scenario_toml)));
   if (saved.stage >= scenario.stages.size())
     throw std::runtime_error(fmt::format("checkpoint in '{}': stage {} of {}", output_directory.string(), saved.stage,
                                          scenario.stages.size()));

@@ -103,7 +103,8 @@ StageSettings StageSettings::from(const io::ParameterSet& p, const std::filesyst
   s.activation_energy = p.optional_real("stage.activation_energy");
   s.rate_time_scale = p.real("stage.rate_time_scale");
   s.acceleration = {p.boolean("stage.auto_acceleration"), p.real("stage.max_inertial_number"),
-                    p.real("stage.scale_growth_time"), p.real("stage.max_rate_time_scale")};
+                    p.real("stage.scale_growth_time"), p.real("stage.max_rate_time_scale"),
+                    p.real("stage.scale_start_time")};
   s.max_physical_duration = p.optional_real("stage.max_physical_duration");
   s.reset_friction_state = p.boolean("stage.reset_friction_state");
   return s;
@@ -225,7 +226,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
     if (stage.hold_shear_stress) stage.shear.target_stress = outcome.first.shear_stress;
     rate.add(0.0, outcome.first.axial_strain, 0.0);
     if (sheared) shear_rate.add(0.0, outcome.first.shear_strain, 0.0);
-    acceleration.check(0.0, creep_strain(outcome.first), outcome.first.mean_stress);
+    acceleration.check(0.0, creep_strain(outcome.first), outcome.first.mean_stress, 0.0);
     progress.start_stage(stage.name, stage.max_duration, stage.max_physical_duration);
   }
   // A negative strain limit is one of extension, reached from above.
@@ -296,7 +297,7 @@ std::optional<StageOutcome> run_stage(System& system, const StageSettings& reque
       const double stage_time = automatic ? physical_time : system.time - start_time;
       rate.add(stage_time, m.axial_strain, system.time - start_time);
       if (sheared) shear_rate.add(stage_time, m.shear_strain, system.time - start_time);
-      acceleration.check(simulated_since_check, creep_strain(m), m.mean_stress);
+      acceleration.check(simulated_since_check, creep_strain(m), m.mean_stress, physical_time);
       simulated_since_check = 0.0;
       progress.update(system.time - start_time, step, physical_now(), acceleration.scale());
       if (const auto reason = stop_reason(m, stage, creep_rate, system.time - start_time)) {
