@@ -241,4 +241,10 @@ std::uint32_t note_pairs_by_four_avx2(const Vec3*, const double*, const std::uin
 }
 #endif
 
+VectorPairTest vector_pair_test() {
+  if (avx512_available()) return {note_pairs_by_eight_avx512, 8};
+  if (avx2_available()) return {note_pairs_by_four_avx2, 4};
+  return {nullptr, 1};
+}
+
 }  // namespace creepdem

@@ -86,4 +86,12 @@ std::uint32_t note_pairs_by_four_avx2(const Vec3* position, const double* radius
                                       std::uint32_t partner_end, int full, PairNotes& notes,
                                       const FetchAhead* ahead, const PeriodicCell& cell);
 
+// The widest vector test the CPU has and the pairs it takes at a time: eight with AVX-512,
+// four with AVX2; none (nullptr) on others.
+struct VectorPairTest {
+  PairTest test;
+  std::uint32_t width;
+};
+VectorPairTest vector_pair_test();
+
 }  // namespace creepdem

@@ -6,8 +6,6 @@
 #include "creepdem/contact/contact_point.hpp"
 #include "creepdem/contact/pair_lanes.hpp"
 #include "creepdem/contact/pair_notes.hpp"
-#include "creepdem/platform/avx2_records.hpp"
-#include "creepdem/platform/avx512_records.hpp"
 #include "creepdem/platform/vector_clones.hpp"
 #include "creepdem/platform/wall_clock.hpp"
 
@@ -78,12 +76,9 @@ struct PairSweep {
   PairLanes lanes;         // lanes.friction.count starts at 0
   std::uint32_t separated[PairLanes::size + PairLanes::overflow];
   int separated_count = 0;
-  // The vector contact test the CPU has (eight pairs at a time with AVX-512, four with AVX2),
-  // or none, and how many pairs it takes at a time.
-  PairTest vector_test = avx512_available() ? note_pairs_by_eight_avx512
-                         : avx2_available() ? note_pairs_by_four_avx2
-                                            : nullptr;
-  std::uint32_t vector_width = avx512_available() ? 8 : 4;
+  // The vector contact test the CPU has (note_pairs_by_eight_avx512, note_pairs_by_four_avx2),
+  // or none.
+  VectorPairTest vector = vector_pair_test();
 };
 
 // The lanes' shares of the periodic cell's stress sums, onto their row spheres' sums: each
@@ -208,8 +203,8 @@ std::uint32_t note_contacts_by_vectors(PairSweep<Laws>& sweep, const NeighbourLi
   PairLanes& lanes = sweep.lanes;
   const Particles& particles = sweep.particles;
   PairNotes notes{lanes, lanes.friction.count, sweep.separated, sweep.separated_count};
-  while (k + sweep.vector_width <= end) {
-    k = sweep.vector_test(particles.position.data(), particles.radius.data(), neighbours.first().data(),
+  while (k + sweep.vector.width <= end) {
+    k = sweep.vector.test(particles.position.data(), particles.radius.data(), neighbours.first().data(),
                           neighbours.partner().data(), k, end, partner_end, full, notes, ahead, sweep.cell);
     sweep.separated_count = notes.separations;
     if (notes.contacts >= full) {
@@ -328,7 +323,7 @@ inline void note_contacts_of_rows(PairSweep<Laws>& sweep, const NeighbourList& n
                          pair_first,
                          end_row};
   std::uint32_t k = row_start[first_row];
-  if (sweep.vector_test != nullptr)
+  if (sweep.vector.test != nullptr)
     k = note_contacts_by_vectors(sweep, neighbours, k, end_pair, end_row, fetch_ahead ? &ahead : nullptr);
   int contacts = lanes.friction.count, separations = sweep.separated_count;
   const PeriodicCell cell = sweep.cell;

@@ -295,7 +295,7 @@ std::string saved_scenario_as_read(const std::string& saved_toml) {
     Scenario saved = parse_scenario(saved_toml, "saved scenario", ".");
     for (const EarlierBehaviour& earlier : earlier_behaviours) {
       const std::string_view name = earlier.key.substr(earlier.key.find('.') + 1);
-      if (saved_toml.find(std::string(name) + " =") != std::string::npos) continue;
+      if (saved_toml.find("\n" + std::string(name) + " =") != std::string::npos) continue;  // a key's line
       for (ParameterSet& stage : saved.stages)
         if (stage.boolean("stage.auto_acceleration")) stage.set(std::string(earlier.key), earlier.value);
     }
