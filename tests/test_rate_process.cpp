@@ -272,6 +272,35 @@ TEST(EyringSlider, BatchClonesGiveTheScalarBits) {
       });
 }
 
+TEST(EyringSlider, AcceleratedLanesGiveNewtonsScalarBits) {
+  // Accelerated creep (A times 1e3 to 1e9) leaves most contacts to Newton's method, which the
+  // lanes run side by side: the same bits as the one-contact path whether a contact starts at
+  // T/(B Fn) or at asinh(T/(ks A dt)), takes one step or many, lies past sinh's range
+  // (mu/B > 700) or has no strength.
+  const double ks = 1e6, dt = 4.33e-7;
+  int from_asinh = 0, several_steps = 0, past_range = 0;
+  for (const double scale : {1e3, 1e6, 1e9}) {
+    const RateProcess fast{paper.rate_prefactor * scale, paper.friction_scale};
+    const auto setup = [&](int c, ContactState& state, double& normal, double& speed) {
+      normal = c % 9 == 0 ? 0.0 : 0.05 + 0.41 * c;
+      const double mu = c == 7 ? 30.0 : 0.02 * c;  // 0 to 1.3, and one far past sinh's range
+      state.shear_force = {0.6 * mu * normal + 1e-6 * (c % 9 == 0), -0.8 * mu * normal, 0.0};
+      speed = 0.0;
+      const double trial = mu * normal, spring = ks * fast.rate_prefactor * dt, b_fn = fast.friction_scale * normal;
+      if (trial > 0.0 && b_fn > 0.0 && !slow_creep_step(trial, normal, spring, fast).solved) {
+        const double u0 = trial / b_fn;
+        from_asinh += spring * std::sinh(std::min(u0, 700.0)) > trial;
+        past_range += u0 > 700.0;
+        several_steps += newton_slider_slip(trial, normal, ks, dt, fast).iterations >= 3;
+      }
+    };
+    expect_lanes_match_one_contact_form(EyringSlider{fast}, setup);
+  }
+  EXPECT_GT(from_asinh, 20);
+  EXPECT_GT(several_steps, 20);
+  EXPECT_GT(past_range, 0);
+}
+
 // Coulomb's and paper mode's lanes: some contacts stick, some slide, some carry no shear
 // force, some have slid before (paper mode then takes mu from last step's speed, including 0).
 void sticking_and_sliding(int c, ContactState& state, double& normal, double& speed) {

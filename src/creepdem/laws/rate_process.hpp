@@ -223,10 +223,85 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   return trial == 0.0 || time_step <= 0.0;
 }
 
+// Newton's method over the contacts the one-step solution left, side by side: packed into
+// arrays, each round a loop of plain arithmetic over all of them, a contact frozen once it has
+// converged. The same operations per contact as newton_slider_slip (its start, its stop, its
+// cap of 100 steps), so the same bits; only the start's asinh, where it is needed, is libm's,
+// one contact at a time.
+// Below this many contacts left in a set of lanes, Newton's method takes them one by one.
+inline constexpr int newton_lanes_from = 4;
+
+struct NewtonLanes {
+  int count = 0;
+  int contact[contact_lanes];  // which of the friction lanes
+  double trial[contact_lanes], b_fn[contact_lanes], spring[contact_lanes], prefactor[contact_lanes];
+  double u[contact_lanes], sinh_u[contact_lanes], cosh_u[contact_lanes], inverse_trial[contact_lanes];
+  double force_scale[contact_lanes], slip_rate[contact_lanes];
+
+  void add(int c, double trial_force, double friction_force, double stiffness, double rate_prefactor,
+           double time_step) {
+    contact[count] = c;
+    trial[count] = trial_force;
+    b_fn[count] = friction_force;
+    spring[count] = stiffness * rate_prefactor * time_step;  // as newton_slider_slip's
+    prefactor[count] = rate_prefactor;
+    ++count;
+  }
+  void solve();
+};
+
+// A contact is still iterating while its slip rate is unset (-1; a solution's is >= 0).
+[[gnu::always_inline]] inline void NewtonLanes::solve() {
+  const int n = count;
+  int starts_from_asinh = 0;
+  for (int k = 0; k < n; ++k) {
+    const double inverse_product = 1.0 / (trial[k] * b_fn[k]);
+    inverse_trial[k] = b_fn[k] * inverse_product;
+    u[k] = trial[k] * (trial[k] * inverse_product);
+    const ExponentialPair e = inline_exp_pair(std::min(u[k], 700.0));
+    sinh_u[k] = 0.5 * (e.plus - e.minus);
+    cosh_u[k] = 0.5 * (e.plus + e.minus);
+    starts_from_asinh += spring[k] * sinh_u[k] > trial[k] ? 1 : 0;
+    force_scale[k] = 1.0;
+    slip_rate[k] = -1.0;
+  }
+  for (int k = 0; k < (starts_from_asinh > 0 ? n : 0); ++k) {
+    if (!(spring[k] * sinh_u[k] > trial[k])) continue;  // past asinh(T/spring): start there instead
+    u[k] = std::asinh(trial[k] / spring[k]);
+    const ExponentialPair e = inline_exp_pair(u[k]);
+    sinh_u[k] = 0.5 * (e.plus - e.minus);
+    cosh_u[k] = 0.5 * (e.plus + e.minus);
+  }
+  for (int iterations = 1;; ++iterations) {
+    const bool last = iterations == 100;
+    int left = 0;
+    for (int k = 0; k < n; ++k) {
+      const double h = trial[k] - spring[k] * sinh_u[k] - b_fn[k] * u[k];
+      const double step = h / (spring[k] * cosh_u[k] + b_fn[k]);
+      const bool active = slip_rate[k] < 0.0;
+      const bool done = (std::abs(step) <= slider_converged_step) | last;
+      const double next = u[k] + step;
+      const double scale = b_fn[k] * std::max(next, 0.0) * inverse_trial[k];
+      const double rate = std::max(prefactor[k] * (sinh_u[k] + step * cosh_u[k]), 0.0);
+      force_scale[k] = active & done ? scale : force_scale[k];
+      slip_rate[k] = active & done ? rate : slip_rate[k];
+      u[k] = active & !done ? next : u[k];
+      left += active & !done ? 1 : 0;
+    }
+    if (left == 0) return;
+    for (int k = 0; k < n; ++k) {
+      const ExponentialPair e = inline_exp_pair(u[k]);
+      const bool active = slip_rate[k] < 0.0;
+      sinh_u[k] = active ? 0.5 * (e.plus - e.minus) : sinh_u[k];
+      cosh_u[k] = active ? 0.5 * (e.plus + e.minus) : cosh_u[k];
+    }
+  }
+}
+
 // The slider's step over lanes, with A of contact c from `prefactor_of(c)` and B shared: the
-// one-step solution in a loop of plain arithmetic the compiler vectorises, Newton's method for
-// the contacts it leaves, then the shear force scaled and the slip and its rate stored. The
-// same operations per contact as solve_slider_slip, so the same bits.
+// one-step solution in a loop of plain arithmetic the compiler vectorises, Newton's method over
+// the contacts it leaves (NewtonLanes), then the shear force scaled and the slip and its rate
+// stored. The same operations per contact as solve_slider_slip, so the same bits.
 template <typename PrefactorOf>
 [[gnu::always_inline]] inline void slide_lanes(FrictionLanes& lanes, PrefactorOf prefactor_of, double friction_scale,
                                                double time_step) {
@@ -245,18 +320,30 @@ template <typename PrefactorOf>
     slip_rate[c] = quick.slip_rate;  // -1: not solved yet
     unsolved += quick.solved ? 0 : 1;
   }
-  // Most sets of lanes have no contact left (0.7% of the slider's contacts are): no scan for them.
-  const int scanned = unsolved > 0 ? count : 0;
-  for (int c = 0; c < scanned; ++c) {
-    if (slip_rate[c] >= 0.0) continue;
-    if (slider_idle(trial[c], time_step)) {
-      slip_rate[c] = 0.0;
-      continue;
+  // Most sets of lanes have no contact left at the paper's pace (0.7% of the slider's contacts
+  // are): no scan for them; the few of brute force go one by one, accelerated creep's many
+  // side by side.
+  if (unsolved > 0) {
+    NewtonLanes newton;
+    for (int c = 0; c < count; ++c) {
+      if (slip_rate[c] >= 0.0) continue;
+      const double b_fn = friction_scale * lanes.normal_force[c];
+      if (slider_idle(trial[c], time_step)) {
+        slip_rate[c] = 0.0;
+      } else if (!(b_fn > 0.0) || unsolved < newton_lanes_from) {
+        const SliderSolution one = newton_slider_slip(trial[c], lanes.normal_force[c], lanes.tangential_stiffness[c],
+                                                      time_step, {prefactor_of(c), friction_scale});
+        force_scale[c] = one.force_scale;
+        slip_rate[c] = one.slip_rate;
+      } else {
+        newton.add(c, trial[c], b_fn, lanes.tangential_stiffness[c], prefactor_of(c), time_step);
+      }
     }
-    const SliderSolution s = newton_slider_slip(trial[c], lanes.normal_force[c], lanes.tangential_stiffness[c], time_step,
-                                                {prefactor_of(c), friction_scale});
-    force_scale[c] = s.force_scale;
-    slip_rate[c] = s.slip_rate;
+    newton.solve();
+    for (int k = 0; k < newton.count; ++k) {
+      force_scale[newton.contact[k]] = newton.force_scale[k];
+      slip_rate[newton.contact[k]] = newton.slip_rate[k];
+    }
   }
   for (int c = 0; c < count; ++c) {
     lanes.shear_x[c] *= force_scale[c];
