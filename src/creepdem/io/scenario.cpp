@@ -293,11 +293,17 @@ constexpr EarlierBehaviour earlier_behaviours[] = {{"stage.scale_start_time", 0.
 std::string saved_scenario_as_read(const std::string& saved_toml) {
   try {
     Scenario saved = parse_scenario(saved_toml, "saved scenario", ".");
-    for (const EarlierBehaviour& earlier : earlier_behaviours) {
-      const std::string_view name = earlier.key.substr(earlier.key.find('.') + 1);
-      if (saved_toml.find("\n" + std::string(name) + " =") != std::string::npos) continue;  // a key's line
-      for (ParameterSet& stage : saved.stages)
-        if (stage.boolean("stage.auto_acceleration")) stage.set(std::string(earlier.key), earlier.value);
+    // Which keys each stage was saved with: the parsed stages hold every key, defaults included.
+    const toml::table document = detail::parse_toml(saved_toml, "saved scenario");
+    const toml::array* stage_tables = document["stage"].as_array();
+    for (std::size_t s = 0; s < saved.stages.size(); ++s) {
+      ParameterSet& stage = saved.stages[s];
+      const toml::table* table = stage_tables != nullptr ? stage_tables->get_as<toml::table>(s) : nullptr;
+      if (!stage.boolean("stage.auto_acceleration")) continue;
+      for (const EarlierBehaviour& earlier : earlier_behaviours) {
+        const std::string_view name = earlier.key.substr(earlier.key.find('.') + 1);
+        if (table == nullptr || !table->contains(name)) stage.set(std::string(earlier.key), earlier.value);
+      }
     }
     return resolved_scenario_toml(saved);
   } catch (const std::exception&) {

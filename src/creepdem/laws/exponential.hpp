@@ -71,6 +71,16 @@ inline ExponentialPair inline_exp_pair(double x) {
           (even - odd_part) * detail::inverse_power_of_two(a.shifted)};
 }
 
+// sinh x and cosh x from the pair, with no division (the slider's Newton steps).
+struct HyperbolicPair {
+  double sinh, cosh;
+};
+
+inline HyperbolicPair inline_sinh_cosh(double x) {
+  const ExponentialPair e = inline_exp_pair(x);
+  return {0.5 * (e.plus - e.minus), 0.5 * (e.plus + e.minus)};
+}
+
 // ln x for a finite, normal x > 0, written out for the same reason as the exponentials:
 // x = 2^k m with m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172,
 // by its odd series to s^23 (the next term below 1e-18 of it). Integer and floating adds,

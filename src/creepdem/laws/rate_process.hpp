@@ -162,8 +162,8 @@ inline SlowCreepStep slow_creep_step(double trial, double normal_force, double s
   const double u0 = trial * inverse_b_fn;
   const double u = u0 < 700.0 ? u0 : 700.0;
   // exp(u) and exp(-u) from one series; sinh and cosh need no division.
-  const ExponentialPair e = inline_exp_pair(u);
-  const double sinh_u = 0.5 * (e.plus - e.minus), cosh_u = 0.5 * (e.plus + e.minus);
+  const HyperbolicPair hyperbolic = inline_sinh_cosh(u);
+  const double sinh_u = hyperbolic.sinh, cosh_u = hyperbolic.cosh;
   const double p = spring * sinh_u, r = spring * cosh_u;
   const double d = -p / (r + b_fn);
   const bool solved = (trial > 0.0) & (b_fn > 0.0) & (u0 < 700.0) & (std::abs(d) <= slow_creep_reach);
@@ -187,9 +187,9 @@ inline SliderSolution newton_slider_slip(double trial, double normal_force, doub
   double u = trial * (trial * inverse_product);  // T/(B Fn), rounded as in slow_creep_step
   double sinh_u = 0.0, cosh_u = 0.0;
   const auto hyperbolic_at = [&](double value) {
-    const ExponentialPair e = inline_exp_pair(value);
-    sinh_u = 0.5 * (e.plus - e.minus);
-    cosh_u = 0.5 * (e.plus + e.minus);
+    const HyperbolicPair hyperbolic = inline_sinh_cosh(value);
+    sinh_u = hyperbolic.sinh;
+    cosh_u = hyperbolic.cosh;
   };
   hyperbolic_at(std::min(u, 700.0));  // the clipped value still shows when the second bound is lower
   if (spring * sinh_u > trial) {      // past asinh(T/spring): start there instead
@@ -223,14 +223,14 @@ inline SliderSolution solve_slider_slip(double trial, double normal_force, doubl
   return trial == 0.0 || time_step <= 0.0;
 }
 
+// Below this many contacts left in a set of lanes, Newton's method takes them one by one.
+inline constexpr int newton_lanes_from = 4;
+
 // Newton's method over the contacts the one-step solution left, side by side: packed into
 // arrays, each round a loop of plain arithmetic over all of them, a contact frozen once it has
 // converged. The same operations per contact as newton_slider_slip (its start, its stop, its
 // cap of 100 steps), so the same bits; only the start's asinh, where it is needed, is libm's,
 // one contact at a time.
-// Below this many contacts left in a set of lanes, Newton's method takes them one by one.
-inline constexpr int newton_lanes_from = 4;
-
 struct NewtonLanes {
   int count = 0;
   int contact[contact_lanes];  // which of the friction lanes
@@ -258,9 +258,9 @@ struct NewtonLanes {
     const double inverse_product = 1.0 / (trial[k] * b_fn[k]);
     inverse_trial[k] = b_fn[k] * inverse_product;
     u[k] = trial[k] * (trial[k] * inverse_product);
-    const ExponentialPair e = inline_exp_pair(std::min(u[k], 700.0));
-    sinh_u[k] = 0.5 * (e.plus - e.minus);
-    cosh_u[k] = 0.5 * (e.plus + e.minus);
+    const HyperbolicPair hyperbolic = inline_sinh_cosh(std::min(u[k], 700.0));
+    sinh_u[k] = hyperbolic.sinh;
+    cosh_u[k] = hyperbolic.cosh;
     starts_from_asinh += spring[k] * sinh_u[k] > trial[k] ? 1 : 0;
     force_scale[k] = 1.0;
     slip_rate[k] = -1.0;
@@ -268,9 +268,9 @@ struct NewtonLanes {
   for (int k = 0; k < (starts_from_asinh > 0 ? n : 0); ++k) {
     if (!(spring[k] * sinh_u[k] > trial[k])) continue;  // past asinh(T/spring): start there instead
     u[k] = std::asinh(trial[k] / spring[k]);
-    const ExponentialPair e = inline_exp_pair(u[k]);
-    sinh_u[k] = 0.5 * (e.plus - e.minus);
-    cosh_u[k] = 0.5 * (e.plus + e.minus);
+    const HyperbolicPair hyperbolic = inline_sinh_cosh(u[k]);
+    sinh_u[k] = hyperbolic.sinh;
+    cosh_u[k] = hyperbolic.cosh;
   }
   for (int iterations = 1;; ++iterations) {
     const bool last = iterations == 100;
@@ -290,10 +290,10 @@ struct NewtonLanes {
     }
     if (left == 0) return;
     for (int k = 0; k < n; ++k) {
-      const ExponentialPair e = inline_exp_pair(u[k]);
+      const HyperbolicPair hyperbolic = inline_sinh_cosh(u[k]);
       const bool active = slip_rate[k] < 0.0;
-      sinh_u[k] = active ? 0.5 * (e.plus - e.minus) : sinh_u[k];
-      cosh_u[k] = active ? 0.5 * (e.plus + e.minus) : cosh_u[k];
+      sinh_u[k] = active ? hyperbolic.sinh : sinh_u[k];
+      cosh_u[k] = active ? hyperbolic.cosh : cosh_u[k];
     }
   }
 }
@@ -324,13 +324,14 @@ template <typename PrefactorOf>
   // are): no scan for them; the few of brute force go one by one, accelerated creep's many
   // side by side.
   if (unsolved > 0) {
+    const bool one_by_one = unsolved < newton_lanes_from;
     NewtonLanes newton;
     for (int c = 0; c < count; ++c) {
       if (slip_rate[c] >= 0.0) continue;
       const double b_fn = friction_scale * lanes.normal_force[c];
       if (slider_idle(trial[c], time_step)) {
         slip_rate[c] = 0.0;
-      } else if (!(b_fn > 0.0) || unsolved < newton_lanes_from) {
+      } else if (one_by_one || !(b_fn > 0.0)) {  // no strength: newton_slider_slip's first case
         const SliderSolution one = newton_slider_slip(trial[c], lanes.normal_force[c], lanes.tangential_stiffness[c],
                                                       time_step, {prefactor_of(c), friction_scale});
         force_scale[c] = one.force_scale;
